@@ -1,0 +1,137 @@
+// npm run bench: sampling throughput of the spline core against other implementations,
+// measured in one run and printed as ratios to the Horner ceiling of that same run.
+// Every figure is the median of several timed repetitions after a warm-up.
+import os from 'node:os';
+import { buildSpline, createPath, sampleSpline } from '../src/spline/index.js';
+import { cardinalSplineJs, d3Flattened, hornerCeiling, labPort, threeGetPoints, toVectors } from './competitors.mjs';
+
+const TENSION = 0.5;
+const SIZES = (process.env.BENCH_SIZES || '10,1000,100000').split(',').map(Number);
+const GRAINS = [20, 100];
+
+/** Deterministic pseudo-random points on a 1000 × 1000 area. */
+function makePoints(n) {
+  let seed = 12345;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  return Array.from({ length: n }, (_, i) => ({ x: (i / n) * 1000 + rnd() * 5, y: rnd() * 1000 }));
+}
+
+/**
+ * Median seconds per call of fn. Warm-up: calls for ≥ 0.1 s so the JIT has settled; then
+ * calls are batched so that one timed run lasts ≥ 5 ms (the clock's resolution and the call
+ * overhead then do not matter), and runs repeat until ≥ 0.5 s in all: at least 5 and at most
+ * 25 (at least 3 for calls over a second).
+ * @param {() => unknown} fn
+ */
+function time(fn) {
+  let batch = 1;
+  let start = performance.now();
+  let calls = 0;
+  while (performance.now() - start < 100 || calls < 2) {
+    fn();
+    calls++;
+  }
+  const perCall = (performance.now() - start) / calls;
+  batch = Math.max(1, Math.ceil(5 / perCall));
+  const runs = [];
+  let total = 0;
+  for (;;) {
+    const t = performance.now();
+    for (let i = 0; i < batch; i++) fn();
+    const dt = (performance.now() - t) / 1000;
+    runs.push(dt / batch);
+    total += dt;
+    const min = runs[0] > 1 ? 3 : 5;
+    if (runs.length >= 25 || (runs.length >= min && total >= 0.5)) break;
+  }
+  runs.sort((a, b) => a - b);
+  if (process.env.BENCH_DEBUG) console.log(batch, runs.map((r) => (r * 1e9).toFixed(0)).join(' '));
+  return runs[runs.length >> 1];
+}
+
+const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
+console.log(`Cardinal Path Studio benchmark — Node ${process.version}, ${os.cpus().length} × ${cpu}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`);
+console.log('M samples/s (median), and × the Horner ceiling measured in this run\n');
+
+const rows = [];
+for (const n of SIZES) {
+  const pts = makePoints(n);
+  const pairs = pts.map((p) => [p.x, p.y]);
+  const flat = pts.flatMap((p) => [p.x, p.y]);
+  const vectors = toVectors(pts);
+  for (const grain of GRAINS) {
+    const samples = (n - 1) * grain + 1;
+    const out = new Float64Array(2 * samples);
+    const { coeffs, segments } = buildSpline(pts, { tension: TENSION });
+    const rate = (sec) => samples / sec / 1e6;
+    const ceiling = rate(time(() => hornerCeiling(coeffs, segments, grain, out)));
+    const entries = [
+      ['sampleSpline (out)', rate(time(() => sampleSpline(pts, { tension: TENSION, grain }, out)))],
+      ['sampleSpline (alloc)', rate(time(() => sampleSpline(pts, { tension: TENSION, grain })))],
+      ['cardinal-spline-js', rate(time(() => cardinalSplineJs(flat, TENSION, grain)))],
+      ['d3-shape + flatten', rate(time(() => d3Flattened(pts, TENSION, grain, out)))],
+      ['three.js getPoints', rate(time(() => threeGetPoints(vectors, TENSION, grain)))],
+      ['lab port', rate(time(() => labPort(pairs, grain, TENSION)))],
+    ];
+    rows.push({ n, grain, ceiling, entries });
+    const cells = entries.map(([name, r]) => `${name} ${r.toFixed(1)} (${(r / ceiling).toFixed(2)}×)`);
+    console.log(`N=${n} grain=${grain}: ceiling ${ceiling.toFixed(1)} | ${cells.join(' | ')}`);
+  }
+}
+
+console.log('\nRatios of sampleSpline (out) to the others, same run:');
+for (const { n, grain, entries } of rows) {
+  const ours = entries[0][1];
+  const vs = entries.slice(2).map(([name, r]) => `${(ours / r).toFixed(1)}× ${name}`);
+  console.log(`N=${n} grain=${grain}: ${vs.join(', ')}`);
+}
+
+// createPath build time and pointAt throughput at the largest size, on two kinds of path:
+// a smooth random walk (what a drawn or recorded path looks like) and the uniform random
+// points above, where nearly every segment has a cusp or a loop for the quadrature to resolve.
+const bigN = Math.max(...SIZES);
+const walk = makeWalk(bigN);
+for (const [label, pts] of [['random walk', walk], ['uniform random', makePoints(bigN)]]) {
+  const buildMs = time(() => createPath(pts)) * 1000;
+  const path = createPath(pts);
+  const queries = 200000;
+  const ds = Float64Array.from({ length: queries }, (_, i) => (((i * 7919) % queries) / queries) * path.length);
+  const probe = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
+  const querySec = time(() => {
+    for (let i = 0; i < queries; i++) path.pointAt(ds[i], probe);
+  });
+  let refined = 0;
+  for (const r of path.refined) refined += r;
+  console.log(
+    `\ncreatePath, ${bigN} points, ${label}: ${buildMs.toFixed(1)} ms (median); ` +
+      `pointAt ${(queries / querySec / 1e6).toFixed(2)} M queries/s; ` +
+      `${((100 * refined) / path.refined.length).toFixed(1)} % of quarter-segments needed refinement`,
+  );
+}
+
+/** A smooth random walk: steps of 10 units, the heading turning by at most ±0.4 rad a step. */
+function makeWalk(n) {
+  let seed = 777;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  let a = 0, x = 0, y = 0;
+  return Array.from({ length: n }, () => {
+    a += (rnd() - 0.5) * 0.8;
+    x += Math.cos(a) * 10;
+    y += Math.sin(a) * 10;
+    return { x, y };
+  });
+}
+
+// Bytes per sample: the output buffer (Float64 x, y) and the heap growth of one allocating call.
+const big = makePoints(bigN);
+const bytesOut = 2 * Float64Array.BYTES_PER_ELEMENT;
+let heapDelta = NaN;
+if (typeof globalThis.gc === 'function') {
+  globalThis.gc();
+  const before = process.memoryUsage().heapUsed + process.memoryUsage().arrayBuffers;
+  const keep = sampleSpline(big, { grain: 20 });
+  globalThis.gc(); // count what stays, not the garbage of the call
+  const after = process.memoryUsage().heapUsed + process.memoryUsage().arrayBuffers;
+  heapDelta = (after - before) / (keep.length / 2);
+}
+console.log(`\nbytes per sample: ${bytesOut} in the output buffer${Number.isNaN(heapDelta) ? '' : `, ${heapDelta.toFixed(1)} retained per allocating call (N=${bigN}, grain 20)`}`);

@@ -1,0 +1,220 @@
+import { adaptiveLength, gaussLength } from './arcLength.js';
+import { buildSpline } from './buildSpline.js';
+import { STRIDE } from './coefficients.js';
+import { speedAt } from './evaluate.js';
+import { headingAt } from './heading.js';
+
+/** Pieces per segment in the distance table (quarters of u): inversion starts inside one. */
+const PIECES = 4;
+/**
+ * A half segment is accepted when Gauss–Legendre on it and on its two quarters agree to this
+ * fraction of the segment's length. The quarters, which are kept, are then far more accurate
+ * still (the rule's error falls as h¹⁰ on a smooth speed); elsewhere they are refined.
+ */
+const CHECK_TOL = 3e-7;
+
+/**
+ * @typedef {object} PathPoint
+ * @property {number} x
+ * @property {number} y
+ * @property {number} angle heading, radians in (−π, π], atan2 of the analytic tangent
+ * @property {number} segment segment index, 0 ≤ segment < segments (0 when there are none)
+ * @property {number} u parameter within the segment, ∈ [0, 1]
+ */
+
+/**
+ * @typedef {object} Path
+ * @property {number} length total arc length, in the points' units
+ * @property {import('./buildSpline.js').Spline} spline the curve it measures
+ * @property {Float64Array} pieces arc length of each quarter [j/4, (j+1)/4] of every segment
+ * @property {Uint8Array} refined 1 where a quarter needed adaptive refinement (near a cusp)
+ * @property {Float64Array} table cumulative length at the start of every quarter, and the total
+ * @property {number} floor lengths below this are rounding noise for this drawing
+ * @property {(distance: number, out?: PathPoint) => PathPoint} pointAt
+ *   the point at a distance ∈ [0, length] from the start (clamped), O(log n)
+ * @property {(segment: number, u: number) => number} distanceAt arc length from the start to (segment, u)
+ */
+
+/**
+ * An arc-length parametrized path over the Cardinal spline through `points`. Lengths come from
+ * the polynomials themselves (Gauss–Legendre on |P′(u)|, adaptive near cusps), never from the
+ * grain polyline, so they do not depend on grain.
+ * @param {ArrayLike<import('./readPoints.js').PointLike>} points
+ * @param {import('./resolveOptions.js').SplineOptions} [options]
+ * @returns {Path}
+ */
+export function createPath(points, options) {
+  return createPathFromSpline(buildSpline(points, options));
+}
+
+/**
+ * As createPath, over an already built spline (which the path then reads, not copies).
+ * @param {import('./buildSpline.js').Spline} spline
+ * @returns {Path}
+ */
+export function createPathFromSpline(spline) {
+  const count = spline.segments * PIECES;
+  let extent = 0;
+  for (let i = 0; i < spline.xy.length; i++) extent = Math.max(extent, Math.abs(spline.xy[i]));
+  /** @type {Path} */
+  const path = {
+    length: 0,
+    spline,
+    pieces: new Float64Array(count),
+    refined: new Uint8Array(count),
+    table: new Float64Array(count + 1),
+    // Without a floor, a segment 1e-158 across squares its speed into subnormals and the
+    // refinement never converges.
+    floor: 1e-15 * extent + 1e-300,
+    pointAt: (distance, out) => pointAt(path, distance, out),
+    distanceAt: (segment, u) => distanceAt(path, segment, u),
+  };
+  for (let k = 0; k < spline.segments; k++) measureSegment(path, k);
+  accumulate(path, 0);
+  return path;
+}
+
+/**
+ * Re-measures a path after moveSplinePoint changed some segments of its spline. Only those
+ * segments are integrated again; the running totals after the first of them are re-added
+ * (O(n) additions, the same sums a full recompute makes).
+ * @param {Path} path updated in place
+ * @param {number[]} changed segment indices, as moveSplinePoint returns them
+ * @returns {Path} path
+ */
+export function updatePath(path, changed) {
+  if (changed.length === 0) return path;
+  for (const k of changed) measureSegment(path, k);
+  accumulate(path, Math.min(...changed) * PIECES);
+  return path;
+}
+
+/** @param {Path} path @param {number} from first piece whose running total is stale */
+function accumulate(path, from) {
+  const { table, pieces } = path;
+  for (let i = from; i < pieces.length; i++) table[i + 1] = table[i] + pieces[i];
+  path.length = table[table.length - 1];
+}
+
+/** @param {Path} path @param {number} k */
+function measureSegment(path, k) {
+  const { coeffs } = path.spline;
+  const { pieces, refined, floor } = path;
+  const o = STRIDE * k;
+  const i = k * PIECES;
+  let total = 0;
+  for (let j = 0; j < PIECES; j++) total += pieces[i + j] = gaussLength(coeffs, o, j / PIECES, (j + 1) / PIECES);
+  const tol = Math.max(CHECK_TOL * total, floor);
+  for (let h = 0; h < 2; h++) {
+    const a = h / 2;
+    const half = gaussLength(coeffs, o, a, a + 0.5);
+    const q = i + 2 * h;
+    const ok = Math.abs(pieces[q] + pieces[q + 1] - half) <= tol;
+    refined[q] = refined[q + 1] = ok ? 0 : 1;
+    if (!ok) {
+      pieces[q] = adaptiveLength(coeffs, o, a, a + 0.25, tol / 4, pieces[q]);
+      pieces[q + 1] = adaptiveLength(coeffs, o, a + 0.25, a + 0.5, tol / 4, pieces[q + 1]);
+    }
+  }
+}
+
+/** @param {Float64Array} c @param {number} o @param {number} u */
+function value(c, o, u) {
+  return ((c[o] * u + c[o + 1]) * u + c[o + 2]) * u + c[o + 3];
+}
+
+/**
+ * Length from the start of piece i (at u = ua) to u, as accurately as the piece was measured.
+ * @param {Path} path @param {number} i piece index @param {number} ua @param {number} u
+ */
+function lengthWithin(path, i, ua, u) {
+  const o = STRIDE * ((i / PIECES) | 0);
+  const { coeffs } = path.spline;
+  if (!path.refined[i]) return gaussLength(coeffs, o, ua, u);
+  return adaptiveLength(coeffs, o, ua, u, Math.max(CHECK_TOL * path.pieces[i], path.floor));
+}
+
+/**
+ * @param {Path} path @param {number} distance @param {PathPoint} [out]
+ * @returns {PathPoint}
+ */
+function pointAt(path, distance, out) {
+  if (typeof distance !== 'number' || Number.isNaN(distance)) {
+    throw new TypeError(`distance must be a number, got ${distance}`);
+  }
+  const result = out || { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
+  const { spline, table, length } = path;
+  const { coeffs, segments, closed, xy, n } = spline;
+  if (segments === 0) {
+    result.x = n > 0 ? xy[0] : 0;
+    result.y = n > 0 ? xy[1] : 0;
+    result.angle = 0;
+    result.segment = 0;
+    result.u = 0;
+    return result;
+  }
+  const d = distance <= 0 ? 0 : distance >= length ? length : distance;
+  // Largest piece i with table[i] ≤ d, by bisection: O(log n).
+  let lo = 0;
+  let hi = table.length - 2;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (table[mid] <= d) lo = mid;
+    else hi = mid - 1;
+  }
+  const k = (lo / PIECES) | 0;
+  const ua = (lo % PIECES) / PIECES;
+  const u = d >= length ? 1 : invert(path, lo, ua, d - table[lo]);
+  const o = STRIDE * k;
+  result.x = value(coeffs, o, u);
+  result.y = value(coeffs, o + 4, u);
+  result.angle = headingAt(coeffs, segments, closed, k, u);
+  result.segment = k;
+  result.u = u;
+  return result;
+}
+
+/**
+ * Solves length(ua → u) = r for u in piece i by Newton's method (the derivative of the
+ * length is the speed), falling back to bisection whenever a step leaves the bracket.
+ * @param {Path} path @param {number} i piece index @param {number} ua start of the piece
+ * @param {number} r remaining distance within the piece, ≥ 0
+ */
+function invert(path, i, ua, r) {
+  const pieceLength = path.pieces[i];
+  const ub = ua + 1 / PIECES;
+  if (!(r > 0) || !(pieceLength > 0)) return ua;
+  if (r >= pieceLength) return ub;
+  const o = STRIDE * ((i / PIECES) | 0);
+  const tol = Math.max(pieceLength * 1e-12, path.floor);
+  let lo = ua;
+  let hi = ub;
+  let u = ua + (ub - ua) * (r / pieceLength);
+  for (let iter = 0; iter < 60; iter++) {
+    const f = lengthWithin(path, i, ua, u) - r;
+    if (Math.abs(f) <= tol) break;
+    if (f > 0) hi = u;
+    else lo = u;
+    const speed = speedAt(path.spline.coeffs, o, u);
+    let next = speed > 0 ? u - f / speed : NaN;
+    if (!(next > lo && next < hi)) next = (lo + hi) / 2;
+    if (next === u) break;
+    u = next;
+  }
+  return u;
+}
+
+/**
+ * @param {Path} path @param {number} segment @param {number} u
+ * @returns {number}
+ */
+function distanceAt(path, segment, u) {
+  const { segments } = path.spline;
+  if (segments === 0) return 0;
+  const k = Math.min(Math.max(0, Math.floor(segment)), segments - 1);
+  const t = Math.min(Math.max(0, u), 1);
+  const j = Math.min(PIECES - 1, Math.floor(t * PIECES));
+  const i = k * PIECES + j;
+  const ua = j / PIECES;
+  return path.table[i] + (t > ua ? lengthWithin(path, i, ua, t) : 0);
+}

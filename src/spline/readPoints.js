@@ -1,0 +1,53 @@
+import { describe } from './resolveOptions.js';
+
+/**
+ * @typedef {{x: number, y: number} | [number, number] | ArrayLike<number>} PointLike
+ * A control point: `{x, y}` or an `[x, y]` pair, in any unit (the app uses CSS px).
+ */
+
+/**
+ * Validates control points and copies their coordinates into a flat array [x0, y0, x1, y1, …].
+ * The input is never mutated. Reusing `scratch` keeps per-frame sampling allocation-free.
+ * @param {ArrayLike<PointLike>} points
+ * @param {Float64Array} [scratch] reused when it holds at least 2·points.length numbers
+ * @returns {Float64Array} exactly 2·points.length numbers (a view of scratch when reused)
+ * @throws {TypeError} naming the point and coordinate, e.g. `points[3].y is NaN`
+ */
+export function readPoints(points, scratch) {
+  if (points === null || typeof points !== 'object' || typeof points.length !== 'number') {
+    throw new TypeError(`points must be an array of {x, y} or [x, y], got ${describe(points)}`);
+  }
+  const n = points.length;
+  const xy = scratch && scratch.length >= 2 * n ? scratch.subarray(0, 2 * n) : new Float64Array(2 * n);
+  for (let i = 0; i < n; i++) {
+    const p = points[i];
+    let x, y, xName, yName;
+    if (p !== null && typeof p === 'object' && !('x' in p) && typeof (/** @type {ArrayLike<number>} */ (p).length) === 'number') {
+      x = /** @type {ArrayLike<number>} */ (p)[0];
+      y = /** @type {ArrayLike<number>} */ (p)[1];
+      xName = '[0]';
+      yName = '[1]';
+    } else if (p !== null && typeof p === 'object') {
+      x = /** @type {{x: number}} */ (p).x;
+      y = /** @type {{y: number}} */ (p).y;
+      xName = '.x';
+      yName = '.y';
+    } else {
+      throw new TypeError(`points[${i}] must be {x, y} or [x, y], got ${describe(p)}`);
+    }
+    if (typeof x !== 'number' || !Number.isFinite(x)) {
+      throw new TypeError(`points[${i}]${xName} ${badNumber(x)}`);
+    }
+    if (typeof y !== 'number' || !Number.isFinite(y)) {
+      throw new TypeError(`points[${i}]${yName} ${badNumber(y)}`);
+    }
+    xy[2 * i] = x;
+    xy[2 * i + 1] = y;
+  }
+  return xy;
+}
+
+/** @param {unknown} v */
+function badNumber(v) {
+  return typeof v === 'number' ? `is ${v}` : `must be a finite number, got ${describe(v)}`;
+}

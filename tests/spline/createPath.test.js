@@ -1,0 +1,151 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { buildSpline, createPath, pointOnSegment, tangentOnSegment } from '../../src/spline/index.js';
+import { optionsArb, pointsArb, scaleOf, spreadPointsArb } from './helpers.js';
+
+/** Length of a dense polyline on the exact curve: a reference independent of the quadrature. */
+function denseLength(pts, opts, steps = 100000) {
+  const { coeffs, segments } = buildSpline(pts, opts);
+  let total = 0;
+  for (let k = 0; k < segments; k++) {
+    let prev = pointOnSegment(coeffs, k, 0);
+    for (let i = 1; i <= steps; i++) {
+      const p = pointOnSegment(coeffs, k, i / steps);
+      total += Math.hypot(p.x - prev.x, p.y - prev.y);
+      prev = p;
+    }
+  }
+  return total;
+}
+
+const road = [{ x: 60, y: 300 }, { x: 200, y: 120 }, { x: 360, y: 320 }, { x: 520, y: 110 }, { x: 700, y: 280 }, { x: 760, y: 120 }];
+const zigzag = [{ x: 0, y: 0 }, { x: 100, y: 200 }, { x: 120, y: 0 }, { x: 220, y: 200 }, { x: 240, y: 0 }];
+
+describe('createPath', () => {
+  it.each([
+    ['road', road, {}],
+    ['road at τ = 0 closed', road, { tension: 0, closed: true }],
+    ['road at τ = 1 (zero tangents at every joint)', road, { tension: 1 }],
+    ['zig-zag with cusps at τ = −0.5', zigzag, { tension: -0.5 }],
+    ['zig-zag centripetal reflect', zigzag, { tension: 0, alpha: 0.5, ends: 'reflect' }],
+  ])('measures the %s within 1e-6 of a dense reference, whatever the grain', (_, pts, opts) => {
+    const reference = denseLength(pts, opts);
+    for (const grain of [1, 20, 100]) {
+      const { length } = createPath(pts, { ...opts, grain });
+      expect(Math.abs(length - reference) / reference).toBeLessThanOrEqual(1e-6);
+    }
+  });
+
+  it('starts and ends on the end points, and clamps outside [0, length]', () => {
+    const path = createPath(road);
+    expect(path.pointAt(0)).toMatchObject({ x: 60, y: 300, segment: 0, u: 0 });
+    const end = path.pointAt(path.length);
+    expect(end.x).toBeCloseTo(760, 9);
+    expect(end.y).toBeCloseTo(120, 9);
+    expect(end).toMatchObject({ segment: 4, u: 1 });
+    expect(path.pointAt(-5)).toEqual(path.pointAt(0));
+    expect(path.pointAt(path.length + 5)).toEqual(end);
+  });
+
+  it('returns the point at the asked distance: distanceAt inverts pointAt', () => {
+    const path = createPath(road, { tension: 0.2 });
+    for (let i = 0; i <= 50; i++) {
+      const d = (path.length * i) / 50;
+      const p = path.pointAt(d);
+      expect(path.distanceAt(p.segment, p.u)).toBeCloseTo(d, 6);
+      const q = pointOnSegment(path.spline.coeffs, p.segment, p.u);
+      expect(p.x).toBeCloseTo(q.x, 9);
+      expect(p.y).toBeCloseTo(q.y, 9);
+    }
+  });
+
+  it('reports the heading as atan2 of the analytic tangent', () => {
+    const path = createPath(road);
+    for (const d of [10, 100, 333, 700]) {
+      const p = path.pointAt(d);
+      const t = tangentOnSegment(path.spline.coeffs, p.segment, p.u);
+      expect(p.angle).toBeCloseTo(Math.atan2(t.y, t.x), 12);
+    }
+  });
+
+  it('reuses an `out` object', () => {
+    const path = createPath(road);
+    const out = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
+    expect(path.pointAt(50, out)).toBe(out);
+  });
+
+  it('handles 0, 1 and 2 points without NaN', () => {
+    expect(createPath([]).length).toBe(0);
+    expect(createPath([]).pointAt(3)).toEqual({ x: 0, y: 0, angle: 0, segment: 0, u: 0 });
+    expect(createPath([[4, 5]]).pointAt(0)).toMatchObject({ x: 4, y: 5, angle: 0 });
+    const two = createPath([[0, 0], [30, 40]]);
+    expect(two.length).toBeCloseTo(50, 9);
+    expect(two.pointAt(25).x).toBeCloseTo(15, 6);
+    expect(two.pointAt(25).angle).toBeCloseTo(Math.atan2(40, 30), 12);
+  });
+
+  it('falls back to the nearest real direction where the tangent vanishes', () => {
+    // τ = 1 with duplicated ends: zero tangent at every control point.
+    const path = createPath([[0, 0], [100, 0], [100, 100]], { tension: 1 });
+    expect(path.pointAt(0).angle).toBeCloseTo(0, 12);
+    expect(path.pointAt(99.999).angle).toBeCloseTo(0, 9); // arriving at the corner (100, 0) heading +x
+    expect(path.pointAt(100.001).angle).toBeCloseTo(Math.PI / 2, 9); // leaving it heading +y
+    expect(path.pointAt(path.length).angle).toBeCloseTo(Math.PI / 2, 12);
+    // coincident points: a zero-length segment in the middle
+    const dup = createPath([[0, 0], [50, 0], [50, 0], [50, 80]]);
+    const mid = dup.pointAt(dup.distanceAt(1, 0.5));
+    expect(Number.isFinite(mid.angle)).toBe(true);
+    // everything on one spot
+    expect(createPath([[3, 3], [3, 3], [3, 3]], { closed: true }).pointAt(0).angle).toBe(0);
+  });
+
+  it('is at least the sum of the chords between control points (property)', () => {
+    fc.assert(
+      fc.property(pointsArb(2, 8), optionsArb, (pts, opts) => {
+        const path = createPath(pts, opts);
+        const n = pts.length;
+        const closed = opts.closed && n >= 3;
+        let chords = 0;
+        for (let i = 0; i < (closed ? n : n - 1); i++) {
+          const a = pts[i];
+          const b = pts[(i + 1) % n];
+          chords += Math.hypot(b.x - a.x, b.y - a.y);
+        }
+        expect(path.length).toBeGreaterThanOrEqual(chords * (1 - 1e-9) - 1e-9);
+      }),
+    );
+  });
+
+  it('moves forward monotonically with distance and never gives NaN (property)', () => {
+    fc.assert(
+      fc.property(spreadPointsArb(2, 7, 1), optionsArb, (pts, opts) => {
+        const path = createPath(pts, opts);
+        let prev = -1;
+        for (let i = 0; i <= 40; i++) {
+          const p = path.pointAt((path.length * i) / 40);
+          expect([p.x, p.y, p.angle, p.u].every(Number.isFinite)).toBe(true);
+          const position = p.segment + p.u;
+          expect(position).toBeGreaterThanOrEqual(prev - 1e-12);
+          prev = position;
+        }
+      }),
+    );
+  });
+
+  it('is finite for any finite input, coincident points included (property)', () => {
+    fc.assert(
+      fc.property(pointsArb(0, 8), optionsArb, fc.double({ min: -10, max: 1e4, noNaN: true }), (pts, opts, d) => {
+        const path = createPath(pts, opts);
+        expect(Number.isFinite(path.length)).toBe(true);
+        const p = path.pointAt(d);
+        expect([p.x, p.y, p.angle, p.u, p.segment].every(Number.isFinite)).toBe(true);
+        expect(Math.abs(p.x - (pts.length ? p.x : 0))).toBe(0);
+        expect(scaleOf(pts)).toBeGreaterThan(0);
+      }),
+    );
+  });
+
+  it('rejects a NaN distance', () => {
+    expect(() => createPath(road).pointAt(NaN)).toThrow('distance must be a number, got NaN');
+  });
+});
