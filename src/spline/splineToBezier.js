@@ -15,13 +15,16 @@ export function splineToBezier(points, options) {
 }
 
 /**
+ * The Bézier form of a built spline, into `out` when it is large enough.
  * @param {import('./buildSpline.js').Spline} spline
+ * @param {Float64Array} [out] 8·segments numbers, reused when large enough
+ * @param {Iterable<number>} [which] only these segments (after moveSplinePoint); default all
  * @returns {Float64Array}
  */
-export function coefficientsToBezier(spline) {
+export function coefficientsToBezier(spline, out, which) {
   const { coeffs, segments, xy, n, closed } = spline;
-  const out = new Float64Array(8 * segments);
-  for (let k = 0; k < segments; k++) {
+  const target = out && out.length >= 8 * segments ? out : new Float64Array(8 * segments);
+  for (const k of which ?? range(segments)) {
     const o = STRIDE * k;
     const next = closed ? (k + 1) % n : k + 1;
     for (let axis = 0; axis < 2; axis++) {
@@ -31,11 +34,16 @@ export function coefficientsToBezier(spline) {
       const p1 = xy[2 * next + axis];
       const m0 = c; // P′(0)
       const m1 = 3 * a + 2 * b + c; // P′(1)
-      out[8 * k + axis] = p0;
-      out[8 * k + 2 + axis] = p0 + m0 / 3;
-      out[8 * k + 4 + axis] = p1 - m1 / 3;
-      out[8 * k + 6 + axis] = p1;
+      target[8 * k + axis] = p0;
+      target[8 * k + 2 + axis] = p0 + m0 / 3;
+      target[8 * k + 4 + axis] = p1 - m1 / 3;
+      target[8 * k + 6 + axis] = p1;
     }
   }
-  return out;
+  return target;
+}
+
+/** @param {number} n */
+function* range(n) {
+  for (let k = 0; k < n; k++) yield k;
 }

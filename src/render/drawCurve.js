@@ -1,0 +1,81 @@
+import { THEME } from './theme.js';
+
+/**
+ * Strokes the curve: exactly, from its Bézier form, or as the polyline through the grain
+ * samples (what the lab drew, and what grain means).
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {import('../state/derive.js').Derived} derived
+ * @param {'exact' | 'polyline'} mode
+ */
+export function drawCurve(ctx, derived, mode) {
+  ctx.strokeStyle = THEME.curve;
+  ctx.lineWidth = THEME.curveWidth;
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'round';
+  if (mode === 'polyline') strokeSamples(ctx, derived.samples);
+  else strokeBezier(ctx, derived.bezier, derived.spline.closed);
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {Float64Array} samples */
+export function strokeSamples(ctx, samples) {
+  if (samples.length < 4) return;
+  ctx.beginPath();
+  ctx.moveTo(samples[0], samples[1]);
+  for (let i = 2; i < samples.length; i += 2) ctx.lineTo(samples[i], samples[i + 1]);
+  ctx.stroke();
+}
+
+/** @param {CanvasRenderingContext2D} ctx @param {Float64Array} b @param {boolean} closed */
+export function strokeBezier(ctx, b, closed) {
+  if (b.length === 0) return;
+  ctx.beginPath();
+  ctx.moveTo(b[0], b[1]);
+  for (let i = 0; i < b.length; i += 8) ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+  if (closed) ctx.closePath();
+  ctx.stroke();
+}
+
+/**
+ * Highlights one segment (hovered or selected in the matrix panel).
+ * @param {CanvasRenderingContext2D} ctx @param {Float64Array} b @param {number} k
+ */
+export function drawSegmentHighlight(ctx, b, k) {
+  if (k < 0 || 8 * k >= b.length) return;
+  const i = 8 * k;
+  ctx.strokeStyle = THEME.hover;
+  ctx.lineWidth = THEME.curveWidth + 4;
+  ctx.globalAlpha = 0.45;
+  ctx.beginPath();
+  ctx.moveTo(b[i], b[i + 1]);
+  ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+  ctx.stroke();
+  ctx.globalAlpha = 1;
+}
+
+/**
+ * The compare overlay: one thin curve per tension, under the current one, with a legend.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {{ tension: number, samples: Float64Array }[]} ghosts
+ * @param {(tension: number) => string} label legend text for a tension
+ * @param {number} width canvas width in CSS px, to place the legend
+ */
+export function drawGhosts(ctx, ghosts, label, width) {
+  ctx.lineWidth = 1.5;
+  ghosts.forEach((g, i) => {
+    ctx.strokeStyle = THEME.ghosts[i % THEME.ghosts.length];
+    strokeSamples(ctx, g.samples);
+  });
+  ctx.font = THEME.font;
+  ctx.textBaseline = 'middle';
+  const x = width - 130;
+  ghosts.forEach((g, i) => {
+    const y = 20 + i * 18;
+    ctx.strokeStyle = THEME.ghosts[i % THEME.ghosts.length];
+    ctx.beginPath();
+    ctx.moveTo(x, y);
+    ctx.lineTo(x + 24, y);
+    ctx.stroke();
+    ctx.fillStyle = THEME.label;
+    ctx.fillText(label(g.tension), x + 30, y);
+  });
+}

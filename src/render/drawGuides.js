@@ -1,0 +1,123 @@
+import { segmentGeometry, STRIDE } from '../spline/index.js';
+import { THEME } from './theme.js';
+
+/**
+ * The control polygon p₀ → p₁ → … (closed when the curve is).
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {ReadonlyArray<{x: number, y: number}>} points @param {boolean} closed
+ */
+export function drawPolygon(ctx, points, closed) {
+  if (points.length < 2) return;
+  ctx.strokeStyle = THEME.polygon;
+  ctx.lineWidth = 1;
+  ctx.setLineDash([4, 4]);
+  ctx.beginPath();
+  ctx.moveTo(points[0].x, points[0].y);
+  for (let i = 1; i < points.length; i++) ctx.lineTo(points[i].x, points[i].y);
+  if (closed && points.length >= 3) ctx.closePath();
+  ctx.stroke();
+  ctx.setLineDash([]);
+}
+
+/**
+ * Tangent vectors at the control points: m_k = P′(0) of each segment (and P′(1) of the last),
+ * at full length, so that the picture shows the length s·(p_{k+1} − p_{k−1}) shrink as τ grows.
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived
+ */
+export function drawTangents(ctx, derived) {
+  const { coeffs, segments, closed } = derived.spline;
+  ctx.strokeStyle = THEME.tangent;
+  ctx.fillStyle = THEME.tangent;
+  ctx.lineWidth = 1.5;
+  for (let k = 0; k < segments; k++) {
+    const o = STRIDE * k;
+    arrow(ctx, coeffs[o + 3], coeffs[o + 7], coeffs[o + 2], coeffs[o + 6]);
+  }
+  if (!closed && segments > 0) {
+    const o = STRIDE * (segments - 1);
+    const x = coeffs[o] + coeffs[o + 1] + coeffs[o + 2] + coeffs[o + 3];
+    const y = coeffs[o + 4] + coeffs[o + 5] + coeffs[o + 6] + coeffs[o + 7];
+    const dx = 3 * coeffs[o] + 2 * coeffs[o + 1] + coeffs[o + 2];
+    const dy = 3 * coeffs[o + 4] + 2 * coeffs[o + 5] + coeffs[o + 6];
+    arrow(ctx, x, y, dx, dy);
+  }
+}
+
+/**
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {number} x @param {number} y @param {number} dx @param {number} dy
+ */
+function arrow(ctx, x, y, dx, dy) {
+  const len = Math.hypot(dx, dy);
+  if (!(len > 0.5)) return;
+  const ux = dx / len, uy = dy / len;
+  ctx.beginPath();
+  ctx.moveTo(x, y);
+  ctx.lineTo(x + dx, y + dy);
+  ctx.stroke();
+  ctx.beginPath();
+  ctx.moveTo(x + dx, y + dy);
+  ctx.lineTo(x + dx - 7 * ux + 3.5 * uy, y + dy - 7 * uy - 3.5 * ux);
+  ctx.lineTo(x + dx - 7 * ux - 3.5 * uy, y + dy - 7 * uy + 3.5 * ux);
+  ctx.closePath();
+  ctx.fill();
+}
+
+/**
+ * The Bézier handles b₀b₁ and b₂b₃ of every segment, with the inner control points.
+ * @param {CanvasRenderingContext2D} ctx @param {Float64Array} b
+ */
+export function drawHandles(ctx, b) {
+  ctx.strokeStyle = THEME.handle;
+  ctx.fillStyle = THEME.handle;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (let i = 0; i < b.length; i += 8) {
+    ctx.moveTo(b[i], b[i + 1]);
+    ctx.lineTo(b[i + 2], b[i + 3]);
+    ctx.moveTo(b[i + 6], b[i + 7]);
+    ctx.lineTo(b[i + 4], b[i + 5]);
+  }
+  ctx.stroke();
+  for (let i = 0; i < b.length; i += 8) {
+    ctx.fillRect(b[i + 2] - 2.5, b[i + 3] - 2.5, 5, 5);
+    ctx.fillRect(b[i + 4] - 2.5, b[i + 5] - 2.5, 5, 5);
+  }
+}
+
+/**
+ * The phantom end points p₋₁ and pₙ of an open curve, dashed to the end they extend.
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived
+ * @param {string} [label] text beside each, e.g. "p₋₁"
+ */
+export function drawPhantoms(ctx, derived, label) {
+  const { xy, segments, closed, options } = derived.spline;
+  if (closed || segments === 0) return;
+  const g = new Float64Array(8);
+  const ends = [];
+  segmentGeometry(xy, 0, false, options.ends, g);
+  ends.push([g[0], g[1], g[2], g[3], 'p₋₁']);
+  segmentGeometry(xy, segments - 1, false, options.ends, g);
+  ends.push([g[6], g[7], g[4], g[5], `p${subscript(segments + 1)}`]);
+  ctx.strokeStyle = THEME.phantom;
+  ctx.fillStyle = THEME.phantom;
+  ctx.font = THEME.font;
+  ctx.lineWidth = 1.5;
+  for (const [x, y, ax, ay, name] of ends) {
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath();
+    ctx.moveTo(/** @type {number} */ (ax), /** @type {number} */ (ay));
+    ctx.lineTo(/** @type {number} */ (x), /** @type {number} */ (y));
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    ctx.arc(/** @type {number} */ (x), /** @type {number} */ (y), 8, 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.fillText(`${name}${label ? ' ' + label : ''}`, /** @type {number} */ (x) + 11, /** @type {number} */ (y) - 11);
+  }
+}
+
+/** @param {number} n */
+export function subscript(n) {
+  return String(n).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]);
+}

@@ -1,0 +1,25 @@
+import { splineToSvgPath } from '../spline/index.js';
+import { THEME } from './theme.js';
+
+/**
+ * The curve as a standalone SVG document: the exact curve from the Bézier form, and the
+ * control points. Numbers only; no user text goes into the markup.
+ * @param {import('../state/document.js').Doc} doc
+ * @param {number} width CSS px, > 0 @param {number} height CSS px, > 0
+ * @returns {string}
+ */
+export function toSvg(doc, width, height) {
+  const d = splineToSvgPath(doc.points, doc, 2);
+  const dots = doc.points
+    .map((p) => `<circle cx="${num(p.x)}" cy="${num(p.y)}" r="${THEME.pointRadius}"/>`)
+    .join('');
+  return (
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${num(width)}" height="${num(height)}" viewBox="0 0 ${num(width)} ${num(height)}">` +
+    `<title>Cardinal spline, tension ${num(doc.tension)}</title>` +
+    (d ? `<path d="${d}" fill="none" stroke="${THEME.curve}" stroke-width="${THEME.curveWidth}" stroke-linecap="round" stroke-linejoin="round"/>` : '') +
+    `<g fill="${THEME.point}">${dots}</g></svg>`
+  );
+}
+
+/** @param {number} v */
+const num = (v) => String(Math.round(v * 100) / 100);

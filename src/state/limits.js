@@ -1,0 +1,13 @@
+/**
+ * What the editor accepts, stated once: the UI shows these numbers and the validators enforce
+ * them. They keep every frame drawable (samples = points × grain) and every coordinate far
+ * from where doubles lose pixels.
+ */
+export const LIMITS = Object.freeze({
+  maxPoints: 20000,
+  maxSamples: 1000000,
+  maxCoordinate: 1e6,
+  grain: Object.freeze({ min: 1, max: 100 }),
+  tension: Object.freeze({ min: 0, max: 1 }),
+  maxImportBytes: 5 * 1024 * 1024,
+});

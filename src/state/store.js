@@ -1,0 +1,228 @@
+import { DEFAULT_VIEW, validateDoc } from './document.js';
+import { LIMITS } from './limits.js';
+
+/**
+ * @typedef {import('./document.js').Doc} Doc
+ * @typedef {import('./document.js').View} View
+ *
+ * @typedef {object} State
+ * @property {Doc} doc the curve: undoable
+ * @property {View} view display settings
+ * @property {number} selected index of the selected point, −1 for none
+ * @property {number} hoverSegment segment under the pointer, −1 for none
+ *
+ * @typedef {{ kind: 'move', index: number } | { kind: 'doc' } | { kind: 'view' } | { kind: 'ui' }} Change
+ *   what an action changed: 'move' lets derived data update locally, 'doc' needs a rebuild
+ */
+
+/** Edits of one kind closer together than this (ms) merge into one undo step. */
+export const MERGE_WINDOW = 1000;
+
+/**
+ * The one owner of the application state. UI code changes it only through the named actions
+ * below; each edit of the document goes onto the undo history (one gesture, one step).
+ * @param {{ doc: Doc, view?: View, now?: () => number }} init `now` is the clock, for tests
+ */
+export function createStore({ doc, view = DEFAULT_VIEW, now = () => performance.now() }) {
+  /** @type {State} */
+  let state = Object.freeze({ doc, view, selected: -1, hoverSegment: -1 });
+  /** @type {Doc[]} */
+  const past = [];
+  /** @type {Doc[]} */
+  const future = [];
+  /** @type {Doc | null} the document when the current gesture began */
+  let gestureStart = null;
+  /** @type {{ key: string, time: number } | null} */
+  let lastMerge = null;
+  /** @type {Set<(state: State, change: Change) => void>} */
+  const listeners = new Set();
+
+  /** @param {Partial<State>} patch @param {Change} change */
+  function set(patch, change) {
+    state = Object.freeze({ ...state, ...patch });
+    for (const listener of listeners) listener(state, change);
+  }
+
+  /**
+   * Applies a new document as an edit.
+   * @param {Doc} next @param {Change} change @param {string} [mergeKey] merge with the previous
+   *   edit of the same key within MERGE_WINDOW (slider drags, nudges)
+   * @param {Partial<State>} [extra]
+   */
+  function edit(next, change, mergeKey, extra = {}) {
+    if (next === state.doc) return;
+    if (gestureStart === null) {
+      const t = now();
+      const merging = mergeKey !== undefined && lastMerge?.key === mergeKey && t - lastMerge.time <= MERGE_WINDOW && past.length > 0;
+      if (!merging) past.push(state.doc);
+      future.length = 0;
+      lastMerge = mergeKey === undefined ? null : { key: mergeKey, time: t };
+    }
+    set({ doc: next, ...extra, selected: clampSelection(extra.selected ?? state.selected, next.points.length) }, change);
+  }
+
+  /** @param {Partial<Doc>} patch */
+  const withDoc = (patch) =>
+    Object.freeze({ ...state.doc, ...patch, ...(patch.points ? { points: Object.freeze(patch.points) } : {}) });
+
+  /** @param {number} index */
+  function checkIndex(index, length = state.doc.points.length) {
+    if (!Number.isInteger(index) || index < 0 || index >= length) {
+      throw new RangeError(`point index must be an integer in [0, ${length - 1}], got ${index}`);
+    }
+  }
+
+  /** @param {number} x @param {number} y */
+  function point(x, y) {
+    for (const [name, v] of [['x', x], ['y', y]]) {
+      if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`${name} must be a finite number, got ${v}`);
+      if (Math.abs(v) > LIMITS.maxCoordinate) throw new RangeError(`${name} is ${v}, outside ±${LIMITS.maxCoordinate}`);
+    }
+    return Object.freeze({ x, y });
+  }
+
+  function roomForOneMore() {
+    if (state.doc.points.length >= LIMITS.maxPoints) {
+      throw new RangeError(`the limit of ${LIMITS.maxPoints} points is reached`);
+    }
+  }
+
+  const actions = {
+    /** Appends a point at the end of the path and selects it. @param {number} x @param {number} y CSS px */
+    addPoint(x, y) {
+      roomForOneMore();
+      const points = [...state.doc.points, point(x, y)];
+      edit(withDoc({ points }), { kind: 'doc' }, undefined, { selected: points.length - 1 });
+    },
+
+    /** Inserts a point before `index` (into segment index − 1) and selects it. */
+    insertPoint(/** @type {number} */ index, /** @type {number} */ x, /** @type {number} */ y) {
+      roomForOneMore();
+      checkIndex(index, state.doc.points.length + 1);
+      const points = [...state.doc.points];
+      points.splice(index, 0, point(x, y));
+      edit(withDoc({ points }), { kind: 'doc' }, undefined, { selected: index });
+    },
+
+    /**
+     * Moves one point. Inside a gesture (a drag) it changes the document without history;
+     * otherwise it is one step, merged with other moves of the same point within a burst.
+     * @param {number} index @param {number} x @param {number} y
+     * @param {string} [mergeKey] defaults to 'move:' + index
+     */
+    movePoint(index, x, y, mergeKey = `move:${index}`) {
+      checkIndex(index);
+      const old = state.doc.points[index];
+      if (old.x === x && old.y === y) return;
+      const points = [...state.doc.points];
+      points[index] = point(x, y);
+      edit(withDoc({ points }), { kind: 'move', index }, mergeKey);
+    },
+
+    /** @param {number} index */
+    deletePoint(index) {
+      checkIndex(index);
+      const points = state.doc.points.filter((_, i) => i !== index);
+      const selected = state.selected === index ? Math.min(index, points.length - 1) : state.selected > index ? state.selected - 1 : state.selected;
+      edit(withDoc({ points }), { kind: 'doc' }, undefined, { selected: state.selected === -1 ? -1 : selected });
+    },
+
+    /**
+     * Sets one curve setting, validated as an import would be. Slider drags merge into one step.
+     * @param {'tension' | 'grain' | 'closed' | 'ends' | 'alpha'} key @param {unknown} value
+     */
+    setOption(key, value) {
+      if (!['tension', 'grain', 'closed', 'ends', 'alpha'].includes(key)) throw new RangeError(`unknown setting ${key}`);
+      const next = validateDoc({ ...state.doc, [key]: value });
+      if (next[key] === state.doc[key]) return;
+      edit(Object.freeze({ ...state.doc, [key]: next[key] }), { kind: 'doc' }, `option:${key}`);
+    },
+
+    /** Removes every point, as one undoable step. */
+    clear() {
+      if (state.doc.points.length === 0) return;
+      edit(withDoc({ points: Object.freeze([]) }), { kind: 'doc' }, undefined, { selected: -1 });
+    },
+
+    /**
+     * Replaces the document (an example, an import, setState) as one undoable step.
+     * @param {unknown} candidate validated first: a bad one throws and changes nothing
+     */
+    loadDoc(candidate) {
+      const next = validateDoc(candidate);
+      edit(next, { kind: 'doc' }, undefined, { selected: -1 });
+    },
+
+    /** Starts a gesture: the edits until endGesture() become one undo step. */
+    beginGesture() {
+      if (gestureStart === null) gestureStart = state.doc;
+    },
+
+    /** Ends a gesture; a gesture that changed nothing leaves no step. */
+    endGesture() {
+      if (gestureStart === null) return;
+      const start = gestureStart;
+      gestureStart = null;
+      if (start !== state.doc) {
+        past.push(start);
+        future.length = 0;
+        lastMerge = null;
+      }
+    },
+
+    /** @param {number} index −1 to deselect */
+    select(index) {
+      const i = clampSelection(index, state.doc.points.length);
+      if (i !== state.selected) set({ selected: i }, { kind: 'ui' });
+    },
+
+    /** @param {number} segment −1 for none */
+    hover(segment) {
+      if (segment !== state.hoverSegment) set({ hoverSegment: segment }, { kind: 'ui' });
+    },
+
+    /** @param {Partial<View>} patch */
+    setView(patch) {
+      set({ view: Object.freeze({ ...state.view, ...patch }) }, { kind: 'view' });
+    },
+
+    undo() {
+      actions.endGesture();
+      const prev = past.pop();
+      if (!prev) return false;
+      future.push(state.doc);
+      lastMerge = null;
+      set({ doc: prev, selected: clampSelection(state.selected, prev.points.length) }, { kind: 'doc' });
+      return true;
+    },
+
+    redo() {
+      actions.endGesture();
+      const next = future.pop();
+      if (!next) return false;
+      past.push(state.doc);
+      lastMerge = null;
+      set({ doc: next, selected: clampSelection(state.selected, next.points.length) }, { kind: 'doc' });
+      return true;
+    },
+  };
+
+  return {
+    getState: () => state,
+    actions,
+    canUndo: () => past.length > 0 || (gestureStart !== null && gestureStart !== state.doc),
+    canRedo: () => future.length > 0,
+    /** @param {(state: State, change: Change) => void} listener @returns {() => void} unsubscribe */
+    subscribe(listener) {
+      listeners.add(listener);
+      return () => listeners.delete(listener);
+    },
+  };
+}
+
+/** @param {number} index @param {number} length */
+function clampSelection(index, length) {
+  return Number.isInteger(index) && index >= 0 && index < length ? index : -1;
+}
+
+/** @typedef {ReturnType<typeof createStore>} Store */

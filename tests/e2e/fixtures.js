@@ -1,0 +1,56 @@
+import { test as base, expect } from '@playwright/test';
+
+/**
+ * The test fixture every browser test uses: it records console errors and page errors and
+ * fails the test if there were any, and it installs Playwright's clock before navigation so
+ * that time in the page only moves when a test says so.
+ */
+export const test = base.extend({
+  errors: [
+    async ({ page }, use) => {
+      /** @type {string[]} */
+      const errors = [];
+      page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+      page.on('console', (m) => {
+        if (m.type() === 'error') errors.push(`console: ${m.text()}`);
+      });
+      await use(errors);
+      expect(errors, 'no console or page errors').toEqual([]);
+    },
+    { auto: true },
+  ],
+});
+
+export { expect };
+
+/**
+ * Opens the app with a controlled clock and waits for its first frame.
+ * @param {import('@playwright/test').Page} page
+ * @param {string} [query] e.g. '?lang=zh'
+ */
+export async function openApp(page, query = '?lang=en') {
+  await page.clock.install({ time: new Date('2026-01-01T00:00:00Z') });
+  await page.goto('/' + query);
+  await page.waitForFunction(() => 'cardinal' in window);
+  await nextFrame(page);
+}
+
+/** Lets the page draw the frame it has requested. @param {import('@playwright/test').Page} page */
+export async function nextFrame(page) {
+  await page.clock.runFor(50);
+}
+
+/** @param {import('@playwright/test').Page} page */
+export const state = (page) => page.evaluate(() => /** @type {any} */ (window).cardinal.getState());
+
+/**
+ * Page coordinates of a canvas point (CSS px of the canvas).
+ * @param {import('@playwright/test').Page} page @param {{x: number, y: number}} p
+ */
+export async function toPage(page, p) {
+  return page.evaluate(({ x, y }) => {
+    const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+    const r = c.getBoundingClientRect();
+    return { x: r.left + (x * r.width) / c.clientWidth, y: r.top + (y * r.height) / c.clientHeight };
+  }, p);
+}

@@ -1,0 +1,24 @@
+/**
+ * A recording stand-in for CanvasRenderingContext2D: every method call is logged with its
+ * arguments and every property write with its value, so drawing code is tested in Node.
+ */
+export function fakeContext() {
+  /** @type {[string, ...unknown[]][]} */
+  const calls = [];
+  const target = { calls };
+  return new Proxy(target, {
+    get(t, name) {
+      if (name in t) return t[name];
+      return (...args) => {
+        calls.push([String(name), ...args]);
+      };
+    },
+    set(t, name, value) {
+      calls.push([`set ${String(name)}`, value]);
+      return true;
+    },
+  });
+}
+
+/** @param {[string, ...unknown[]][]} calls @param {string} name */
+export const named = (calls, name) => calls.filter((c) => c[0] === name);

@@ -1,0 +1,72 @@
+import { describe, expect, it } from 'vitest';
+import { render } from '../../src/render/render.js';
+import { toSvg } from '../../src/render/toSvg.js';
+import { createDeriver } from '../../src/state/derive.js';
+import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
+import { fakeContext, named } from './fakeContext.js';
+
+const points = [{ x: 10, y: 10 }, { x: 100, y: 80 }, { x: 200, y: 20 }, { x: 300, y: 90 }];
+const frame = { width: 400, height: 300, t: (key, vars) => `${key}${vars ? JSON.stringify(vars) : ''}` };
+
+function draw(view = {}, docSettings = {}, extra = {}) {
+  const state = { doc: makeDoc(points, docSettings), view: { ...DEFAULT_VIEW, ...view }, selected: -1, hoverSegment: -1, ...extra };
+  const derived = createDeriver()(state);
+  const ctx = fakeContext();
+  render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, frame);
+  return { calls: ctx.calls, derived };
+}
+
+describe('render', () => {
+  it('draws the exact curve as one Bézier per segment, ending on the last point', () => {
+    const { calls } = draw();
+    const curves = named(calls, 'bezierCurveTo');
+    expect(curves).toHaveLength(3);
+    expect(curves[2].slice(5)).toEqual([300, 90]);
+  });
+
+  it('draws the grain polyline in polyline mode, through every sample', () => {
+    const { calls } = draw({ drawMode: 'polyline', showPolygon: false }, { grain: 5 });
+    expect(named(calls, 'bezierCurveTo')).toHaveLength(0);
+    expect(named(calls, 'lineTo')).toHaveLength(3 * 5);
+  });
+
+  it('draws the samples, tangents, handles and phantoms only when asked', () => {
+    const off = draw({ showPolygon: false });
+    const on = draw({ showPolygon: false, showSamples: true, showTangents: true, showHandles: true, showPhantoms: true }, { grain: 4 });
+    // control points: 4 arcs; samples: 13 more; phantom rings: 2 more
+    expect(named(off.calls, 'arc')).toHaveLength(4);
+    expect(named(on.calls, 'arc')).toHaveLength(4 + 13 + 2);
+    expect(named(on.calls, 'fillRect').length).toBeGreaterThan(named(off.calls, 'fillRect').length);
+    expect(named(on.calls, 'fillText').map((c) => c[1])).toEqual(['p₋₁ canvas.phantom', 'p₄ canvas.phantom']);
+  });
+
+  it('draws five ghost curves and a legend when comparing tensions', () => {
+    const { calls } = draw({ compare: true, showPolygon: false });
+    expect(named(calls, 'fillText').map((c) => c[1])).toEqual([0, 0.25, 0.5, 0.75, 1].map((t) => `legend.tension{"tension":"${t.toFixed(2)}"}`));
+  });
+
+  it('rings the selected point and invites a click on an empty canvas', () => {
+    const { calls } = draw({}, {}, { selected: 2 });
+    expect(named(calls, 'arc').some((c) => c[1] === 200 && c[2] === 20 && c[3] === 10)).toBe(true);
+    const state = { doc: makeDoc([]), view: DEFAULT_VIEW, selected: -1, hoverSegment: -1 };
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
+    expect(named(ctx.calls, 'fillText')[0][1]).toBe('canvas.empty');
+  });
+
+  it('never draws NaN, even for coincident points', () => {
+    const state = { doc: makeDoc([{ x: 5, y: 5 }, { x: 5, y: 5 }, { x: 5, y: 5 }], { tension: 1 }), view: { ...DEFAULT_VIEW, showTangents: true, showHandles: true, showPhantoms: true, showSamples: true }, selected: 0, hoverSegment: 1 };
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
+    for (const call of ctx.calls) for (const arg of call.slice(1)) if (typeof arg === 'number') expect(Number.isFinite(arg)).toBe(true);
+  });
+});
+
+describe('toSvg', () => {
+  it('writes the exact path and the control points', () => {
+    const svg = toSvg(makeDoc(points), 400, 300);
+    expect(svg).toMatch(/^<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="400" height="300"/);
+    expect(svg.match(/C/g)?.length).toBeGreaterThanOrEqual(3);
+    expect(svg.match(/<circle/g)).toHaveLength(4);
+  });
+});

@@ -1,0 +1,58 @@
+import { describe, expect, it } from 'vitest';
+import { buildSpline, createPath, sampleSpline } from '../../src/spline/index.js';
+import { createDeriver } from '../../src/state/derive.js';
+import { makeDoc } from '../../src/state/document.js';
+import { createStore } from '../../src/state/store.js';
+
+const points = Array.from({ length: 9 }, (_, i) => ({ x: i * 60, y: (i % 3) * 40 }));
+
+describe('derive', () => {
+  it('matches a full recompute after every kind of edit, moves updated locally', () => {
+    const store = createStore({ doc: makeDoc(points) });
+    const derive = createDeriver();
+    let change;
+    store.subscribe((_, c) => (change = c));
+    const check = () => {
+      const d = derive(store.getState(), change);
+      const { doc } = store.getState();
+      expect(d.doc).toBe(doc);
+      expect(d.samples).toEqual(sampleSpline(doc.points, doc));
+      expect(d.spline.coeffs).toEqual(buildSpline(doc.points, doc).coeffs);
+      expect(d.path.length).toBeCloseTo(createPath(doc.points, doc).length, 6);
+      return d;
+    };
+    check();
+    store.actions.movePoint(4, 250, 90);
+    expect(check().changed).toEqual([2, 3, 4, 5]);
+    store.actions.setOption('closed', true);
+    expect(check().changed).toBeNull();
+    store.actions.movePoint(0, -10, -10);
+    expect(check().changed).toEqual([0, 1, 7, 8]);
+    store.actions.deletePoint(3);
+    check();
+    store.actions.undo();
+    check();
+  });
+
+  it('rebuilds when states were skipped between two moves', () => {
+    const store = createStore({ doc: makeDoc(points) });
+    const derive = createDeriver();
+    derive(store.getState());
+    store.actions.movePoint(1, 5, 5);
+    store.actions.movePoint(6, 7, 7);
+    const d = derive(store.getState(), { kind: 'move', index: 6 });
+    expect(d.samples).toEqual(sampleSpline(store.getState().doc.points, store.getState().doc));
+  });
+
+  it('returns the same object while nothing changed, and ghosts when comparing', () => {
+    const store = createStore({ doc: makeDoc(points) });
+    const derive = createDeriver();
+    const a = derive(store.getState());
+    expect(derive(store.getState())).toBe(a);
+    expect(a.ghosts).toBeNull();
+    store.actions.setView({ compare: true });
+    const b = derive(store.getState());
+    expect(b.ghosts?.map((g) => g.tension)).toEqual([0, 0.25, 0.5, 0.75, 1]);
+    expect(b.ghosts?.[4].samples).toEqual(sampleSpline(points, { tension: 1 }));
+  });
+});

@@ -1,0 +1,127 @@
+import { describe, expect, it } from 'vitest';
+import { makeDoc } from '../../src/state/document.js';
+import { createStore, MERGE_WINDOW } from '../../src/state/store.js';
+
+function setup(points = [{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 200, y: 50 }]) {
+  let clock = 0;
+  const store = createStore({ doc: makeDoc(points), now: () => clock });
+  const changes = [];
+  store.subscribe((_, change) => changes.push(change));
+  return { store, a: store.actions, tick: (ms) => (clock += ms), changes };
+}
+
+describe('store actions', () => {
+  it('adds, inserts, moves and deletes points, immutably', () => {
+    const { store, a } = setup();
+    const before = store.getState().doc;
+    a.addPoint(300, 10);
+    expect(store.getState().doc.points).toHaveLength(4);
+    expect(store.getState().selected).toBe(3);
+    a.insertPoint(1, 50, 50);
+    expect(store.getState().doc.points[1]).toEqual({ x: 50, y: 50 });
+    a.movePoint(0, 5, 6);
+    expect(store.getState().doc.points[0]).toEqual({ x: 5, y: 6 });
+    a.deletePoint(1);
+    expect(store.getState().doc.points.map((p) => p.x)).toEqual([5, 100, 200, 300]);
+    expect(before.points).toHaveLength(3);
+    expect(Object.isFrozen(store.getState().doc.points)).toBe(true);
+  });
+
+  it('reports a move as a local change and everything else as a document change', () => {
+    const { a, changes } = setup();
+    a.movePoint(1, 1, 1);
+    a.addPoint(3, 3);
+    expect(changes).toEqual([{ kind: 'move', index: 1 }, { kind: 'doc' }]);
+  });
+
+  it('undoes and redoes every edit, and a new edit clears redo', () => {
+    const { store, a } = setup();
+    a.addPoint(1, 1);
+    a.setOption('tension', 0.2);
+    a.clear();
+    expect(store.getState().doc.points).toHaveLength(0);
+    a.undo();
+    expect(store.getState().doc.points).toHaveLength(4);
+    a.undo();
+    expect(store.getState().doc.tension).toBe(0.5);
+    a.redo();
+    expect(store.getState().doc.tension).toBe(0.2);
+    expect(store.canRedo()).toBe(true);
+    a.addPoint(9, 9);
+    expect(store.canRedo()).toBe(false);
+  });
+
+  it('makes one drag one undo step, and a press without movement none', () => {
+    const { store, a } = setup();
+    a.beginGesture();
+    for (let i = 1; i <= 20; i++) a.movePoint(1, 100 + i, i);
+    a.endGesture();
+    a.beginGesture();
+    a.select(2);
+    a.endGesture();
+    expect(store.getState().doc.points[1]).toEqual({ x: 120, y: 20 });
+    expect(a.undo()).toBe(true);
+    expect(store.getState().doc.points[1]).toEqual({ x: 100, y: 0 });
+    expect(a.undo()).toBe(false);
+  });
+
+  it('makes an add followed by its drag one step', () => {
+    const { store, a } = setup();
+    a.beginGesture();
+    a.addPoint(10, 10);
+    a.movePoint(3, 20, 20);
+    a.endGesture();
+    a.undo();
+    expect(store.getState().doc.points).toHaveLength(3);
+  });
+
+  it('merges a burst of nudges or slider moves into one step, not separate bursts', () => {
+    const { store, a, tick } = setup();
+    for (let i = 0; i < 5; i++) {
+      a.movePoint(0, i + 1, 0, 'nudge:0');
+      tick(100);
+    }
+    tick(MERGE_WINDOW + 1);
+    a.movePoint(0, 50, 0, 'nudge:0');
+    for (const v of [0.1, 0.2, 0.3]) {
+      tick(16);
+      a.setOption('tension', v);
+    }
+    a.undo();
+    expect(store.getState().doc.tension).toBe(0.5);
+    a.undo();
+    expect(store.getState().doc.points[0].x).toBe(5);
+    a.undo();
+    expect(store.getState().doc.points[0].x).toBe(0);
+  });
+
+  it('rejects bad input with a clear error and changes nothing', () => {
+    const { store, a } = setup();
+    const before = store.getState();
+    expect(() => a.addPoint(NaN, 0)).toThrow('x must be a finite number, got NaN');
+    expect(() => a.movePoint(7, 0, 0)).toThrow('point index must be an integer in [0, 2], got 7');
+    expect(() => a.setOption('grain', 0)).toThrow('grain must be in [1, 100], got 0');
+    expect(() => a.setOption('tension', 2)).toThrow('tension must be in [0, 1], got 2');
+    expect(() => a.loadDoc({ points: [{ x: 1, y: 'a' }] })).toThrow('points[0].y is not a finite number');
+    expect(store.getState()).toBe(before);
+    expect(store.canUndo()).toBe(false);
+  });
+
+  it('keeps the selection on the same point when an earlier one is deleted', () => {
+    const { store, a } = setup();
+    a.select(2);
+    a.deletePoint(0);
+    expect(store.getState().selected).toBe(1);
+    a.deletePoint(1);
+    expect(store.getState().selected).toBe(0);
+  });
+
+  it('does not record view changes or selection as edits', () => {
+    const { store, a } = setup();
+    a.setView({ showSamples: true });
+    a.select(1);
+    a.hover(0);
+    expect(store.canUndo()).toBe(false);
+    expect(store.getState().view.showSamples).toBe(true);
+  });
+});
