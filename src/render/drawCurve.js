@@ -1,3 +1,4 @@
+import { CHUNK } from './chunk.js';
 import { THEME } from './theme.js';
 
 /**
@@ -18,21 +19,30 @@ export function drawCurve(ctx, derived, mode) {
 
 /** @param {CanvasRenderingContext2D} ctx @param {Float64Array} samples */
 export function strokeSamples(ctx, samples) {
-  if (samples.length < 4) return;
-  ctx.beginPath();
-  ctx.moveTo(samples[0], samples[1]);
-  for (let i = 2; i < samples.length; i += 2) ctx.lineTo(samples[i], samples[i + 1]);
-  ctx.stroke();
+  const count = samples.length / 2;
+  for (let first = 0; first + 1 < count; first += CHUNK) {
+    const last = Math.min(count - 1, first + CHUNK);
+    ctx.beginPath();
+    ctx.moveTo(samples[2 * first], samples[2 * first + 1]);
+    for (let i = first + 1; i <= last; i++) ctx.lineTo(samples[2 * i], samples[2 * i + 1]);
+    ctx.stroke();
+  }
 }
 
 /** @param {CanvasRenderingContext2D} ctx @param {Float64Array} b @param {boolean} closed */
 export function strokeBezier(ctx, b, closed) {
-  if (b.length === 0) return;
-  ctx.beginPath();
-  ctx.moveTo(b[0], b[1]);
-  for (let i = 0; i < b.length; i += 8) ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
-  if (closed) ctx.closePath();
-  ctx.stroke();
+  const segments = b.length / 8;
+  for (let first = 0; first < segments; first += CHUNK) {
+    const last = Math.min(segments, first + CHUNK);
+    ctx.beginPath();
+    ctx.moveTo(b[8 * first], b[8 * first + 1]);
+    for (let k = first; k < last; k++) {
+      const i = 8 * k;
+      ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+    }
+    if (closed && segments <= CHUNK) ctx.closePath();
+    ctx.stroke();
+  }
 }
 
 /**

@@ -1,4 +1,5 @@
 import { segmentGeometry, STRIDE } from '../spline/index.js';
+import { CHUNK } from './chunk.js';
 import { THEME } from './theme.js';
 
 /**
@@ -11,11 +12,14 @@ export function drawPolygon(ctx, points, closed) {
   ctx.strokeStyle = THEME.polygon;
   ctx.lineWidth = 1;
   ctx.setLineDash([4, 4]);
-  ctx.beginPath();
-  ctx.moveTo(points[0].x, points[0].y);
-  for (let i = 1; i < points.length; i++) ctx.lineTo(points[i].x, points[i].y);
-  if (closed && points.length >= 3) ctx.closePath();
-  ctx.stroke();
+  const n = points.length;
+  const edges = closed && n >= 3 ? n : n - 1;
+  for (let first = 0; first < edges; first += CHUNK) {
+    ctx.beginPath();
+    ctx.moveTo(points[first].x, points[first].y);
+    for (let i = first + 1; i <= Math.min(edges, first + CHUNK); i++) ctx.lineTo(points[i % n].x, points[i % n].y);
+    ctx.stroke();
+  }
   ctx.setLineDash([]);
 }
 

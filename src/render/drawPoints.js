@@ -1,3 +1,4 @@
+import { CHUNK } from './chunk.js';
 import { THEME } from './theme.js';
 
 /**
@@ -9,12 +10,15 @@ import { THEME } from './theme.js';
 export function drawControlPoints(ctx, points, selected) {
   const r = THEME.pointRadius;
   ctx.fillStyle = THEME.point;
-  ctx.beginPath();
-  for (const p of points) {
-    ctx.moveTo(p.x + r, p.y);
-    ctx.arc(p.x, p.y, r, 0, 2 * Math.PI);
+  for (let first = 0; first < points.length; first += CHUNK) {
+    ctx.beginPath();
+    for (let i = first; i < Math.min(points.length, first + CHUNK); i++) {
+      const p = points[i];
+      ctx.moveTo(p.x + r, p.y);
+      ctx.arc(p.x, p.y, r, 0, 2 * Math.PI);
+    }
+    ctx.fill();
   }
-  ctx.fill();
   if (selected >= 0 && selected < points.length) {
     const p = points[selected];
     ctx.strokeStyle = THEME.pointSelected;
@@ -32,10 +36,12 @@ export function drawControlPoints(ctx, points, selected) {
 export function drawSamples(ctx, samples) {
   const r = THEME.sampleRadius;
   ctx.fillStyle = THEME.samples;
-  ctx.beginPath();
-  for (let i = 0; i < samples.length; i += 2) {
-    ctx.moveTo(samples[i] + r, samples[i + 1]);
-    ctx.arc(samples[i], samples[i + 1], r, 0, 2 * Math.PI);
+  for (let first = 0; first < samples.length; first += 2 * CHUNK) {
+    ctx.beginPath();
+    for (let i = first; i < Math.min(samples.length, first + 2 * CHUNK); i += 2) {
+      ctx.moveTo(samples[i] + r, samples[i + 1]);
+      ctx.arc(samples[i], samples[i + 1], r, 0, 2 * Math.PI);
+    }
+    ctx.fill();
   }
-  ctx.fill();
 }

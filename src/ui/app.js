@@ -91,6 +91,7 @@ export function startApp(doc, win) {
   function drawFrame() {
     frameRequested = false;
     if (!view) return;
+    const start = performance.now();
     const state = store.getState();
     const d = derived();
     view.prepare(ctx);
@@ -98,6 +99,8 @@ export function startApp(doc, win) {
     matrix.update(state, d);
     panel.update(state, store.canUndo(), store.canRedo());
     describe(state);
+    // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
+    performance.measure('cps:frame', { start, end: performance.now() });
   }
 
   /** @param {import('../state/store.js').State} state */

@@ -55,11 +55,13 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
   canvas.addEventListener('pointermove', (e) => {
     const p = toCanvas(e);
     if (drag && e.pointerId === drag.id) {
+      const start = performance.now();
       try {
         actions.movePoint(drag.index, p.x + drag.dx, p.y + drag.dy);
       } catch (err) {
         notify(/** @type {Error} */ (err).message);
       }
+      performance.measure('cps:drag-input', { start, end: performance.now() });
       return;
     }
     if (drag || e.pointerType === 'touch') return;
