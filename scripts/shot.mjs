@@ -11,7 +11,7 @@ page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
 await page.goto(url);
 await page.waitForTimeout(500);
 if (process.env.SHOT_EVAL) await page.evaluate(process.env.SHOT_EVAL);
-await page.waitForTimeout(200);
+await page.waitForTimeout(Number(process.env.SHOT_WAIT ?? 200));
 await page.screenshot({ path: out });
 console.log(errors.length ? 'errors: ' + errors.join(' | ') : 'no errors');
 await browser.close();

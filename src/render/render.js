@@ -2,12 +2,16 @@ import { drawControlPoints, drawSamples } from './drawPoints.js';
 import { drawCurve, drawGhosts, drawSegmentHighlight } from './drawCurve.js';
 import { drawHandles, drawPhantoms, drawPolygon, drawTangents } from './drawGuides.js';
 import { THEME } from './theme.js';
+import { drawCar } from './drawCar.js';
+import { carPose } from '../car/carPose.js';
 
 /**
  * @typedef {object} Frame
  * @property {number} width CSS px
  * @property {number} height CSS px
  * @property {(key: string, vars?: Record<string, string | number>) => string} t translations
+ * @property {(CanvasImageSource & { complete?: boolean, naturalWidth?: number }) | null} [carImage]
+ *   the car's picture, drawn only once loaded
  */
 
 /**
@@ -32,6 +36,9 @@ export function render(ctx, state, derived, frame) {
   if (view.showPhantoms) drawPhantoms(ctx, derived, frame.t('canvas.phantom'));
   if (view.showSamples) drawSamples(ctx, derived.samples);
   drawControlPoints(ctx, doc.points, selected);
+  if (state.car && frame.carImage && derived.path.length > 0) {
+    drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size);
+  }
   if (doc.points.length === 0) {
     ctx.fillStyle = THEME.label;
     ctx.font = '16px system-ui, "Noto Sans CJK SC", sans-serif';

@@ -1,3 +1,4 @@
+import { createCar, validateCarSettings } from '../car/carState.js';
 import { DEFAULT_VIEW, validateDoc } from './document.js';
 import { LIMITS } from './limits.js';
 
@@ -10,9 +11,12 @@ import { LIMITS } from './limits.js';
  * @property {View} view display settings
  * @property {number} selected index of the selected point, −1 for none
  * @property {number} hoverSegment segment under the pointer, −1 for none
+ * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
- * @typedef {{ kind: 'move', index: number } | { kind: 'doc' } | { kind: 'view' } | { kind: 'ui' }} Change
- *   what an action changed: 'move' lets derived data update locally, 'doc' needs a rebuild
+ * @typedef {{ kind: 'move', index: number } | { kind: 'doc' } | { kind: 'view' } | { kind: 'ui' }
+ *   | { kind: 'car' } | { kind: 'carSettings' }} Change
+ *   what an action changed: 'move' lets derived data update locally, 'doc' needs a rebuild,
+ *   'car' is the car moving, 'carSettings' its speed, size, loop or mode
  */
 
 /** Edits of one kind closer together than this (ms) merge into one undo step. */
@@ -21,11 +25,12 @@ export const MERGE_WINDOW = 1000;
 /**
  * The one owner of the application state. UI code changes it only through the named actions
  * below; each edit of the document goes onto the undo history (one gesture, one step).
- * @param {{ doc: Doc, view?: View, now?: () => number }} init `now` is the clock, for tests
+ * @param {{ doc: Doc, view?: View, car?: import('../car/carState.js').Car, now?: () => number }} init
+ *   `now` is the clock, for tests
  */
-export function createStore({ doc, view = DEFAULT_VIEW, now = () => performance.now() }) {
+export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now = () => performance.now() }) {
   /** @type {State} */
-  let state = Object.freeze({ doc, view, selected: -1, hoverSegment: -1 });
+  let state = Object.freeze({ doc, view, selected: -1, hoverSegment: -1, car });
   /** @type {Doc[]} */
   const past = [];
   /** @type {Doc[]} */
@@ -184,6 +189,48 @@ export function createStore({ doc, view = DEFAULT_VIEW, now = () => performance.
     /** @param {Partial<View>} patch */
     setView(patch) {
       set({ view: Object.freeze({ ...state.view, ...patch }) }, { kind: 'view' });
+    },
+
+    /** Starts the car; at the end of a 'once' drive it starts again from the beginning. */
+    play() {
+      const { car: c } = state;
+      if (c.playing) return;
+      const atEnd = c.loop === 'once' && (c.direction > 0 ? c.fraction >= 1 : c.fraction <= 0);
+      set({ car: Object.freeze({ ...c, playing: true, ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1 } : {}) }) }, { kind: 'car' });
+    },
+
+    pause() {
+      if (state.car.playing) set({ car: Object.freeze({ ...state.car, playing: false }) }, { kind: 'car' });
+    },
+
+    togglePlay() {
+      if (state.car.playing) actions.pause();
+      else actions.play();
+    },
+
+    /** Back to the start, facing forward; keeps playing if it was. */
+    resetCar() {
+      set({ car: Object.freeze({ ...state.car, fraction: 0, direction: 1 }) }, { kind: 'car' });
+    },
+
+    /** @param {number} fraction ∈ [0, 1] of the path's length */
+    scrubCar(fraction) {
+      if (typeof fraction !== 'number' || !Number.isFinite(fraction)) throw new TypeError(`fraction must be a finite number, got ${fraction}`);
+      set({ car: Object.freeze({ ...state.car, fraction: Math.min(1, Math.max(0, fraction)) }) }, { kind: 'car' });
+    },
+
+    /** @param {Record<string, unknown>} settings speed, size, loop, mode; validated */
+    setCar(settings) {
+      const checked = validateCarSettings(settings);
+      set({ car: Object.freeze({ ...state.car, ...checked }) }, { kind: 'carSettings' });
+    },
+
+    /**
+     * The car after a step of the motion loop (see car/advance.js).
+     * @param {import('../car/carState.js').Car} car
+     */
+    stepCar(car) {
+      if (car !== state.car) set({ car }, { kind: 'car' });
     },
 
     undo() {

@@ -1,3 +1,9 @@
+import { advance } from '../car/advance.js';
+import { carPose } from '../car/carPose.js';
+import { createCar } from '../car/carState.js';
+import { createLoop } from '../car/createLoop.js';
+import { createSpeedTrace } from '../car/speedTrace.js';
+import { drawSpeedPlot } from '../render/drawSpeedPlot.js';
 import { render } from '../render/render.js';
 import { toSvg } from '../render/toSvg.js';
 import { createDeriver } from '../state/derive.js';
@@ -7,6 +13,7 @@ import { decodeShare, encodeShare } from '../state/share.js';
 import { createStorage } from '../state/storage.js';
 import { createStore } from '../state/store.js';
 import { createAutomation } from './automation.js';
+import { createCarPanel } from './carPanel.js';
 import { createCanvasView } from './canvasView.js';
 import { h } from './dom.js';
 import { download, readJsonFile } from './files.js';
@@ -69,7 +76,15 @@ export function startApp(doc, win) {
     startMessage ||= t('status.restored');
   }
   if (!initialDoc && saved.status === 'corrupt') startMessage = t('status.corrupt', { reason: saved.reason });
-  const store = createStore({ doc: initialDoc ?? exampleDoc('road'), view: initialView });
+  let car = createCar();
+  if (saved.status === 'ok' && saved.extra.car && typeof saved.extra.car === 'object') {
+    try {
+      car = createCar(/** @type {object} */ (saved.extra.car));
+    } catch {
+      // a bad saved car setting falls back to the defaults; the curve is what matters
+    }
+  }
+  const store = createStore({ doc: initialDoc ?? exampleDoc('road'), view: initialView, car });
   const { actions } = store;
 
   // Derived data, in one place: computed from the state when something needs it.
@@ -95,9 +110,12 @@ export function startApp(doc, win) {
     const state = store.getState();
     const d = derived();
     view.prepare(ctx);
-    render(ctx, state, d, { width: view.width, height: view.height, t });
+    render(ctx, state, d, { width: view.width, height: view.height, t, carImage });
     matrix.update(state, d);
     panel.update(state, store.canUndo(), store.canRedo());
+    carPanel.update(state.car, carPose(state.car, d.path), state.car.playing ? lastSpeed : 0);
+    const plotCtx = /** @type {CanvasRenderingContext2D} */ (carPanel.plot.getContext('2d'));
+    drawSpeedPlot(plotCtx, trace, { width: carPanel.plot.width, height: carPanel.plot.height, setSpeed: state.car.speed, label: t('car.plot') });
     describe(state);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
     performance.measure('cps:frame', { start, end: performance.now() });
@@ -124,7 +142,8 @@ export function startApp(doc, win) {
     win.clearTimeout(saveTimer);
     saveTimer = 0;
     const { doc: d, view: v } = store.getState();
-    const result = storage.save(d, v, { lang });
+    const { speed, loop, mode, size } = store.getState().car;
+    const result = storage.save(d, v, { lang, car: { speed, loop, mode, size } });
     if (!result.ok && !saveFailed) notify(t('status.saveFailed', { reason: result.reason }));
     saveFailed = !result.ok;
   };
@@ -136,11 +155,48 @@ export function startApp(doc, win) {
     if (doc.visibilityState === 'hidden') saveNow();
   });
 
+  // The car: a pure step per animation frame, its actual speed traced for the plot.
+  const carImage = new Image();
+  carImage.addEventListener('load', () => requestFrame());
+  carImage.src = new URL('../../assets/car.svg', import.meta.url).href;
+  const trace = createSpeedTrace(600);
+  let lastSpeed = 0;
+  let lastMode = car.mode;
+  const motion = createLoop({
+    requestFrame: (cb) => win.requestAnimationFrame(cb),
+    cancelFrame: (id) => win.cancelAnimationFrame(id),
+    onFrame(dt) {
+      const state = store.getState();
+      const d = derived();
+      if (state.car.mode !== lastMode) {
+        trace.clear();
+        lastMode = state.car.mode;
+      }
+      const next = advance(state.car, dt, d.path, { grain: state.doc.grain });
+      // Actual speed on screen: arc length covered since the last frame, over the time it took.
+      const moved = Math.abs(next.fraction - state.car.fraction) * d.path.length;
+      if (dt > 0 && next.direction === state.car.direction && moved < d.path.length / 2) {
+        lastSpeed = moved / dt;
+        trace.push(next.fraction, lastSpeed);
+      }
+      actions.stepCar(next);
+    },
+  });
+  doc.addEventListener('visibilitychange', () => {
+    if (doc.visibilityState === 'hidden') motion.stop();
+    else if (store.getState().car.playing) motion.start();
+  });
+
   store.subscribe((state, change) => {
     if (change.kind === 'move' || change.kind === 'doc') {
       pending = pending === null || (pending.kind === 'move' && change.kind === 'move' && pending.index === change.index) ? change : { kind: 'doc' };
     }
-    if (change.kind !== 'ui') scheduleSave();
+    if (change.kind !== 'ui' && change.kind !== 'car') scheduleSave();
+    if (change.kind === 'car' || change.kind === 'carSettings') {
+      if (state.car.playing && doc.visibilityState !== 'hidden') motion.start();
+      else if (!state.car.playing) motion.stop();
+    }
+    if (change.kind === 'carSettings' || (change.kind === 'car' && !state.car.playing)) lastSpeed = 0;
     requestFrame();
   });
 
@@ -212,15 +268,28 @@ export function startApp(doc, win) {
   let panel;
   /** @type {ReturnType<typeof createMatrixPanel>} */
   let matrix;
+  /** @type {ReturnType<typeof createCarPanel>} */
+  let carPanel;
+  const carHandlers = {
+    togglePlay: () => actions.togglePlay(),
+    reset: () => {
+      trace.clear();
+      actions.resetCar();
+    },
+    scrub: (/** @type {number} */ f) => actions.scrubCar(f),
+    setCar: (/** @type {Record<string, unknown>} */ settings) => guarded(() => actions.setCar(settings)),
+  };
   function buildChrome() {
     doc.documentElement.lang = lang === 'zh' ? 'zh-CN' : 'en';
     doc.title = t('app.title');
     panel = createPanel(t, handlers);
     matrix = createMatrixPanel(t);
+    carPanel = createCarPanel(t, carHandlers);
     const langButton = h('button', { type: 'button', class: 'lang', 'data-action': 'lang', 'aria-label': t('lang.label'), text: t('lang.switch') });
     langButton.addEventListener('click', handlers.switchLanguage);
     panelHost.replaceChildren(
       h('header', { class: 'panel-header' }, [h('h1', { text: t('app.title') }), langButton]),
+      carPanel.element,
       panel.element,
       matrix.element,
     );
@@ -250,7 +319,40 @@ export function startApp(doc, win) {
   attachPointerTool(canvas, { store, derived, toCanvas: view.toCanvas, notify });
   attachKeyboard(canvas, store, notify);
 
-  /** @type {any} */ (win).cardinal = createAutomation({ store, loadExample: (name) => loadExample(name) });
+  // Space plays and pauses, except where Space already means something (buttons, inputs).
+  doc.addEventListener('keydown', (e) => {
+    if (e.key !== ' ' || e.ctrlKey || e.metaKey || e.altKey) return;
+    const tag = /** @type {HTMLElement} */ (e.target)?.tagName;
+    if (tag === 'BUTTON' || tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || tag === 'LABEL') return;
+    e.preventDefault();
+    actions.togglePlay();
+  });
+
+  /** @type {any} */ (win).cardinal = createAutomation({
+    store,
+    loadExample: (name) => loadExample(name),
+    extraState: () => {
+      const { car: c } = store.getState();
+      const pose = carPose(c, derived().path);
+      return {
+        car: {
+          distance: pose.distance,
+          length: pose.length,
+          x: pose.x,
+          y: pose.y,
+          angle: pose.angle,
+          playing: c.playing,
+          speed: c.speed,
+          loop: c.loop,
+          mode: c.mode,
+          size: c.size,
+          fraction: c.fraction,
+          direction: c.direction,
+          actualSpeed: c.playing ? lastSpeed : 0,
+        },
+      };
+    },
+  });
   if (startMessage) notify(startMessage);
   requestFrame();
   return { store, derived, messages: MESSAGES };

@@ -1,3 +1,4 @@
+import { validateCarSettings } from '../car/carState.js';
 import { serialize, validateView } from '../state/document.js';
 
 /**
@@ -18,18 +19,31 @@ export function createAutomation({ store, loadExample, extraState = () => ({}) }
     },
     /**
      * Applies a validated change as one undoable edit. Throws, changing nothing, when invalid.
-     * @param {Record<string, unknown>} partial any of points, tension, grain, closed, ends, alpha, view
+     * @param {Record<string, unknown>} partial any of points, tension, grain, closed, ends, alpha,
+     *   view: {…}, car: {speed, size, loop, mode, fraction, playing}
      */
     setState(partial) {
       if (!partial || typeof partial !== 'object') throw new TypeError('setState expects an object');
-      const { view, ...docPart } = /** @type {Record<string, unknown>} */ (partial);
+      const { view, car, ...docPart } = /** @type {Record<string, unknown>} */ (partial);
+      const { playing, fraction, ...carSettings } = /** @type {Record<string, unknown>} */ (car ?? {});
+      // Validate everything before changing anything.
+      validateCarSettings(carSettings);
+      if (fraction !== undefined && (typeof fraction !== 'number' || !(fraction >= 0 && fraction <= 1))) {
+        throw new Error(`car.fraction must be a number in [0, 1], got ${JSON.stringify(fraction)}`);
+      }
       if (Object.keys(docPart).length > 0) store.actions.loadDoc({ ...store.getState().doc, ...docPart });
       if (view && typeof view === 'object') store.actions.setView(validateView({ ...store.getState().view, ...view }));
+      if (Object.keys(carSettings).length > 0) store.actions.setCar(carSettings);
+      if (fraction !== undefined) store.actions.scrubCar(/** @type {number} */ (fraction));
+      if (playing === true) store.actions.play();
+      if (playing === false) store.actions.pause();
     },
     /** @param {string} name road | loop | racetrack | zigzag */
     loadExample(name) {
       loadExample(name);
     },
+    play: () => store.actions.play(),
+    pause: () => store.actions.pause(),
     undo: () => store.actions.undo(),
     redo: () => store.actions.redo(),
   });

@@ -38,6 +38,7 @@ test.describe('editing points', () => {
     await page.mouse.down();
     for (let i = 1; i <= 10; i++) await page.mouse.move(from.x + 4 * i, from.y + 3 * i);
     await page.mouse.up();
+    await nextFrame(page);
     const after = (await state(page)).points;
     expect(after[2].x).toBeCloseTo(before[2].x + 40, 0);
     expect(after[2].y).toBeCloseTo(before[2].y + 30, 0);
@@ -133,6 +134,7 @@ test.describe('editing points', () => {
     const before = (await state(page)).points;
     await page.click('[data-action=clear]');
     expect((await state(page)).points).toEqual([]);
+    await nextFrame(page);
     await page.click('[data-action=undo]');
     expect((await state(page)).points).toEqual(before);
   });

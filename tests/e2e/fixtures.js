@@ -29,7 +29,9 @@ export { expect };
  * @param {string} [query] e.g. '?lang=zh'
  */
 export async function openApp(page, query = '?lang=en') {
+  // Time stands still from before the page loads, and moves only when a test runs it forward.
   await page.clock.install({ time: new Date('2026-01-01T00:00:00Z') });
+  await page.clock.pauseAt(new Date('2026-01-01T00:00:01Z'));
   await page.goto('/' + query);
   await page.waitForFunction(() => 'cardinal' in window);
   await nextFrame(page);

@@ -1,0 +1,82 @@
+import { CAR_LIMITS } from '../car/carState.js';
+import { h } from './dom.js';
+
+/**
+ * @typedef {object} CarHandlers
+ * @property {() => void} togglePlay
+ * @property {() => void} reset
+ * @property {(fraction: number) => void} scrub
+ * @property {(settings: Record<string, unknown>) => void} setCar
+ */
+
+/**
+ * The car's controls: play / pause, reset, what happens at the end, the motion mode, speed and
+ * size sliders, a scrubber, readouts and the live speed plot.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * @param {CarHandlers} on
+ */
+export function createCarPanel(t, on) {
+  const play = h('button', { type: 'button', 'data-action': 'play', class: 'primary' });
+  play.addEventListener('click', on.togglePlay);
+  const reset = h('button', { type: 'button', 'data-action': 'reset', text: t('car.reset') });
+  reset.addEventListener('click', on.reset);
+
+  /** @param {'loop' | 'mode'} key @param {string[]} options */
+  const choice = (key, options) => {
+    const select = h('select', { id: `car-${key}` }, options.map((o) => h('option', { value: o, text: t(`car.${key}.${o}`) })));
+    select.addEventListener('change', () => on.setCar({ [key]: select.value }));
+    return select;
+  };
+  const loop = choice('loop', ['once', 'loop', 'pingpong']);
+  const mode = choice('mode', ['arc', 'lab']);
+
+  /** @param {'speed' | 'size'} key @param {number} step */
+  const slider = (key, step) => {
+    const input = h('input', { id: `car-${key}`, type: 'range', min: CAR_LIMITS[key].min, max: CAR_LIMITS[key].max, step });
+    input.addEventListener('input', () => on.setCar({ [key]: Number(input.value) }));
+    return input;
+  };
+  const speed = slider('speed', 10);
+  const size = slider('size', 2);
+  const speedOut = h('output', { for: 'car-speed', class: 'readout' });
+  const sizeOut = h('output', { for: 'car-size', class: 'readout' });
+  const progress = h('input', { id: 'car-progress', type: 'range', min: 0, max: 1, step: 0.001 });
+  progress.addEventListener('input', () => on.scrub(Number(progress.value)));
+  const readout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car' });
+  const plot = h('canvas', { id: 'speed-plot', width: 300, height: 90, role: 'img', 'aria-label': t('car.plot') });
+
+  const element = h('section', { class: 'car-panel' }, [
+    h('h2', { text: t('section.car') }),
+    h('div', { class: 'row' }, [play, reset]),
+    h('p', { class: 'hint', text: t('car.hint') }),
+    h('div', { class: 'field' }, [h('label', { for: 'car-speed' }, [t('car.speed'), ' ', speedOut]), speed]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-progress', text: t('car.progress') }), progress, readout]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t('car.loop') }), loop]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-mode', text: t('car.mode') }), mode]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-size' }, [t('car.size'), ' ', sizeOut]), size]),
+    h('div', { class: 'field' }, [plot]),
+  ]);
+
+  return {
+    element,
+    plot,
+    /**
+     * @param {import('../car/carState.js').Car} car
+     * @param {{ distance: number, length: number }} pose
+     * @param {number} actualSpeed px/s measured over the last frames
+     */
+    update(car, pose, actualSpeed) {
+      const label = t(car.playing ? 'car.pause' : 'car.play');
+      if (play.textContent !== label) play.textContent = label;
+      play.setAttribute('aria-pressed', String(car.playing));
+      if (Number(speed.value) !== car.speed) speed.value = String(car.speed);
+      if (Number(size.value) !== car.size) size.value = String(car.size);
+      speedOut.textContent = String(car.speed);
+      sizeOut.textContent = String(car.size);
+      if (loop.value !== car.loop) loop.value = car.loop;
+      if (mode.value !== car.mode) mode.value = car.mode;
+      if (document.activeElement !== progress) progress.value = String(car.fraction);
+      readout.textContent = t('car.readout', { distance: pose.distance.toFixed(0), length: pose.length.toFixed(0), speed: actualSpeed.toFixed(0) });
+    },
+  };
+}

@@ -1,0 +1,159 @@
+import { describe, expect, it } from 'vitest';
+import { advance, ends } from '../../src/car/advance.js';
+import { carPose } from '../../src/car/carPose.js';
+import { createCar, MAX_DT } from '../../src/car/carState.js';
+import { fractionOfSample, labSamplesPerFrame } from '../../src/car/labStepping.js';
+import { createPath, sampleSpline } from '../../src/spline/index.js';
+
+const road = [{ x: 0, y: 300 }, { x: 150, y: 100 }, { x: 300, y: 300 }, { x: 450, y: 100 }, { x: 600, y: 300 }];
+const line = [{ x: 0, y: 0 }, { x: 1000, y: 0 }];
+const circle = Array.from({ length: 12 }, (_, i) => ({ x: 300 + 200 * Math.cos((i / 12) * 2 * Math.PI), y: 300 + 200 * Math.sin((i / 12) * 2 * Math.PI) }));
+
+/** Drives `frames` steps of `dt` and returns the arc-length distance covered in each. */
+function distances(path, car, dt, frames, grain = 20) {
+  const out = [];
+  let c = car;
+  for (let i = 0; i < frames; i++) {
+    const next = advance(c, dt, path, { grain });
+    out.push((next.fraction - c.fraction) * path.length);
+    c = next;
+  }
+  return { out, car: c };
+}
+
+describe('advance by arc length', () => {
+  it.each([1, 100])('covers equal distances in equal times on straight and curved parts (grain %i)', (grain) => {
+    for (const pts of [line, road]) {
+      const path = createPath(pts, { grain });
+      const { out } = distances(path, { ...createCar({ speed: 240, loop: 'once' }), playing: true }, 1 / 60, 60, grain);
+      const expected = 240 / 60;
+      expect(out).toHaveLength(60);
+      for (const d of out) expect(Math.abs(d - expected) / expected).toBeLessThanOrEqual(0.005);
+    }
+  });
+
+  it('moves the set speed on screen: the curve between two frames is speed·dt long', () => {
+    const path = createPath(road);
+    let car = { ...createCar({ speed: 300, loop: 'once' }), playing: true };
+    for (let i = 0; i < 100; i++) {
+      const a = carPose(car, path);
+      car = advance(car, 1 / 60, path, { grain: 20 });
+      const b = carPose(car, path);
+      const pa = path.pointAt(a.distance);
+      const pb = path.pointAt(b.distance);
+      expect(path.distanceAt(pb.segment, pb.u) - path.distanceAt(pa.segment, pa.u)).toBeCloseTo(5, 6);
+      // and the straight chord is never longer than that, nor much shorter in these bends
+      const chord = Math.hypot(b.x - a.x, b.y - a.y);
+      expect(chord).toBeLessThanOrEqual(5 + 1e-6);
+      expect(chord).toBeGreaterThan(4.5);
+    }
+  });
+
+  it('takes the same lap time at 60 Hz and at 144 Hz (±1 %)', () => {
+    const path = createPath(circle, { closed: true });
+    const lap = (hz) => {
+      let car = { ...createCar({ speed: 500, loop: 'once' }), playing: true };
+      let t = 0;
+      while (car.playing && t < 60) {
+        car = advance(car, 1 / hz, path, { grain: 20 });
+        t += 1 / hz;
+      }
+      return t;
+    };
+    const a = lap(60);
+    const b = lap(144);
+    expect(Math.abs(a - b) / a).toBeLessThanOrEqual(0.01);
+    expect(a).toBeCloseTo(path.length / 500, 1);
+  });
+
+  it('moves by at most one clamped step after a 5 s gap', () => {
+    const path = createPath(line);
+    const car = { ...createCar({ speed: 100 }), playing: true };
+    const next = advance(car, 5, path, { grain: 20 });
+    expect((next.fraction - car.fraction) * path.length).toBeCloseTo(100 * MAX_DT, 9);
+    expect(advance(car, -3, path, { grain: 20 }).fraction).toBe(0);
+    expect(advance(car, NaN, path, { grain: 20 }).fraction).toBe(0);
+  });
+
+  it('does nothing while paused or on an empty path', () => {
+    const car = createCar();
+    expect(advance(car, 0.05, createPath(road), { grain: 20 })).toBe(car);
+    const playing = { ...car, playing: true };
+    expect(advance(playing, 0.05, createPath([]), { grain: 20 })).toBe(playing);
+  });
+
+  it('reverses at both ends in ping-pong, keeping the distance', () => {
+    const path = createPath(line);
+    let car = { ...createCar({ speed: 1000, loop: 'pingpong' }), playing: true, fraction: 0.95 };
+    car = advance(car, 0.1, path, { grain: 20 });
+    expect(car.direction).toBe(-1);
+    expect(car.fraction).toBeCloseTo(0.95, 9);
+    expect(Math.cos(carPose(car, path).angle)).toBeCloseTo(-1, 9); // facing back along −x
+    car = { ...car, fraction: 0.02 };
+    car = advance(car, 0.1, path, { grain: 20 });
+    expect(car.direction).toBe(1);
+    expect(car.fraction).toBeCloseTo(0.08, 9);
+  });
+
+  it('wraps in loop mode and stops at the end once', () => {
+    const path = createPath(line);
+    const looped = advance({ ...createCar({ speed: 1000, loop: 'loop' }), playing: true, fraction: 0.95 }, 0.1, path, { grain: 20 });
+    expect(looped.fraction).toBeCloseTo(0.05, 9);
+    expect(looped.playing).toBe(true);
+    const once = advance({ ...createCar({ speed: 1000, loop: 'once' }), playing: true, fraction: 0.95 }, 0.1, path, { grain: 20 });
+    expect(once).toMatchObject({ fraction: 1, playing: false });
+    expect(ends(-5, 100, -1, 'pingpong')).toEqual({ s: 5, direction: 1, playing: true });
+  });
+
+  it('keeps the heading continuous across ±π, laps after laps', () => {
+    const path = createPath(circle, { closed: true, tension: 0 });
+    let car = { ...createCar({ speed: 400, loop: 'loop' }), playing: true };
+    let prev = carPose(car, path).angle;
+    car = { ...car, heading: prev };
+    for (let i = 0; i < 600; i++) {
+      car = advance(car, 1 / 60, path, { grain: 20 });
+      expect(Math.abs(car.heading - prev)).toBeLessThan(0.3);
+      prev = car.heading;
+    }
+    // three laps and more: the unwrapped heading has grown past 2π
+    expect(Math.abs(car.heading)).toBeGreaterThan(2 * Math.PI);
+  });
+
+  it('keeps a finite, sensible heading at coincident points', () => {
+    const pts = [{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 100 }];
+    const path = createPath(pts, { tension: 1 });
+    let car = { ...createCar({ speed: 60, loop: 'once' }), playing: true };
+    for (let i = 0; i < 400 && car.playing; i++) {
+      car = advance(car, 1 / 60, path, { grain: 20 });
+      expect(Number.isFinite(car.heading)).toBe(true);
+    }
+    expect(car.heading).toBeCloseTo(Math.PI / 2, 6);
+  });
+});
+
+describe('the lab motion', () => {
+  it('reproduces the lab stepping: N = ⌈speed/100⌉ samples per frame, whatever dt', () => {
+    const grain = 10;
+    const path = createPath(road, { grain });
+    const samples = sampleSpline(road, { grain });
+    let car = { ...createCar({ speed: 250, mode: 'lab', loop: 'once' }), playing: true };
+    expect(labSamplesPerFrame(250)).toBe(3);
+    for (let frame = 1; frame <= 12; frame++) {
+      car = advance(car, frame % 2 ? 1 / 30 : 1 / 144, path, { grain });
+      const pose = carPose(car, path);
+      expect(pose.x).toBeCloseTo(samples[2 * 3 * frame], 6);
+      expect(pose.y).toBeCloseTo(samples[2 * 3 * frame + 1], 6);
+    }
+  });
+
+  it('swings in speed with the sample spacing, where arc length stays flat', () => {
+    const grain = 8;
+    const path = createPath(road, { grain, tension: 0 });
+    const lab = distances(path, { ...createCar({ speed: 100, mode: 'lab', loop: 'once' }), playing: true }, 1 / 60, 30, grain).out;
+    const arc = distances(path, { ...createCar({ speed: 100, loop: 'once' }), playing: true }, 1 / 60, 30, grain).out;
+    const spread = (xs) => Math.max(...xs) / Math.min(...xs);
+    expect(spread(lab)).toBeGreaterThan(1.2);
+    expect(spread(arc.slice(0, -1))).toBeLessThan(1.001);
+    expect(fractionOfSample(path, grain, 0)).toBe(0);
+  });
+});
