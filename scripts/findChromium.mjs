@@ -46,7 +46,8 @@ export function findChromium() {
 /** @param {string} file */
 export function chromiumVersion(file) {
   try {
-    return execFileSync(file, ['--version'], { encoding: 'utf8', timeout: 30000 }).trim();
+    // stderr is dropped: Debian's wrapper script prints shell noise there on large-memory machines
+    return execFileSync(file, ['--version'], { encoding: 'utf8', timeout: 30000, stdio: ['ignore', 'pipe', 'ignore'] }).trim();
   } catch {
     return 'version unknown';
   }
