@@ -100,14 +100,16 @@ export function drawPhantoms(ctx, derived, label) {
   const g = new Float64Array(8);
   const ends = [];
   segmentGeometry(xy, 0, false, options.ends, g);
-  ends.push([g[0], g[1], g[2], g[3], 'p₋₁']);
+  ends.push([g[0], g[1], g[2], g[3], 'p₋₁', 'left']);
   segmentGeometry(xy, segments - 1, false, options.ends, g);
-  ends.push([g[6], g[7], g[4], g[5], `p${subscript(segments + 1)}`]);
+  ends.push([g[6], g[7], g[4], g[5], `p${subscript(segments + 1)}`, 'right']);
   ctx.strokeStyle = THEME.phantom;
   ctx.fillStyle = THEME.phantom;
   ctx.font = THEME.font;
   ctx.lineWidth = 1.5;
-  for (const [x, y, ax, ay, name] of ends) {
+  // The start's label reads to the right of it, the end's to the left, so neither leaves the canvas
+  // when the path runs from edge to edge.
+  for (const [x, y, ax, ay, name, side] of ends) {
     ctx.setLineDash([3, 3]);
     ctx.beginPath();
     ctx.moveTo(/** @type {number} */ (ax), /** @type {number} */ (ay));
@@ -117,8 +119,10 @@ export function drawPhantoms(ctx, derived, label) {
     ctx.beginPath();
     ctx.arc(/** @type {number} */ (x), /** @type {number} */ (y), 8, 0, 2 * Math.PI);
     ctx.stroke();
-    ctx.fillText(`${name}${label ? ' ' + label : ''}`, /** @type {number} */ (x) + 11, /** @type {number} */ (y) - 11);
+    ctx.textAlign = side === 'right' ? 'right' : 'left';
+    ctx.fillText(`${name}${label ? ' ' + label : ''}`, /** @type {number} */ (x) + (side === 'right' ? -11 : 11), /** @type {number} */ (y) - 11);
   }
+  ctx.textAlign = 'left';
 }
 
 /** @param {number} n */

@@ -36,7 +36,7 @@ export function render(ctx, state, derived, frame) {
   if (view.showPhantoms) drawPhantoms(ctx, derived, frame.t('canvas.phantom'));
   if (view.showSamples) drawSamples(ctx, derived.samples);
   drawControlPoints(ctx, doc.points, selected);
-  if (state.car && frame.carImage && derived.path.length > 0) {
+  if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
     drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size);
   }
   if (doc.points.length === 0) {

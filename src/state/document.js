@@ -24,6 +24,7 @@ export const VERSION = 1;
  * @property {boolean} showPhantoms the phantom end points
  * @property {'exact' | 'polyline'} drawMode exact Bézier curve, or the polyline through the samples
  * @property {boolean} compare ghost curves for τ = 0, 0.25, 0.5, 0.75, 1
+ * @property {boolean} showCar the car on the path
  */
 
 /** @type {Readonly<View>} */
@@ -35,6 +36,7 @@ export const DEFAULT_VIEW = Object.freeze({
   showPhantoms: false,
   drawMode: 'exact',
   compare: false,
+  showCar: true,
 });
 
 /** @param {ReadonlyArray<{x: number, y: number}>} points @returns {Doc} */

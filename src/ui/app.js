@@ -114,11 +114,23 @@ export function startApp(doc, win) {
     matrix.update(state, d);
     panel.update(state, store.canUndo(), store.canRedo());
     carPanel.update(state.car, carPose(state.car, d.path), state.car.playing ? lastSpeed : 0);
-    const plotCtx = /** @type {CanvasRenderingContext2D} */ (carPanel.plot.getContext('2d'));
-    drawSpeedPlot(plotCtx, trace, { width: carPanel.plot.width, height: carPanel.plot.height, setSpeed: state.car.speed, label: t('car.plot') });
+    drawPlot(state);
     describe(state);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
     performance.measure('cps:frame', { start, end: performance.now() });
+  }
+
+  /** The speed plot, on its own small HiDPI canvas. @param {import('../state/store.js').State} state */
+  function drawPlot(state) {
+    const { plot } = carPanel;
+    const width = plot.clientWidth || 300;
+    const height = plot.clientHeight || 90;
+    const dpr = win.devicePixelRatio || 1;
+    if (plot.width !== Math.round(width * dpr)) plot.width = Math.round(width * dpr);
+    if (plot.height !== Math.round(height * dpr)) plot.height = Math.round(height * dpr);
+    const plotCtx = /** @type {CanvasRenderingContext2D} */ (plot.getContext('2d'));
+    plotCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    drawSpeedPlot(plotCtx, trace, { width, height, setSpeed: state.car.speed, label: t('car.plot') });
   }
 
   /** @param {import('../state/store.js').State} state */
@@ -175,7 +187,7 @@ export function startApp(doc, win) {
       const next = advance(state.car, dt, d.path, { grain: state.doc.grain });
       // Actual speed on screen: arc length covered since the last frame, over the time it took.
       const moved = Math.abs(next.fraction - state.car.fraction) * d.path.length;
-      if (dt > 0 && next.direction === state.car.direction && moved < d.path.length / 2) {
+      if (dt > 0 && next.playing && next.direction === state.car.direction && moved < d.path.length / 2) {
         lastSpeed = moved / dt;
         trace.push(next.fraction, lastSpeed);
       }

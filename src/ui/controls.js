@@ -23,4 +23,5 @@ export const TOGGLES = Object.freeze([
   { key: 'showHandles', scope: 'view', label: 'show.handles' },
   { key: 'showPhantoms', scope: 'view', label: 'show.phantoms' },
   { key: 'compare', scope: 'view', label: 'show.compare' },
+  { key: 'showCar', scope: 'view', label: 'show.car' },
 ]);
