@@ -18,8 +18,14 @@ export function hornerCeiling(coeffs, segments, grain, out) {
   let w = 0;
   for (let k = 0; k < segments; k++) {
     const o = 8 * k;
-    const ax = coeffs[o], bx = coeffs[o + 1], cx = coeffs[o + 2], dx = coeffs[o + 3];
-    const ay = coeffs[o + 4], by = coeffs[o + 5], cy = coeffs[o + 6], dy = coeffs[o + 7];
+    const ax = coeffs[o],
+      bx = coeffs[o + 1],
+      cx = coeffs[o + 2],
+      dx = coeffs[o + 3];
+    const ay = coeffs[o + 4],
+      by = coeffs[o + 5],
+      cy = coeffs[o + 6],
+      dy = coeffs[o + 7];
     for (let j = 0; j < grain; j++) {
       const u = j * inv;
       out[w++] = ((ax * u + bx) * u + cx) * u + dx;
@@ -43,23 +49,39 @@ export function cardinalSplineJs(flat, tension, grain) {
  */
 export function d3Flattened(pts, tension, grain, out) {
   let w = 0;
-  let x0 = 0, y0 = 0;
+  let x0 = 0,
+    y0 = 0;
   const inv = 1 / grain;
   const ctx = {
-    moveTo(x, y) { x0 = x; y0 = y; },
-    lineTo(x, y) { x0 = x; y0 = y; },
+    moveTo(x, y) {
+      x0 = x;
+      y0 = y;
+    },
+    lineTo(x, y) {
+      x0 = x;
+      y0 = y;
+    },
     closePath() {},
     bezierCurveTo(x1, y1, x2, y2, x3, y3) {
       for (let j = 0; j < grain; j++) {
-        const t = j * inv, s = 1 - t;
-        const b0 = s * s * s, b1 = 3 * s * s * t, b2 = 3 * s * t * t, b3 = t * t * t;
+        const t = j * inv,
+          s = 1 - t;
+        const b0 = s * s * s,
+          b1 = 3 * s * s * t,
+          b2 = 3 * s * t * t,
+          b3 = t * t * t;
         out[w++] = b0 * x0 + b1 * x1 + b2 * x2 + b3 * x3;
         out[w++] = b0 * y0 + b1 * y1 + b2 * y2 + b3 * y3;
       }
-      x0 = x3; y0 = y3;
+      x0 = x3;
+      y0 = y3;
     },
   };
-  line().x((p) => p.x).y((p) => p.y).curve(curveCardinal.tension(tension)).context(/** @type {any} */ (ctx))(pts);
+  line()
+    .x((p) => p.x)
+    .y((p) => p.y)
+    .curve(curveCardinal.tension(tension))
+    .context(/** @type {any} */ (ctx))(pts);
   out[w++] = x0;
   out[w] = y0;
   return out;
@@ -88,10 +110,22 @@ export function labPort(points, grain, tension) {
   const knots = jd;
   const a1 = (1 - tension) / 2;
   const m = new Array(16);
-  m[0] = -a1; m[1] = 2.0 - a1; m[2] = a1 - 2; m[3] = a1;
-  m[4] = 2 * a1; m[5] = a1 - 3; m[8] = -a1; m[9] = 0;
-  m[12] = 0; m[13] = 1; m[6] = 3 - 2 * a1; m[7] = -a1;
-  m[10] = a1; m[11] = 0; m[14] = 0; m[15] = 0;
+  m[0] = -a1;
+  m[1] = 2.0 - a1;
+  m[2] = a1 - 2;
+  m[3] = a1;
+  m[4] = 2 * a1;
+  m[5] = a1 - 3;
+  m[8] = -a1;
+  m[9] = 0;
+  m[12] = 0;
+  m[13] = 1;
+  m[6] = 3 - 2 * a1;
+  m[7] = -a1;
+  m[10] = a1;
+  m[11] = 0;
+  m[14] = 0;
+  m[15] = 0;
   function Matrix(p0, p1, p2, p3, u) {
     const a = m[0] * p0 + m[1] * p1 + m[2] * p2 + m[3] * p3;
     const b = m[4] * p0 + m[5] * p1 + m[6] * p2 + m[7] * p3;
@@ -102,14 +136,20 @@ export function labPort(points, grain, tension) {
   const alpha = new Array(grain);
   for (let i = 0; i < grain; i++) alpha[i] = (i * 1.0) / grain;
   const Spline = [];
-  let kml = 0, k0 = 1, k1 = 2, k2 = 3;
+  let kml = 0,
+    k0 = 1,
+    k1 = 2,
+    k2 = 3;
   for (let i = 1; i < n0; i++) {
     for (let j = 0; j < grain; j++) {
       const cpx = Matrix(knots[kml][0], knots[k0][0], knots[k1][0], knots[k2][0], alpha[j]);
       const cpy = Matrix(knots[kml][1], knots[k0][1], knots[k1][1], knots[k2][1], alpha[j]);
       Spline.push([cpx, cpy]);
     }
-    kml++; k0++; k1++; k2++;
+    kml++;
+    k0++;
+    k1++;
+    k2++;
   }
   Spline.push(points[n0 - 1]);
   return Spline;

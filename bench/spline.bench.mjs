@@ -12,7 +12,7 @@ const GRAINS = [20, 100];
 /** Deterministic pseudo-random points on a 1000 × 1000 area. */
 function makePoints(n) {
   let seed = 12345;
-  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
   return Array.from({ length: n }, (_, i) => ({ x: (i / n) * 1000 + rnd() * 5, y: rnd() * 1000 }));
 }
 
@@ -24,15 +24,14 @@ function makePoints(n) {
  * @param {() => unknown} fn
  */
 function time(fn) {
-  let batch = 1;
-  let start = performance.now();
+  const start = performance.now();
   let calls = 0;
   while (performance.now() - start < 100 || calls < 2) {
     fn();
     calls++;
   }
   const perCall = (performance.now() - start) / calls;
-  batch = Math.max(1, Math.ceil(5 / perCall));
+  const batch = Math.max(1, Math.ceil(5 / perCall));
   const runs = [];
   let total = 0;
   for (;;) {
@@ -50,7 +49,9 @@ function time(fn) {
 }
 
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
-console.log(`Cardinal Path Studio benchmark — Node ${process.version}, ${os.cpus().length} × ${cpu}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`);
+console.log(
+  `Cardinal Path Studio benchmark — Node ${process.version}, ${os.cpus().length} × ${cpu}, ${Math.round(os.totalmem() / 2 ** 30)} GiB`,
+);
 console.log('M samples/s (median), and × the Horner ceiling measured in this run\n');
 
 const rows = [];
@@ -91,7 +92,10 @@ for (const { n, grain, entries } of rows) {
 // points above, where nearly every segment has a cusp or a loop for the quadrature to resolve.
 const bigN = Math.max(...SIZES);
 const walk = makeWalk(bigN);
-for (const [label, pts] of [['random walk', walk], ['uniform random', makePoints(bigN)]]) {
+for (const [label, pts] of [
+  ['random walk', walk],
+  ['uniform random', makePoints(bigN)],
+]) {
   const buildMs = time(() => createPath(pts)) * 1000;
   const path = createPath(pts);
   const queries = 200000;
@@ -112,8 +116,10 @@ for (const [label, pts] of [['random walk', walk], ['uniform random', makePoints
 /** A smooth random walk: steps of 10 units, the heading turning by at most ±0.4 rad a step. */
 function makeWalk(n) {
   let seed = 777;
-  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
-  let a = 0, x = 0, y = 0;
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+  let a = 0,
+    x = 0,
+    y = 0;
   return Array.from({ length: n }, () => {
     a += (rnd() - 0.5) * 0.8;
     x += Math.cos(a) * 10;
@@ -134,4 +140,6 @@ if (typeof globalThis.gc === 'function') {
   const after = process.memoryUsage().heapUsed + process.memoryUsage().arrayBuffers;
   heapDelta = (after - before) / (keep.length / 2);
 }
-console.log(`\nbytes per sample: ${bytesOut} in the output buffer${Number.isNaN(heapDelta) ? '' : `, ${heapDelta.toFixed(1)} retained per allocating call (N=${bigN}, grain 20)`}`);
+console.log(
+  `\nbytes per sample: ${bytesOut} in the output buffer${Number.isNaN(heapDelta) ? '' : `, ${heapDelta.toFixed(1)} retained per allocating call (N=${bigN}, grain 20)`}`,
+);

@@ -29,7 +29,8 @@ for (const n of [1000, 10000]) {
   const result = await page.evaluate(
     async ({ n, moves }) => {
       const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
-      const w = c.clientWidth, h = c.clientHeight;
+      const w = c.clientWidth,
+        h = c.clientHeight;
       // A Lissajous figure: n points spread over the canvas, every one on screen.
       const points = Array.from({ length: n }, (_, i) => {
         const t = (i / n) * 2 * Math.PI;
@@ -44,7 +45,16 @@ for (const n of [1000, 10000]) {
       const rect = c.getBoundingClientRect();
       const p = points[k];
       const ev = (type, x, y) =>
-        new PointerEvent(type, { clientX: rect.left + x, clientY: rect.top + y, pointerId: 7, pointerType: 'mouse', button: 0, buttons: 1, bubbles: true, isPrimary: true });
+        new PointerEvent(type, {
+          clientX: rect.left + x,
+          clientY: rect.top + y,
+          pointerId: 7,
+          pointerType: 'mouse',
+          button: 0,
+          buttons: 1,
+          bubbles: true,
+          isPrimary: true,
+        });
       c.dispatchEvent(ev('pointerdown', p.x, p.y));
       performance.clearMeasures();
       const intervals = [];

@@ -39,7 +39,18 @@ try {
         const c = /** @type {any} */ (window).cardinal;
         c.loadExample(example);
         c.setState({ tension: 0.5, grain: 20, closed: example === 'racetrack', ends: 'duplicate', alpha: 0 });
-        c.setState({ view: { showSamples: false, showPolygon: true, showTangents: false, showHandles: false, showPhantoms: false, drawMode: 'exact', compare: false, showCar: false } });
+        c.setState({
+          view: {
+            showSamples: false,
+            showPolygon: true,
+            showTangents: false,
+            showHandles: false,
+            showPhantoms: false,
+            drawMode: 'exact',
+            compare: false,
+            showCar: false,
+          },
+        });
         c.setState(partial);
       },
       { partial, example },
@@ -54,7 +65,9 @@ try {
 
   // The app as a user first sees it, with the car on its way.
   await show({ view: { showCar: true } });
-  await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ car: { fraction: 0, playing: true, speed: 200, mode: 'arc' } }));
+  await page.evaluate(() =>
+    /** @type {any} */ (window).cardinal.setState({ car: { fraction: 0, playing: true, speed: 200, mode: 'arc' } }),
+  );
   await page.clock.runFor(2400);
   await page.evaluate(() => /** @type {any} */ (window).cardinal.pause());
   await page.clock.runFor(50);
@@ -79,19 +92,26 @@ try {
   await canvasShot('racetrack-open.png');
   await show({ closed: true }, 'racetrack');
   await canvasShot('racetrack-closed.png');
-  for (const [name, alpha] of [['uniform', 0], ['centripetal', 0.5]]) {
+  for (const [name, alpha] of [
+    ['uniform', 0],
+    ['centripetal', 0.5],
+  ]) {
     await show({ tension: 0, alpha }, 'zigzag');
     await canvasShot(`zigzag-${name}.png`);
   }
 
   // The car as a strip of frames, 0.8 s apart, composed in the page from the canvas itself.
   await show({ view: { showCar: true, showPolygon: false } });
-  await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ car: { fraction: 0, speed: 300, loop: 'once', mode: 'arc', size: 56 } }));
+  await page.evaluate(() =>
+    /** @type {any} */ (window).cardinal.setState({ car: { fraction: 0, speed: 300, loop: 'once', mode: 'arc', size: 56 } }),
+  );
   await page.clock.runFor(50);
   const frames = [];
   await page.evaluate(() => /** @type {any} */ (window).cardinal.play());
   for (let i = 0; i < 4; i++) {
-    frames.push(await page.evaluate(() => /** @type {HTMLCanvasElement} */ (document.getElementById('stage')).toDataURL('image/png')));
+    frames.push(
+      await page.evaluate(() => /** @type {HTMLCanvasElement} */ (document.getElementById('stage')).toDataURL('image/png')),
+    );
     await page.clock.runFor(800);
   }
   await page.evaluate(() => /** @type {any} */ (window).cardinal.pause());
@@ -131,7 +151,13 @@ try {
   // The speed plot after a lap, by arc length and by the lab's stepping, at grain 10.
   for (const mode of ['arc', 'lab']) {
     await show({ grain: 10, view: { showCar: true } });
-    await page.evaluate((m) => /** @type {any} */ (window).cardinal.setState({ car: { fraction: 0, speed: m === 'arc' ? 200 : 100, loop: 'once', mode: m, playing: false } }), mode);
+    await page.evaluate(
+      (m) =>
+        /** @type {any} */ (window).cardinal.setState({
+          car: { fraction: 0, speed: m === 'arc' ? 200 : 100, loop: 'once', mode: m, playing: false },
+        }),
+      mode,
+    );
     await page.click('[data-action=reset]');
     await page.evaluate(() => /** @type {any} */ (window).cardinal.play());
     await page.clock.runFor(8000);

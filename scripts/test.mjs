@@ -8,13 +8,15 @@ let found = findChromium();
 if (!found) {
   const root = typeof process.getuid === 'function' && process.getuid() === 0;
   if (root && existsSync('/etc/debian_version')) {
-    console.log('[test] no Chromium found: installing Debian\'s chromium with apt-get');
+    console.log("[test] no Chromium found: installing Debian's chromium with apt-get");
     execSync('apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium', { stdio: 'inherit' });
     found = findChromium();
   }
 }
 if (!found) {
-  console.error('No Chromium found: install Chrome or Chromium (Debian: apt-get install chromium) or set PLAYWRIGHT_CHROMIUM_PATH to its executable.');
+  console.error(
+    'No Chromium found: install Chrome or Chromium (Debian: apt-get install chromium) or set PLAYWRIGHT_CHROMIUM_PATH to its executable.',
+  );
   process.exit(1);
 }
 console.log(`[test] Chromium: ${found.path} (${chromiumVersion(found.path)}, from ${found.source})`);

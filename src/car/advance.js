@@ -19,7 +19,7 @@ export function advance(car, dt, path, options) {
   const step = Math.min(Math.max(Number.isFinite(dt) ? dt : 0, 0), MAX_DT);
   let fraction;
   let direction = car.direction;
-  let playing = true;
+  let playing;
   if (car.mode === 'lab') {
     const { grain } = options;
     const last = path.spline.segments * grain;

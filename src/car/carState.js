@@ -32,7 +32,14 @@ export const MAX_DT = 0.1;
 
 /** @param {Partial<Car>} [settings] @returns {Car} */
 export function createCar(settings = {}) {
-  return Object.freeze({ fraction: 0, direction: 1, heading: 0, playing: false, ...CAR_DEFAULTS, ...validateCarSettings(settings) });
+  return Object.freeze({
+    fraction: 0,
+    direction: 1,
+    heading: 0,
+    playing: false,
+    ...CAR_DEFAULTS,
+    ...validateCarSettings(settings),
+  });
 }
 
 /**
@@ -53,7 +60,8 @@ export function validateCarSettings(value) {
     out.loop = value.loop;
   }
   if (value.mode !== undefined) {
-    if (value.mode !== 'arc' && value.mode !== 'lab') throw new Error(`mode must be "arc" or "lab", got ${JSON.stringify(value.mode)}`);
+    if (value.mode !== 'arc' && value.mode !== 'lab')
+      throw new Error(`mode must be "arc" or "lab", got ${JSON.stringify(value.mode)}`);
     out.mode = value.mode;
   }
   return out;

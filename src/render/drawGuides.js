@@ -54,7 +54,8 @@ export function drawTangents(ctx, derived) {
 function arrow(ctx, x, y, dx, dy) {
   const len = Math.hypot(dx, dy);
   if (!(len > 0.5)) return;
-  const ux = dx / len, uy = dy / len;
+  const ux = dx / len,
+    uy = dy / len;
   ctx.beginPath();
   ctx.moveTo(x, y);
   ctx.lineTo(x + dx, y + dy);
@@ -120,7 +121,11 @@ export function drawPhantoms(ctx, derived, label) {
     ctx.arc(/** @type {number} */ (x), /** @type {number} */ (y), 8, 0, 2 * Math.PI);
     ctx.stroke();
     ctx.textAlign = side === 'right' ? 'right' : 'left';
-    ctx.fillText(`${name}${label ? ' ' + label : ''}`, /** @type {number} */ (x) + (side === 'right' ? -11 : 11), /** @type {number} */ (y) - 11);
+    ctx.fillText(
+      `${name}${label ? ' ' + label : ''}`,
+      /** @type {number} */ (x) + (side === 'right' ? -11 : 11),
+      /** @type {number} */ (y) - 11,
+    );
   }
   ctx.textAlign = 'left';
 }

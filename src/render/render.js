@@ -27,7 +27,8 @@ export function render(ctx, state, derived, frame) {
   const { view, doc, selected, hoverSegment } = state;
   ctx.fillStyle = THEME.background;
   ctx.fillRect(0, 0, frame.width, frame.height);
-  if (derived.ghosts) drawGhosts(ctx, derived.ghosts, (tension) => frame.t('legend.tension', { tension: tension.toFixed(2) }), frame.width);
+  if (derived.ghosts)
+    drawGhosts(ctx, derived.ghosts, (tension) => frame.t('legend.tension', { tension: tension.toFixed(2) }), frame.width);
   if (view.showPolygon) drawPolygon(ctx, doc.points, derived.spline.closed);
   if (hoverSegment >= 0) drawSegmentHighlight(ctx, derived.bezier, hoverSegment);
   drawCurve(ctx, derived, view.drawMode);

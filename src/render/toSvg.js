@@ -10,13 +10,13 @@ import { THEME } from './theme.js';
  */
 export function toSvg(doc, width, height) {
   const d = splineToSvgPath(doc.points, doc, 2);
-  const dots = doc.points
-    .map((p) => `<circle cx="${num(p.x)}" cy="${num(p.y)}" r="${THEME.pointRadius}"/>`)
-    .join('');
+  const dots = doc.points.map((p) => `<circle cx="${num(p.x)}" cy="${num(p.y)}" r="${THEME.pointRadius}"/>`).join('');
   return (
     `<svg xmlns="http://www.w3.org/2000/svg" width="${num(width)}" height="${num(height)}" viewBox="0 0 ${num(width)} ${num(height)}">` +
     `<title>Cardinal spline, tension ${num(doc.tension)}</title>` +
-    (d ? `<path d="${d}" fill="none" stroke="${THEME.curve}" stroke-width="${THEME.curveWidth}" stroke-linecap="round" stroke-linejoin="round"/>` : '') +
+    (d
+      ? `<path d="${d}" fill="none" stroke="${THEME.curve}" stroke-width="${THEME.curveWidth}" stroke-linecap="round" stroke-linejoin="round"/>`
+      : '') +
     `<g fill="${THEME.point}">${dots}</g></svg>`
   );
 }

@@ -44,11 +44,24 @@ export function computeCoefficients(xy, opts, out, first = 0, last = Infinity, b
       if (k >= 1 && k + 2 < n) {
         // Interior segment: G is four consecutive points, no phantom, no wrap-around.
         const i = 2 * (k - 1);
-        x0 = xy[i]; y0 = xy[i + 1]; x1 = xy[i + 2]; y1 = xy[i + 3];
-        x2 = xy[i + 4]; y2 = xy[i + 5]; x3 = xy[i + 6]; y3 = xy[i + 7];
+        x0 = xy[i];
+        y0 = xy[i + 1];
+        x1 = xy[i + 2];
+        y1 = xy[i + 3];
+        x2 = xy[i + 4];
+        y2 = xy[i + 5];
+        x3 = xy[i + 6];
+        y3 = xy[i + 7];
       } else {
         segmentGeometry(xy, k, closed, ends, g);
-        x0 = g[0]; y0 = g[1]; x1 = g[2]; y1 = g[3]; x2 = g[4]; y2 = g[5]; x3 = g[6]; y3 = g[7];
+        x0 = g[0];
+        y0 = g[1];
+        x1 = g[2];
+        y1 = g[3];
+        x2 = g[4];
+        y2 = g[5];
+        x3 = g[6];
+        y3 = g[7];
       }
       // [a b c d]ᵀ = M_C · G, one coordinate at a time
       c[o] = m0 * x0 + m1 * x1 + m2 * x2 + m3 * x3;
@@ -79,7 +92,10 @@ function nonUniform(g, tension, alpha, c, o) {
   const dt2 = knotInterval(g[4], g[5], g[6], g[7], alpha);
   const k = 1 - tension;
   for (let axis = 0; axis < 2; axis++) {
-    const p0 = g[axis], p1 = g[2 + axis], p2 = g[4 + axis], p3 = g[6 + axis];
+    const p0 = g[axis],
+      p1 = g[2 + axis],
+      p2 = g[4 + axis],
+      p3 = g[6 + axis];
     // Tangents w.r.t. the knot parameter, times the segment's interval dt1 to make them per unit u.
     // A zero interval means coincident points; its difference quotient is taken as 0 (0/0 → 0).
     const m1 = k * dt1 * (q(p1 - p0, dt0) - q(p2 - p0, dt0 + dt1) + q(p2 - p1, dt1));

@@ -37,8 +37,12 @@ export function headingAt(coeffs, segments, closed, k, u) {
  */
 function localHeading(c, k, u) {
   const o = STRIDE * k;
-  const ax = c[o], bx = c[o + 1], cx = c[o + 2];
-  const ay = c[o + 4], by = c[o + 5], cy = c[o + 6];
+  const ax = c[o],
+    bx = c[o + 1],
+    cx = c[o + 2];
+  const ay = c[o + 4],
+    by = c[o + 5],
+    cy = c[o + 6];
   const scale = Math.abs(ax) + Math.abs(bx) + Math.abs(cx) + Math.abs(ay) + Math.abs(by) + Math.abs(cy);
   if (!(scale > 0)) return null;
   const eps = DEGENERATE * scale;

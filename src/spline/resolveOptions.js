@@ -1,4 +1,4 @@
-import { DEFAULTS, END_CONDITIONS } from './defaults.js';
+import { DEFAULTS } from './defaults.js';
 
 /**
  * @typedef {object} SplineOptions
@@ -70,7 +70,7 @@ function validate(options) {
   if (typeof closed !== 'boolean') {
     throw new TypeError(`closed must be a boolean, got ${describe(closed)}`);
   }
-  if (!END_CONDITIONS.includes(ends)) {
+  if (ends !== 'duplicate' && ends !== 'reflect') {
     throw new RangeError(`ends must be 'duplicate' or 'reflect', got ${describe(ends)}`);
   }
   if (typeof alpha !== 'number' || !(alpha >= 0 && alpha <= 1)) {

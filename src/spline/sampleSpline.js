@@ -4,6 +4,7 @@ import { resolveOptions } from './resolveOptions.js';
 import { isClosed, segmentCount } from './segmentCount.js';
 
 // Reused between calls so that sampling into a caller's `out` allocates nothing per frame.
+/** @type {Float64Array<ArrayBufferLike>} */
 let xyScratch = new Float64Array(0);
 // Segments are computed and sampled in blocks, so that their coefficients stay in the L1 cache.
 const BLOCK = 128;
@@ -70,8 +71,14 @@ export function writeSamples(coeffs, grain, target, first, last, base = 0) {
   let w = 2 * first * grain;
   for (let k = first; k <= last; k++) {
     const o = STRIDE * (k - base);
-    const ax = coeffs[o], bx = coeffs[o + 1], cx = coeffs[o + 2], dx = coeffs[o + 3];
-    const ay = coeffs[o + 4], by = coeffs[o + 5], cy = coeffs[o + 6], dy = coeffs[o + 7];
+    const ax = coeffs[o],
+      bx = coeffs[o + 1],
+      cx = coeffs[o + 2],
+      dx = coeffs[o + 3];
+    const ay = coeffs[o + 4],
+      by = coeffs[o + 5],
+      cy = coeffs[o + 6],
+      dy = coeffs[o + 7];
     target[w++] = dx;
     target[w++] = dy;
     for (let j = 1; j < grain; j++) {

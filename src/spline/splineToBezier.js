@@ -28,7 +28,9 @@ export function coefficientsToBezier(spline, out, which) {
     const o = STRIDE * k;
     const next = closed ? (k + 1) % n : k + 1;
     for (let axis = 0; axis < 2; axis++) {
-      const a = coeffs[o + 4 * axis], b = coeffs[o + 4 * axis + 1], c = coeffs[o + 4 * axis + 2];
+      const a = coeffs[o + 4 * axis],
+        b = coeffs[o + 4 * axis + 1],
+        c = coeffs[o + 4 * axis + 2];
       // End points are copied from the control points, not recomputed, so joints match exactly.
       const p0 = xy[2 * k + axis];
       const p1 = xy[2 * next + axis];

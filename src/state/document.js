@@ -87,12 +87,14 @@ export function validateDoc(value) {
   const ends = v.ends ?? DEFAULTS.ends;
   if (ends !== 'duplicate' && ends !== 'reflect') throw new Error(`ends must be "duplicate" or "reflect", got ${show(ends)}`);
   const alpha = v.alpha ?? DEFAULTS.alpha;
-  if (!Object.values(PARAMETRIZATIONS).includes(/** @type {number} */ (alpha))) {
+  if (!(/** @type {number[]} */ (Object.values(PARAMETRIZATIONS)).includes(/** @type {number} */ (alpha)))) {
     throw new Error(`alpha must be 0 (uniform), 0.5 (centripetal) or 1 (chordal), got ${show(alpha)}`);
   }
   const segments = closed && clean.length >= 3 ? clean.length : Math.max(0, clean.length - 1);
   if (segments * grain + 1 > LIMITS.maxSamples) {
-    throw new Error(`${clean.length} points at grain ${grain} make ${segments * grain + 1} samples, the limit is ${LIMITS.maxSamples}`);
+    throw new Error(
+      `${clean.length} points at grain ${grain} make ${segments * grain + 1} samples, the limit is ${LIMITS.maxSamples}`,
+    );
   }
   return freezeDoc({ points: clean, tension, grain, closed, ends, alpha: /** @type {number} */ (alpha) });
 }
@@ -143,7 +145,8 @@ export function serialize(doc, view) {
 export function deserialize(value) {
   if (!isPlainObject(value)) throw new Error(`not a Cardinal Path Studio file: expected a JSON object, got ${show(value)}`);
   const v = /** @type {Record<string, unknown>} */ (value);
-  if (v.format !== FORMAT) throw new Error(`not a Cardinal Path Studio file: "format" is ${show(v.format)}, expected "${FORMAT}"`);
+  if (v.format !== FORMAT)
+    throw new Error(`not a Cardinal Path Studio file: "format" is ${show(v.format)}, expected "${FORMAT}"`);
   if (v.version !== VERSION) throw new Error(`unsupported version ${show(v.version)}: this app reads version ${VERSION}`);
   return { doc: validateDoc(v), view: validateView(v.view) };
 }

@@ -38,7 +38,7 @@ export function decodeShare(hash) {
     throw new Error('the link is damaged (not valid data)');
   }
   if (!value || typeof value !== 'object' || value.v !== 1) throw new Error('the link is from another version');
-  if (!Array.isArray(value.p) || value.p.length % 2 !== 0) throw new Error('the link\'s points are damaged');
+  if (!Array.isArray(value.p) || value.p.length % 2 !== 0) throw new Error("the link's points are damaged");
   const points = [];
   for (let i = 0; i < value.p.length; i += 2) points.push({ x: value.p[i], y: value.p[i + 1] });
   return validateDoc({

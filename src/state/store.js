@@ -58,7 +58,8 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     if (next === state.doc) return;
     if (gestureStart === null) {
       const t = now();
-      const merging = mergeKey !== undefined && lastMerge?.key === mergeKey && t - lastMerge.time <= MERGE_WINDOW && past.length > 0;
+      const merging =
+        mergeKey !== undefined && lastMerge?.key === mergeKey && t - lastMerge.time <= MERGE_WINDOW && past.length > 0;
       if (!merging) past.push(state.doc);
       future.length = 0;
       lastMerge = mergeKey === undefined ? null : { key: mergeKey, time: t };
@@ -79,7 +80,10 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
 
   /** @param {number} x @param {number} y */
   function point(x, y) {
-    for (const [name, v] of [['x', x], ['y', y]]) {
+    for (const [name, v] of [
+      ['x', x],
+      ['y', y],
+    ]) {
       if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`${name} must be a finite number, got ${v}`);
       if (Math.abs(v) > LIMITS.maxCoordinate) throw new RangeError(`${name} is ${v}, outside ±${LIMITS.maxCoordinate}`);
     }
@@ -128,7 +132,12 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     deletePoint(index) {
       checkIndex(index);
       const points = state.doc.points.filter((_, i) => i !== index);
-      const selected = state.selected === index ? Math.min(index, points.length - 1) : state.selected > index ? state.selected - 1 : state.selected;
+      const selected =
+        state.selected === index
+          ? Math.min(index, points.length - 1)
+          : state.selected > index
+            ? state.selected - 1
+            : state.selected;
       edit(withDoc({ points }), { kind: 'doc' }, undefined, { selected: state.selected === -1 ? -1 : selected });
     },
 
@@ -196,7 +205,10 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       const { car: c } = state;
       if (c.playing) return;
       const atEnd = c.loop === 'once' && (c.direction > 0 ? c.fraction >= 1 : c.fraction <= 0);
-      set({ car: Object.freeze({ ...c, playing: true, ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1 } : {}) }) }, { kind: 'car' });
+      set(
+        { car: Object.freeze({ ...c, playing: true, ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1 } : {}) }) },
+        { kind: 'car' },
+      );
     },
 
     pause() {
@@ -215,7 +227,8 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
 
     /** @param {number} fraction ∈ [0, 1] of the path's length */
     scrubCar(fraction) {
-      if (typeof fraction !== 'number' || !Number.isFinite(fraction)) throw new TypeError(`fraction must be a finite number, got ${fraction}`);
+      if (typeof fraction !== 'number' || !Number.isFinite(fraction))
+        throw new TypeError(`fraction must be a finite number, got ${fraction}`);
       set({ car: Object.freeze({ ...state.car, fraction: Math.min(1, Math.max(0, fraction)) }) }, { kind: 'car' });
     },
 

@@ -40,7 +40,11 @@ export function startApp(doc, win) {
   const storage = createStorage(() => win.localStorage);
 
   const saved = storage.load();
-  let lang = pickLanguage(win.location.search, win.navigator.languages ?? [win.navigator.language], saved.status === 'ok' ? String(saved.extra.lang ?? '') : null);
+  let lang = pickLanguage(
+    win.location.search,
+    win.navigator.languages ?? [win.navigator.language],
+    saved.status === 'ok' ? String(saved.extra.lang ?? '') : null,
+  );
   let t = translator(lang);
 
   let statusTimer = 0;
@@ -201,7 +205,10 @@ export function startApp(doc, win) {
 
   store.subscribe((state, change) => {
     if (change.kind === 'move' || change.kind === 'doc') {
-      pending = pending === null || (pending.kind === 'move' && change.kind === 'move' && pending.index === change.index) ? change : { kind: 'doc' };
+      pending =
+        pending === null || (pending.kind === 'move' && change.kind === 'move' && pending.index === change.index)
+          ? change
+          : { kind: 'doc' };
     }
     if (change.kind !== 'ui' && change.kind !== 'car') scheduleSave();
     if (change.kind === 'car' || change.kind === 'carSettings') {
@@ -264,7 +271,11 @@ export function startApp(doc, win) {
       win.history.replaceState(null, '', hash);
       const url = win.location.href;
       const copy = win.navigator.clipboard?.writeText(url);
-      if (copy) copy.then(() => notify(t('status.linkCopied')), () => notify(t('status.linkReady')));
+      if (copy)
+        copy.then(
+          () => notify(t('status.linkCopied')),
+          () => notify(t('status.linkReady')),
+        );
       else notify(t('status.linkReady'));
     },
     switchLanguage: () => {
@@ -297,7 +308,13 @@ export function startApp(doc, win) {
     panel = createPanel(t, handlers);
     matrix = createMatrixPanel(t);
     carPanel = createCarPanel(t, carHandlers);
-    const langButton = h('button', { type: 'button', class: 'lang', 'data-action': 'lang', 'aria-label': t('lang.label'), text: t('lang.switch') });
+    const langButton = h('button', {
+      type: 'button',
+      class: 'lang',
+      'data-action': 'lang',
+      'aria-label': t('lang.label'),
+      text: t('lang.switch'),
+    });
     langButton.addEventListener('click', handlers.switchLanguage);
     panelHost.replaceChildren(
       h('header', { class: 'panel-header' }, [h('h1', { text: t('app.title') }), langButton]),

@@ -14,7 +14,7 @@ export function createAutomation({ store, loadExample, extraState = () => ({}) }
     /** @returns {Record<string, unknown>} a plain, detached copy of the state */
     getState() {
       const { doc, view, selected } = store.getState();
-      const { format, version, ...rest } = serialize(doc, view);
+      const { format: _format, version: _version, ...rest } = serialize(doc, view);
       return structuredClone({ ...rest, selected, canUndo: store.canUndo(), canRedo: store.canRedo(), ...extraState() });
     },
     /**

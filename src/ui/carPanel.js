@@ -23,7 +23,11 @@ export function createCarPanel(t, on) {
 
   /** @param {'loop' | 'mode'} key @param {string[]} options */
   const choice = (key, options) => {
-    const select = h('select', { id: `car-${key}` }, options.map((o) => h('option', { value: o, text: t(`car.${key}.${o}`) })));
+    const select = h(
+      'select',
+      { id: `car-${key}` },
+      options.map((o) => h('option', { value: o, text: t(`car.${key}.${o}`) })),
+    );
     select.addEventListener('change', () => on.setCar({ [key]: select.value }));
     return select;
   };
@@ -76,7 +80,11 @@ export function createCarPanel(t, on) {
       if (loop.value !== car.loop) loop.value = car.loop;
       if (mode.value !== car.mode) mode.value = car.mode;
       if (document.activeElement !== progress) progress.value = String(car.fraction);
-      readout.textContent = t('car.readout', { distance: pose.distance.toFixed(0), length: pose.length.toFixed(0), speed: actualSpeed.toFixed(0) });
+      readout.textContent = t('car.readout', {
+        distance: pose.distance.toFixed(0),
+        length: pose.length.toFixed(0),
+        speed: actualSpeed.toFixed(0),
+      });
     },
   };
 }

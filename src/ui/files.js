@@ -33,6 +33,6 @@ export async function readJsonFile(file) {
   try {
     return JSON.parse(text);
   } catch (e) {
-    throw new Error(`the file is not valid JSON (${/** @type {Error} */ (e).message})`);
+    throw new Error(`the file is not valid JSON (${/** @type {Error} */ (e).message})`, { cause: e });
   }
 }

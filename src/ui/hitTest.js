@@ -66,9 +66,17 @@ export function nearestOnCurve(derived, x, y) {
   let fb = dist(b);
   for (let iter = 0; iter < 40; iter++) {
     if (fa < fb) {
-      hi = b; b = a; fb = fa; a = hi - phi * (hi - lo); fa = dist(a);
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - phi * (hi - lo);
+      fa = dist(a);
     } else {
-      lo = a; a = b; fa = fb; b = lo + phi * (hi - lo); fb = dist(b);
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + phi * (hi - lo);
+      fb = dist(b);
     }
   }
   const u = (lo + hi) / 2;
@@ -78,8 +86,12 @@ export function nearestOnCurve(derived, x, y) {
 
 /** @param {Float64Array} s @param {number} i @param {number} x @param {number} y */
 function distanceToChord(s, i, x, y) {
-  const ax = s[2 * i], ay = s[2 * i + 1], bx = s[2 * i + 2], by = s[2 * i + 3];
-  const dx = bx - ax, dy = by - ay;
+  const ax = s[2 * i],
+    ay = s[2 * i + 1],
+    bx = s[2 * i + 2],
+    by = s[2 * i + 3];
+  const dx = bx - ax,
+    dy = by - ay;
   const len2 = dx * dx + dy * dy;
   const t = len2 > 0 ? Math.max(0, Math.min(1, ((x - ax) * dx + (y - ay) * dy) / len2)) : 0;
   return Math.hypot(ax + t * dx - x, ay + t * dy - y);

@@ -49,7 +49,11 @@ export function attachKeyboard(canvas, store, notify) {
   document.addEventListener('keydown', (e) => {
     if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
     const target = /** @type {HTMLElement | null} */ (e.target);
-    if (target && (target.tagName === 'TEXTAREA' || (target.tagName === 'INPUT' && /** @type {HTMLInputElement} */ (target).type === 'text'))) return;
+    if (
+      target &&
+      (target.tagName === 'TEXTAREA' || (target.tagName === 'INPUT' && /** @type {HTMLInputElement} */ (target).type === 'text'))
+    )
+      return;
     const key = e.key.toLowerCase();
     if (key === 'z' && !e.shiftKey) {
       e.preventDefault();

@@ -30,8 +30,10 @@ export function createMatrixPanel(t) {
     update(state, derived) {
       const { tension } = state.doc;
       const { spline } = derived;
-      const k = state.hoverSegment >= 0 ? state.hoverSegment : state.selected >= 0 ? Math.min(state.selected, spline.segments - 1) : -1;
-      const coeffKey = k >= 0 && k < spline.segments ? Array.from(spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8)).join(',') : '';
+      const k =
+        state.hoverSegment >= 0 ? state.hoverSegment : state.selected >= 0 ? Math.min(state.selected, spline.segments - 1) : -1;
+      const coeffKey =
+        k >= 0 && k < spline.segments ? Array.from(spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8)).join(',') : '';
       const key = `${tension}|${state.doc.alpha}|${k}|${coeffKey}`;
       if (key === lastKey) return;
       lastKey = key;
@@ -40,7 +42,13 @@ export function createMatrixPanel(t) {
       sLine.textContent = t('matrix.s', { s: fmt(s) });
       const m = cardinalMatrix(tension);
       matrix.replaceChildren(
-        ...[0, 1, 2, 3].map((r) => h('tr', {}, [0, 1, 2, 3].map((c) => h('td', { text: fmt(m[4 * r + c]) })))),
+        ...[0, 1, 2, 3].map((r) =>
+          h(
+            'tr',
+            {},
+            [0, 1, 2, 3].map((c) => h('td', { text: fmt(m[4 * r + c]) })),
+          ),
+        ),
       );
 
       if (k < 0 || k >= spline.segments) {
@@ -69,18 +77,22 @@ export function createMatrixPanel(t) {
       );
       const horner = (/** @type {string} */ axis, /** @type {number} */ o) =>
         `${axis}(u) = ((${fmt(c[o])}·u + ${fmt(c[o + 1])})·u + ${fmt(c[o + 2])})·u + ${fmt(c[o + 3])}`;
-      segment.replaceChildren(
+      const children = [
         h('h3', { text: t('matrix.segment', { k, k1: spline.closed ? (k + 1) % n : k + 1 }) }),
         h('p', { class: 'mono', text: t('matrix.geometry') }),
         h('table', { class: 'geometry' }, gRows),
         h('p', { class: 'mono', text: t('matrix.coefficients') }),
-        h('table', { class: 'coefficients' }, [h('tr', {}, [h('th'), h('th', { text: 'x' }), h('th', { text: 'y' })]), ...coeffRows]),
+        h('table', { class: 'coefficients' }, [
+          h('tr', {}, [h('th'), h('th', { text: 'x' }), h('th', { text: 'y' })]),
+          ...coeffRows,
+        ]),
         state.doc.alpha !== 0 ? h('p', { class: 'hint', text: t('matrix.nonuniform') }) : null,
         h('p', { class: 'mono', text: t('matrix.horner') }),
         h('p', { class: 'mono', 'data-matrix': 'horner-x', text: horner('x', 0) }),
         h('p', { class: 'mono', 'data-matrix': 'horner-y', text: horner('y', 4) }),
         h('p', { class: 'hint', text: t('matrix.source') }),
-      );
+      ];
+      segment.replaceChildren(...children.filter((c) => c !== null));
     },
   };
 }

@@ -105,7 +105,14 @@ export function createPanel(t, on) {
 
   const [curveToggle, ...viewToggles] = toggles;
   const element = h('div', { class: 'panel-body' }, [
-    h('section', {}, [h('h2', { text: t('section.curve') }), ...sliders, curveToggle, choices[0], choices[1], button('generate', on.generate)]),
+    h('section', {}, [
+      h('h2', { text: t('section.curve') }),
+      ...sliders,
+      curveToggle,
+      choices[0],
+      choices[1],
+      button('generate', on.generate),
+    ]),
     h('section', {}, [h('h2', { text: t('section.show') }), choices[2], ...viewToggles]),
     h('section', {}, [
       h('h2', { text: t('section.edit') }),
@@ -126,7 +133,10 @@ export function createPanel(t, on) {
         fileInput,
         button('share', on.share),
       ]),
-      h('p', { class: 'hint', text: t('limits', { points: LIMITS.maxPoints, samples: LIMITS.maxSamples, coord: LIMITS.maxCoordinate }) }),
+      h('p', {
+        class: 'hint',
+        text: t('limits', { points: LIMITS.maxPoints, samples: LIMITS.maxSamples, coord: LIMITS.maxCoordinate }),
+      }),
     ]),
   ]);
   const importLabel = /** @type {HTMLElement} */ (element.querySelector('label[for="import-file"]'));

@@ -5,9 +5,21 @@ import { createCar, MAX_DT } from '../../src/car/carState.js';
 import { fractionOfSample, labSamplesPerFrame } from '../../src/car/labStepping.js';
 import { createPath, sampleSpline } from '../../src/spline/index.js';
 
-const road = [{ x: 0, y: 300 }, { x: 150, y: 100 }, { x: 300, y: 300 }, { x: 450, y: 100 }, { x: 600, y: 300 }];
-const line = [{ x: 0, y: 0 }, { x: 1000, y: 0 }];
-const circle = Array.from({ length: 12 }, (_, i) => ({ x: 300 + 200 * Math.cos((i / 12) * 2 * Math.PI), y: 300 + 200 * Math.sin((i / 12) * 2 * Math.PI) }));
+const road = [
+  { x: 0, y: 300 },
+  { x: 150, y: 100 },
+  { x: 300, y: 300 },
+  { x: 450, y: 100 },
+  { x: 600, y: 300 },
+];
+const line = [
+  { x: 0, y: 0 },
+  { x: 1000, y: 0 },
+];
+const circle = Array.from({ length: 12 }, (_, i) => ({
+  x: 300 + 200 * Math.cos((i / 12) * 2 * Math.PI),
+  y: 300 + 200 * Math.sin((i / 12) * 2 * Math.PI),
+}));
 
 /** Drives `frames` steps of `dt` and returns the arc-length distance covered in each. */
 function distances(path, car, dt, frames, grain = 20) {
@@ -97,10 +109,14 @@ describe('advance by arc length', () => {
 
   it('wraps in loop mode and stops at the end once', () => {
     const path = createPath(line);
-    const looped = advance({ ...createCar({ speed: 1000, loop: 'loop' }), playing: true, fraction: 0.95 }, 0.1, path, { grain: 20 });
+    const looped = advance({ ...createCar({ speed: 1000, loop: 'loop' }), playing: true, fraction: 0.95 }, 0.1, path, {
+      grain: 20,
+    });
     expect(looped.fraction).toBeCloseTo(0.05, 9);
     expect(looped.playing).toBe(true);
-    const once = advance({ ...createCar({ speed: 1000, loop: 'once' }), playing: true, fraction: 0.95 }, 0.1, path, { grain: 20 });
+    const once = advance({ ...createCar({ speed: 1000, loop: 'once' }), playing: true, fraction: 0.95 }, 0.1, path, {
+      grain: 20,
+    });
     expect(once).toMatchObject({ fraction: 1, playing: false });
     expect(ends(-5, 100, -1, 'pingpong')).toEqual({ s: 5, direction: 1, playing: true });
   });
@@ -120,7 +136,13 @@ describe('advance by arc length', () => {
   });
 
   it('keeps a finite, sensible heading at coincident points', () => {
-    const pts = [{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 100 }];
+    const pts = [
+      { x: 0, y: 0 },
+      { x: 100, y: 0 },
+      { x: 100, y: 0 },
+      { x: 100, y: 0 },
+      { x: 100, y: 100 },
+    ];
     const path = createPath(pts, { tension: 1 });
     let car = { ...createCar({ speed: 60, loop: 'once' }), playing: true };
     for (let i = 0; i < 400 && car.playing; i++) {
@@ -149,7 +171,13 @@ describe('the lab motion', () => {
   it('swings in speed with the sample spacing, where arc length stays flat', () => {
     const grain = 8;
     const path = createPath(road, { grain, tension: 0 });
-    const lab = distances(path, { ...createCar({ speed: 100, mode: 'lab', loop: 'once' }), playing: true }, 1 / 60, 30, grain).out;
+    const lab = distances(
+      path,
+      { ...createCar({ speed: 100, mode: 'lab', loop: 'once' }), playing: true },
+      1 / 60,
+      30,
+      grain,
+    ).out;
     const arc = distances(path, { ...createCar({ speed: 100, loop: 'once' }), playing: true }, 1 / 60, 30, grain).out;
     const spread = (xs) => Math.max(...xs) / Math.min(...xs);
     expect(spread(lab)).toBeGreaterThan(1.2);

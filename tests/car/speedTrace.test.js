@@ -7,7 +7,11 @@ describe('createSpeedTrace', () => {
     for (let i = 1; i <= 5; i++) trace.push(i / 10, i * 100);
     const seen = [];
     trace.forEach((f, v) => seen.push([f, v]));
-    expect(seen).toEqual([[0.3, 300], [0.4, 400], [0.5, 500]]);
+    expect(seen).toEqual([
+      [0.3, 300],
+      [0.4, 400],
+      [0.5, 500],
+    ]);
     trace.clear();
     expect(trace.count).toBe(0);
   });

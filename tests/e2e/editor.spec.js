@@ -64,7 +64,8 @@ test.describe('editing points', () => {
     // a point on segment 2, found by sampling the curve in the page
     const onCurve = await page.evaluate(() => {
       const s = /** @type {any} */ (window).cardinal.getState();
-      const a = s.points[2], b = s.points[3];
+      const a = s.points[2],
+        b = s.points[3];
       return { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
     });
     // move onto the curve near the chord midpoint: the nearest curve point is within a few px
@@ -193,7 +194,7 @@ test.describe('controls', () => {
     expect(await state(page)).toMatchObject({ grain: 45, closed: true, ends: 'reflect', alpha: 0.5 });
   });
 
-  test('the matrix panel shows M_C with s filled in and a segment\'s coefficients', async ({ page }) => {
+  test("the matrix panel shows M_C with s filled in and a segment's coefficients", async ({ page }) => {
     await openApp(page);
     await page.locator('#ctl-tension').fill('0.2');
     await nextFrame(page);

@@ -2,7 +2,17 @@ import { expect, nextFrame, openApp, state, test } from './fixtures.js';
 
 test('a reload restores the work', async ({ page }) => {
   await openApp(page);
-  await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ points: [{ x: 100, y: 100 }, { x: 300, y: 250 }, { x: 500, y: 120 }], tension: 0.8, grain: 7 }));
+  await page.evaluate(() =>
+    /** @type {any} */ (window).cardinal.setState({
+      points: [
+        { x: 100, y: 100 },
+        { x: 300, y: 250 },
+        { x: 500, y: 120 },
+      ],
+      tension: 0.8,
+      grain: 7,
+    }),
+  );
   await page.clock.runFor(1000); // past the autosave interval
   const saved = await state(page);
   await page.reload();
@@ -15,7 +25,9 @@ test('a reload restores the work', async ({ page }) => {
 });
 
 test('corrupt saved data is ignored with a notice and the example loads', async ({ page }) => {
-  await page.addInitScript(() => localStorage.setItem('cardinal-path-studio', '{"format":"cardinal-path-studio","version":1,"points":[{"x":"oops"}]}'));
+  await page.addInitScript(() =>
+    localStorage.setItem('cardinal-path-studio', '{"format":"cardinal-path-studio","version":1,"points":[{"x":"oops"}]}'),
+  );
   await openApp(page);
   await expect(page.locator('#status')).toContainText('The saved work could not be read (points[0].x is not a finite number');
   expect((await state(page)).points.length).toBeGreaterThanOrEqual(6);
@@ -37,18 +49,34 @@ test('a failing save shows a warning and the work stays in memory', async ({ pag
 test('a bad import file shows the message and changes nothing', async ({ page }) => {
   await openApp(page);
   const before = await state(page);
-  await page.locator('#import-file').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"format":"cardinal-path-studio","version":1,"points":[{"x":1,"y":2},{"x":"NaN","y":3}]}') });
-  await expect(page.locator('#status')).toHaveText('Import failed: points[1].x is not a finite number (got "NaN"). Your work is unchanged.');
+  await page.locator('#import-file').setInputFiles({
+    name: 'bad.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from('{"format":"cardinal-path-studio","version":1,"points":[{"x":1,"y":2},{"x":"NaN","y":3}]}'),
+  });
+  await expect(page.locator('#status')).toHaveText(
+    'Import failed: points[1].x is not a finite number (got "NaN"). Your work is unchanged.',
+  );
   expect(await state(page)).toEqual(before);
   const png = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0]);
   await page.locator('#import-file').setInputFiles({ name: 'picture.json', mimeType: 'application/json', buffer: png });
-  await expect(page.locator('#status')).toHaveText('Import failed: this is a PNG image, not a JSON file. Your work is unchanged.');
+  await expect(page.locator('#status')).toHaveText(
+    'Import failed: this is a PNG image, not a JSON file. Your work is unchanged.',
+  );
   expect(await state(page)).toEqual(before);
 });
 
 test('JSON export and import round-trip the work and its settings', async ({ page }) => {
   await openApp(page);
-  await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.3, closed: true, ends: 'reflect', alpha: 1, view: { showSamples: true } }));
+  await page.evaluate(() =>
+    /** @type {any} */ (window).cardinal.setState({
+      tension: 0.3,
+      closed: true,
+      ends: 'reflect',
+      alpha: 1,
+      view: { showSamples: true },
+    }),
+  );
   const saved = await state(page);
   const download = page.waitForEvent('download');
   await page.click('[data-action="export.json"]');
@@ -64,7 +92,16 @@ test('JSON export and import round-trip the work and its settings', async ({ pag
 
 test('a JSON file dropped on the canvas is imported', async ({ page }) => {
   await openApp(page);
-  const json = JSON.stringify({ format: 'cardinal-path-studio', version: 1, points: [{ x: 10, y: 10 }, { x: 200, y: 200 }], tension: 0.4, grain: 9 });
+  const json = JSON.stringify({
+    format: 'cardinal-path-studio',
+    version: 1,
+    points: [
+      { x: 10, y: 10 },
+      { x: 200, y: 200 },
+    ],
+    tension: 0.4,
+    grain: 9,
+  });
   const transfer = await page.evaluateHandle((text) => {
     const dt = new DataTransfer();
     dt.items.add(new File([text], 'dropped.json', { type: 'application/json' }));
@@ -72,7 +109,14 @@ test('a JSON file dropped on the canvas is imported', async ({ page }) => {
   }, json);
   await page.locator('#stage').dispatchEvent('drop', { dataTransfer: transfer });
   await expect(page.locator('#status')).toHaveText('Imported dropped.json');
-  expect(await state(page)).toMatchObject({ points: [{ x: 10, y: 10 }, { x: 200, y: 200 }], tension: 0.4, grain: 9 });
+  expect(await state(page)).toMatchObject({
+    points: [
+      { x: 10, y: 10 },
+      { x: 200, y: 200 },
+    ],
+    tension: 0.4,
+    grain: 9,
+  });
 });
 
 test('SVG and PNG export produce the curve', async ({ page }) => {

@@ -5,11 +5,22 @@ import { createDeriver } from '../../src/state/derive.js';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
 import { fakeContext, named } from './fakeContext.js';
 
-const points = [{ x: 10, y: 10 }, { x: 100, y: 80 }, { x: 200, y: 20 }, { x: 300, y: 90 }];
+const points = [
+  { x: 10, y: 10 },
+  { x: 100, y: 80 },
+  { x: 200, y: 20 },
+  { x: 300, y: 90 },
+];
 const frame = { width: 400, height: 300, t: (key, vars) => `${key}${vars ? JSON.stringify(vars) : ''}` };
 
 function draw(view = {}, docSettings = {}, extra = {}) {
-  const state = { doc: makeDoc(points, docSettings), view: { ...DEFAULT_VIEW, ...view }, selected: -1, hoverSegment: -1, ...extra };
+  const state = {
+    doc: makeDoc(points, docSettings),
+    view: { ...DEFAULT_VIEW, ...view },
+    selected: -1,
+    hoverSegment: -1,
+    ...extra,
+  };
   const derived = createDeriver()(state);
   const ctx = fakeContext();
   render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, frame);
@@ -32,7 +43,10 @@ describe('render', () => {
 
   it('draws the samples, tangents, handles and phantoms only when asked', () => {
     const off = draw({ showPolygon: false });
-    const on = draw({ showPolygon: false, showSamples: true, showTangents: true, showHandles: true, showPhantoms: true }, { grain: 4 });
+    const on = draw(
+      { showPolygon: false, showSamples: true, showTangents: true, showHandles: true, showPhantoms: true },
+      { grain: 4 },
+    );
     // control points: 4 arcs; samples: 13 more; phantom rings: 2 more
     expect(named(off.calls, 'arc')).toHaveLength(4);
     expect(named(on.calls, 'arc')).toHaveLength(4 + 13 + 2);
@@ -42,7 +56,9 @@ describe('render', () => {
 
   it('draws five ghost curves and a legend when comparing tensions', () => {
     const { calls } = draw({ compare: true, showPolygon: false });
-    expect(named(calls, 'fillText').map((c) => c[1])).toEqual([0, 0.25, 0.5, 0.75, 1].map((t) => `legend.tension{"tension":"${t.toFixed(2)}"}`));
+    expect(named(calls, 'fillText').map((c) => c[1])).toEqual(
+      [0, 0.25, 0.5, 0.75, 1].map((t) => `legend.tension{"tension":"${t.toFixed(2)}"}`),
+    );
   });
 
   it('rings the selected point and invites a click on an empty canvas', () => {
@@ -55,10 +71,23 @@ describe('render', () => {
   });
 
   it('never draws NaN, even for coincident points', () => {
-    const state = { doc: makeDoc([{ x: 5, y: 5 }, { x: 5, y: 5 }, { x: 5, y: 5 }], { tension: 1 }), view: { ...DEFAULT_VIEW, showTangents: true, showHandles: true, showPhantoms: true, showSamples: true }, selected: 0, hoverSegment: 1 };
+    const state = {
+      doc: makeDoc(
+        [
+          { x: 5, y: 5 },
+          { x: 5, y: 5 },
+          { x: 5, y: 5 },
+        ],
+        { tension: 1 },
+      ),
+      view: { ...DEFAULT_VIEW, showTangents: true, showHandles: true, showPhantoms: true, showSamples: true },
+      selected: 0,
+      hoverSegment: 1,
+    };
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
-    for (const call of ctx.calls) for (const arg of call.slice(1)) if (typeof arg === 'number') expect(Number.isFinite(arg)).toBe(true);
+    for (const call of ctx.calls)
+      for (const arg of call.slice(1)) if (typeof arg === 'number') expect(Number.isFinite(arg)).toBe(true);
   });
 });
 

@@ -36,7 +36,7 @@ describe('cardinalMatrix', () => {
     for (const t of [-3, -0.5, 0, 0.3, 1, 2.5]) {
       const m = cardinalMatrix(t);
       const sums = [0, 1, 2, 3].map((r) => m[4 * r] + m[4 * r + 1] + m[4 * r + 2] + m[4 * r + 3]);
-      expect(sums.map((v) => Math.abs(v) < 1e-12 ? 0 : v)).toEqual([0, 0, 0, 1]);
+      expect(sums.map((v) => (Math.abs(v) < 1e-12 ? 0 : v))).toEqual([0, 0, 0, 1]);
       expect(m.every(Number.isFinite)).toBe(true);
     }
   });

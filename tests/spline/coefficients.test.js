@@ -1,12 +1,24 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { computeCoefficients, readPoints, resolveOptions, segmentGeometry, STRIDE, tangentOnSegment } from '../../src/spline/index.js';
+import {
+  computeCoefficients,
+  readPoints,
+  resolveOptions,
+  segmentGeometry,
+  STRIDE,
+  tangentOnSegment,
+} from '../../src/spline/index.js';
 import { spreadPointsArb } from './helpers.js';
 
 describe('computeCoefficients', () => {
   it('matches one segment worked by hand (τ = 0.5, s = 1/4)', () => {
     // p_{k−1} = (0,0), p_k = (1,0), p_{k+1} = (2,1), p_{k+2} = (3,1); segment 1 of 4 points.
-    const xy = readPoints([[0, 0], [1, 0], [2, 1], [3, 1]]);
+    const xy = readPoints([
+      [0, 0],
+      [1, 0],
+      [2, 1],
+      [3, 1],
+    ]);
     const c = computeCoefficients(xy, resolveOptions({ tension: 0.5 }));
     // x: a = −¼·0 + 1.75·1 − 1.75·2 + ¼·3 = −1, b = ½·0 − 2.75 + 5 − ¾ = 1.5, c = ¼·(2 − 0) = 0.5, d = 1
     // y: a = 0 + 0 − 1.75 + 0.25 = −1.5,       b = 0 + 0 + 2.5 − 0.25 = 2.25, c = 0.25,           d = 0
@@ -14,7 +26,13 @@ describe('computeCoefficients', () => {
   });
 
   it('gives the Cardinal end tangents s·(p_{k+1} − p_{k−1}) at α = 0', () => {
-    const pts = [[0, 0], [40, 10], [90, -20], [130, 60], [200, 0]];
+    const pts = [
+      [0, 0],
+      [40, 10],
+      [90, -20],
+      [130, 60],
+      [200, 0],
+    ];
     const xy = readPoints(pts);
     for (const tension of [0, 0.3, 1, -0.5]) {
       const s = (1 - tension) / 2;
@@ -31,7 +49,13 @@ describe('computeCoefficients', () => {
 
   it('is the uniform form when the non-uniform formula has equal knot intervals', () => {
     // α > 0 with every chord of length 1: all knot intervals are 1, so the curve is the uniform one.
-    const pts = [[0, 0], [1, 0], [1, 1], [2, 1], [2, 2]];
+    const pts = [
+      [0, 0],
+      [1, 0],
+      [1, 1],
+      [2, 1],
+      [2, 2],
+    ];
     const xy = readPoints(pts);
     const u = computeCoefficients(xy, resolveOptions({ tension: 0.3, alpha: 0 }));
     const c = computeCoefficients(xy, resolveOptions({ tension: 0.3, alpha: 0.5 }));
@@ -40,7 +64,11 @@ describe('computeCoefficients', () => {
   });
 
   it('makes phantom end points as asked', () => {
-    const xy = readPoints([[0, 0], [10, 0], [20, 5]]);
+    const xy = readPoints([
+      [0, 0],
+      [10, 0],
+      [20, 5],
+    ]);
     const g = new Float64Array(8);
     expect(segmentGeometry(xy, 0, false, 'duplicate', g)).toBe(1);
     expect(Array.from(g.subarray(0, 2))).toEqual([0, 0]);

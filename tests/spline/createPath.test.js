@@ -18,8 +18,21 @@ function denseLength(pts, opts, steps = 100000) {
   return total;
 }
 
-const road = [{ x: 60, y: 300 }, { x: 200, y: 120 }, { x: 360, y: 320 }, { x: 520, y: 110 }, { x: 700, y: 280 }, { x: 760, y: 120 }];
-const zigzag = [{ x: 0, y: 0 }, { x: 100, y: 200 }, { x: 120, y: 0 }, { x: 220, y: 200 }, { x: 240, y: 0 }];
+const road = [
+  { x: 60, y: 300 },
+  { x: 200, y: 120 },
+  { x: 360, y: 320 },
+  { x: 520, y: 110 },
+  { x: 700, y: 280 },
+  { x: 760, y: 120 },
+];
+const zigzag = [
+  { x: 0, y: 0 },
+  { x: 100, y: 200 },
+  { x: 120, y: 0 },
+  { x: 220, y: 200 },
+  { x: 240, y: 0 },
+];
 
 describe('createPath', () => {
   it.each([
@@ -78,7 +91,10 @@ describe('createPath', () => {
     expect(createPath([]).length).toBe(0);
     expect(createPath([]).pointAt(3)).toEqual({ x: 0, y: 0, angle: 0, segment: 0, u: 0 });
     expect(createPath([[4, 5]]).pointAt(0)).toMatchObject({ x: 4, y: 5, angle: 0 });
-    const two = createPath([[0, 0], [30, 40]]);
+    const two = createPath([
+      [0, 0],
+      [30, 40],
+    ]);
     expect(two.length).toBeCloseTo(50, 9);
     expect(two.pointAt(25).x).toBeCloseTo(15, 6);
     expect(two.pointAt(25).angle).toBeCloseTo(Math.atan2(40, 30), 12);
@@ -86,17 +102,38 @@ describe('createPath', () => {
 
   it('falls back to the nearest real direction where the tangent vanishes', () => {
     // τ = 1 with duplicated ends: zero tangent at every control point.
-    const path = createPath([[0, 0], [100, 0], [100, 100]], { tension: 1 });
+    const path = createPath(
+      [
+        [0, 0],
+        [100, 0],
+        [100, 100],
+      ],
+      { tension: 1 },
+    );
     expect(path.pointAt(0).angle).toBeCloseTo(0, 12);
     expect(path.pointAt(99.999).angle).toBeCloseTo(0, 9); // arriving at the corner (100, 0) heading +x
     expect(path.pointAt(100.001).angle).toBeCloseTo(Math.PI / 2, 9); // leaving it heading +y
     expect(path.pointAt(path.length).angle).toBeCloseTo(Math.PI / 2, 12);
     // coincident points: a zero-length segment in the middle
-    const dup = createPath([[0, 0], [50, 0], [50, 0], [50, 80]]);
+    const dup = createPath([
+      [0, 0],
+      [50, 0],
+      [50, 0],
+      [50, 80],
+    ]);
     const mid = dup.pointAt(dup.distanceAt(1, 0.5));
     expect(Number.isFinite(mid.angle)).toBe(true);
     // everything on one spot
-    expect(createPath([[3, 3], [3, 3], [3, 3]], { closed: true }).pointAt(0).angle).toBe(0);
+    expect(
+      createPath(
+        [
+          [3, 3],
+          [3, 3],
+          [3, 3],
+        ],
+        { closed: true },
+      ).pointAt(0).angle,
+    ).toBe(0);
   });
 
   it('is at least the sum of the chords between control points (property)', () => {

@@ -25,7 +25,11 @@ function recorder() {
 /** Interior segments 1 … n − 3, where no phantom point is involved. */
 function compareInterior(pts, curve, ours) {
   const ctx = recorder();
-  line().x((p) => p.x).y((p) => p.y).curve(curve).context(/** @type {any} */ (ctx))(pts);
+  line()
+    .x((p) => p.x)
+    .y((p) => p.y)
+    .curve(curve)
+    .context(/** @type {any} */ (ctx))(pts);
   // d3 emits one Bézier per segment, in order (its first and last are its own end rules).
   expect(ctx.curves.length).toBe(pts.length - 1);
   const scale = 1e-9 * Math.max(1, ...pts.map((p) => Math.abs(p.x) + Math.abs(p.y)));
@@ -54,7 +58,14 @@ describe('d3-shape cross-check', () => {
   });
 
   it('matches curveCatmullRom.alpha(1), the chordal form', () => {
-    const pts = [{ x: 0, y: 0 }, { x: 10, y: 80 }, { x: 200, y: 90 }, { x: 210, y: 0 }, { x: 400, y: 30 }, { x: 420, y: 300 }];
+    const pts = [
+      { x: 0, y: 0 },
+      { x: 10, y: 80 },
+      { x: 200, y: 90 },
+      { x: 210, y: 0 },
+      { x: 400, y: 30 },
+      { x: 420, y: 300 },
+    ];
     compareInterior(pts, curveCatmullRom.alpha(1), splineToBezier(pts, { tension: 0, alpha: 1 }));
   });
 });

@@ -7,8 +7,7 @@ export const coord = fc.oneof(
 );
 
 /** @param {number} min @param {number} max */
-export const pointsArb = (min = 2, max = 12) =>
-  fc.array(fc.record({ x: coord, y: coord }), { minLength: min, maxLength: max });
+export const pointsArb = (min = 2, max = 12) => fc.array(fc.record({ x: coord, y: coord }), { minLength: min, maxLength: max });
 
 export const optionsArb = fc.record({
   tension: fc.double({ min: -0.5, max: 1.5, noNaN: true }),

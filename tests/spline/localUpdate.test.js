@@ -61,7 +61,11 @@ describe('local control', () => {
   });
 
   it('rejects a bad index or coordinate and changes nothing', () => {
-    const spline = buildSpline([[0, 0], [1, 1], [2, 0]]);
+    const spline = buildSpline([
+      [0, 0],
+      [1, 1],
+      [2, 0],
+    ]);
     const copy = spline.coeffs.slice();
     expect(() => moveSplinePoint(spline, 3, 0, 0)).toThrow('index must be an integer in [0, 2], got 3');
     expect(() => moveSplinePoint(spline, 1, NaN, 0)).toThrow('x is NaN');

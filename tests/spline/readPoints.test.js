@@ -19,9 +19,23 @@ describe('readPoints', () => {
   });
 
   it.each([
-    [[{ x: 0, y: 0 }, { x: 1, y: 1 }, { x: 2, y: 2 }, { x: 3, y: NaN }], 'points[3].y is NaN'],
+    [
+      [
+        { x: 0, y: 0 },
+        { x: 1, y: 1 },
+        { x: 2, y: 2 },
+        { x: 3, y: NaN },
+      ],
+      'points[3].y is NaN',
+    ],
     [[{ x: Infinity, y: 0 }], 'points[0].x is Infinity'],
-    [[[0, 0], [1, '2']], "points[1][1] must be a finite number, got '2'"],
+    [
+      [
+        [0, 0],
+        [1, '2'],
+      ],
+      "points[1][1] must be a finite number, got '2'",
+    ],
     [[{ x: 1 }], 'points[0].y must be a finite number, got undefined'],
     [[null], 'points[0] must be {x, y} or [x, y], got null'],
     [[5], 'points[0] must be {x, y} or [x, y], got 5'],

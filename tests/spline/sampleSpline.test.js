@@ -10,10 +10,22 @@ import { allFinite, optionsArb, pointsArb, scaleOf } from './helpers.js';
 function labSpline(points, grain, tension) {
   function GetCardinalMatrix(a1) {
     const m = new Array(16);
-    m[0] = -a1; m[1] = 2.0 - a1; m[2] = a1 - 2; m[3] = a1;
-    m[4] = 2 * a1; m[5] = a1 - 3; m[8] = -a1; m[9] = 0;
-    m[12] = 0; m[13] = 1; m[6] = 3 - 2 * a1; m[7] = -a1;
-    m[10] = a1; m[11] = 0; m[14] = 0; m[15] = 0;
+    m[0] = -a1;
+    m[1] = 2.0 - a1;
+    m[2] = a1 - 2;
+    m[3] = a1;
+    m[4] = 2 * a1;
+    m[5] = a1 - 3;
+    m[8] = -a1;
+    m[9] = 0;
+    m[12] = 0;
+    m[13] = 1;
+    m[6] = 3 - 2 * a1;
+    m[7] = -a1;
+    m[10] = a1;
+    m[11] = 0;
+    m[14] = 0;
+    m[15] = 0;
     return m;
   }
   function Matrix(p0, p1, p2, p3, u, m) {
@@ -33,14 +45,20 @@ function labSpline(points, grain, tension) {
   const alpha = [];
   const m = GetCardinalMatrix((1 - tension) / 2);
   for (let i = 0; i < grain; i++) alpha[i] = (i * 1.0) / grain;
-  let kml = 0, k0 = 1, k1 = 2, k2 = 3;
+  let kml = 0,
+    k0 = 1,
+    k1 = 2,
+    k2 = 3;
   for (let i = 1; i < n0; i++) {
     for (let j = 0; j < grain; j++) {
       const cpx = Matrix(knots[kml][0], knots[k0][0], knots[k1][0], knots[k2][0], alpha[j], m);
       const cpy = Matrix(knots[kml][1], knots[k0][1], knots[k1][1], knots[k2][1], alpha[j], m);
       Spline.push([cpx, cpy]);
     }
-    kml++; k0++; k1++; k2++;
+    kml++;
+    k0++;
+    k1++;
+    k2++;
   }
   Spline.push(points[n0 - 1]);
   return Spline;
@@ -50,7 +68,13 @@ function labSpline(points, grain, tension) {
 const at = (s, i) => ({ x: s[2 * i], y: s[2 * i + 1] });
 
 describe('sampleSpline', () => {
-  const road = [{ x: 60, y: 300 }, { x: 200, y: 120 }, { x: 360, y: 320 }, { x: 520, y: 110 }, { x: 700, y: 280 }];
+  const road = [
+    { x: 60, y: 300 },
+    { x: 200, y: 120 },
+    { x: 360, y: 320 },
+    { x: 520, y: 110 },
+    { x: 700, y: 280 },
+  ];
 
   it('gives (n − 1)·grain + 1 samples open and n·grain + 1 closed', () => {
     expect(sampleSpline(road, { grain: 7 }).length).toBe(2 * (4 * 7 + 1));
@@ -71,7 +95,11 @@ describe('sampleSpline', () => {
 
   it.each([0, 0.2, 0.5, 0.8, 1])('equals the lab algorithm (fixed) with ends duplicate at τ = %f', (tension) => {
     for (const grain of [1, 5, 20, 45]) {
-      const lab = labSpline(road.map((p) => [p.x, p.y]), grain, tension);
+      const lab = labSpline(
+        road.map((p) => [p.x, p.y]),
+        grain,
+        tension,
+      );
       const ours = sampleSpline(road, { grain, tension, ends: 'duplicate' });
       expect(ours.length).toBe(2 * lab.length);
       lab.forEach(([x, y], i) => {
@@ -84,10 +112,24 @@ describe('sampleSpline', () => {
   it('handles 0, 1 and 2 points, and closed with fewer than 3 as open', () => {
     expect(sampleSpline([]).length).toBe(0);
     expect(Array.from(sampleSpline([{ x: 3, y: 4 }]))).toEqual([3, 4]);
-    const two = sampleSpline([{ x: 0, y: 0 }, { x: 10, y: 20 }], { grain: 4 });
+    const two = sampleSpline(
+      [
+        { x: 0, y: 0 },
+        { x: 10, y: 20 },
+      ],
+      { grain: 4 },
+    );
     expect(two.length).toBe(10);
     for (let i = 0; i < 5; i++) expect(two[2 * i + 1]).toBeCloseTo(2 * two[2 * i], 12);
-    expect(sampleSpline([[0, 0], [10, 20]], { grain: 4, closed: true })).toEqual(two);
+    expect(
+      sampleSpline(
+        [
+          [0, 0],
+          [10, 20],
+        ],
+        { grain: 4, closed: true },
+      ),
+    ).toEqual(two);
   });
 
   it('fills a large enough `out` and returns a view of it', () => {
@@ -107,7 +149,14 @@ describe('sampleSpline', () => {
   });
 
   it('rejects bad input with a message naming the place', () => {
-    expect(() => sampleSpline([{ x: 0, y: 0 }, { x: 1, y: 1 }, { x: 2, y: 2 }, { x: 3, y: NaN }])).toThrow('points[3].y is NaN');
+    expect(() =>
+      sampleSpline([
+        { x: 0, y: 0 },
+        { x: 1, y: 1 },
+        { x: 2, y: 2 },
+        { x: 3, y: NaN },
+      ]),
+    ).toThrow('points[3].y is NaN');
     expect(() => sampleSpline(road, { grain: 0.5 })).toThrow('grain must be an integer >= 1, got 0.5');
   });
 

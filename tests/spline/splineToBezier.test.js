@@ -16,18 +16,41 @@ function bezierAt(b, k, t) {
 
 describe('splineToBezier', () => {
   it('uses b₁ = p_k + m_k/3 and b₂ = p_{k+1} − m_{k+1}/3', () => {
-    const pts = [[0, 0], [30, 0], [60, 30], [90, 30]];
+    const pts = [
+      [0, 0],
+      [30, 0],
+      [60, 30],
+      [90, 30],
+    ];
     const s = 0.25; // τ = 0.5
     const b = splineToBezier(pts, { tension: 0.5 });
     expect(b.length).toBe(24);
     // segment 1: m_1 = s·(p2 − p0) = (15, 7.5), m_2 = s·(p3 − p1) = (15, 7.5)
-    expect(Array.from(b.subarray(8, 16))).toEqual([30, 0, 30 + (s * 60) / 3, (s * 30) / 3, 60 - (s * 60) / 3, 30 - (s * 30) / 3, 60, 30]);
+    expect(Array.from(b.subarray(8, 16))).toEqual([
+      30,
+      0,
+      30 + (s * 60) / 3,
+      (s * 30) / 3,
+      60 - (s * 60) / 3,
+      30 - (s * 30) / 3,
+      60,
+      30,
+    ]);
   });
 
   it('is empty for fewer than 2 points and has n segments when closed', () => {
     expect(splineToBezier([]).length).toBe(0);
     expect(splineToBezier([[1, 1]]).length).toBe(0);
-    expect(splineToBezier([[0, 0], [1, 0], [0, 1]], { closed: true }).length).toBe(24);
+    expect(
+      splineToBezier(
+        [
+          [0, 0],
+          [1, 0],
+          [0, 1],
+        ],
+        { closed: true },
+      ).length,
+    ).toBe(24);
   });
 
   it('draws exactly the evaluated curve, to 1e-9 (property)', () => {

@@ -2,7 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { splineToBezier, splineToSvgPath } from '../../src/spline/index.js';
 
 describe('splineToSvgPath', () => {
-  const pts = [[0, 0], [30, 0], [60, 30], [90, 30]];
+  const pts = [
+    [0, 0],
+    [30, 0],
+    [60, 30],
+    [90, 30],
+  ];
 
   it('starts with M, has one C per segment, and carries the Bézier control points', () => {
     const d = splineToSvgPath(pts, { tension: 0.5 });
@@ -22,7 +27,16 @@ describe('splineToSvgPath', () => {
   });
 
   it('rounds to the digits asked and handles 0 and 1 points', () => {
-    expect(splineToSvgPath([[1 / 3, 2 / 3], [1, 1]], {}, 2)).toMatch(/^M0\.33,0\.67C/);
+    expect(
+      splineToSvgPath(
+        [
+          [1 / 3, 2 / 3],
+          [1, 1],
+        ],
+        {},
+        2,
+      ),
+    ).toMatch(/^M0\.33,0\.67C/);
     expect(splineToSvgPath([])).toBe('');
     expect(splineToSvgPath([[5, 6]])).toBe('M5,6');
   });

@@ -3,7 +3,13 @@ import { DEFAULT_VIEW, deserialize, makeDoc, serialize, validateDoc } from '../.
 import { LIMITS } from '../../src/state/limits.js';
 
 describe('document', () => {
-  const doc = makeDoc([{ x: 1, y: 2 }, { x: 3, y: 4 }], { tension: 0.3, closed: true });
+  const doc = makeDoc(
+    [
+      { x: 1, y: 2 },
+      { x: 3, y: 4 },
+    ],
+    { tension: 0.3, closed: true },
+  );
 
   it('round-trips through the saved form', () => {
     const saved = JSON.parse(JSON.stringify(serialize(doc, DEFAULT_VIEW)));
@@ -20,12 +26,18 @@ describe('document', () => {
     [{ format: 'other', version: 1 }, '"format" is "other"'],
     [{ format: 'cardinal-path-studio', version: 2, points: [] }, 'unsupported version 2'],
     [{ format: 'cardinal-path-studio', version: 1 }, 'points must be an array, got nothing'],
-    [{ format: 'cardinal-path-studio', version: 1, points: [{ x: 1, y: 'abc' }] }, 'points[0].y is not a finite number (got "abc")'],
+    [
+      { format: 'cardinal-path-studio', version: 1, points: [{ x: 1, y: 'abc' }] },
+      'points[0].y is not a finite number (got "abc")',
+    ],
     [{ format: 'cardinal-path-studio', version: 1, points: [{ x: 1e308, y: 0 }] }, 'points[0].x is 1e+308, outside ±1000000'],
     [{ format: 'cardinal-path-studio', version: 1, points: [5] }, 'points[0] must be {x, y}, got 5'],
     [{ format: 'cardinal-path-studio', version: 1, points: [], grain: 2.5 }, 'grain must be a whole number'],
     [{ format: 'cardinal-path-studio', version: 1, points: [], ends: 'x' }, 'ends must be "duplicate" or "reflect"'],
-    [{ format: 'cardinal-path-studio', version: 1, points: [], alpha: 0.3 }, 'alpha must be 0 (uniform), 0.5 (centripetal) or 1 (chordal), got 0.3'],
+    [
+      { format: 'cardinal-path-studio', version: 1, points: [], alpha: 0.3 },
+      'alpha must be 0 (uniform), 0.5 (centripetal) or 1 (chordal), got 0.3',
+    ],
     [{ format: 'cardinal-path-studio', version: 1, points: [], closed: 'yes' }, 'closed must be true or false'],
   ])('rejects %j with a message saying what is wrong', (value, message) => {
     expect(() => deserialize(value)).toThrow(message);
@@ -33,7 +45,9 @@ describe('document', () => {
 
   it('enforces the point and sample limits', () => {
     const many = Array.from({ length: LIMITS.maxPoints + 1 }, (_, i) => ({ x: i, y: 0 }));
-    expect(() => validateDoc({ points: many })).toThrow(`too many points: ${LIMITS.maxPoints + 1}, the limit is ${LIMITS.maxPoints}`);
+    expect(() => validateDoc({ points: many })).toThrow(
+      `too many points: ${LIMITS.maxPoints + 1}, the limit is ${LIMITS.maxPoints}`,
+    );
     const dense = Array.from({ length: 15000 }, (_, i) => ({ x: i, y: 0 }));
     expect(() => validateDoc({ points: dense, grain: 100 })).toThrow('the limit is 1000000');
   });

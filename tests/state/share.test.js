@@ -4,7 +4,14 @@ import { decodeShare, encodeShare } from '../../src/state/share.js';
 
 describe('share links', () => {
   it('round-trips a document through the URL hash', () => {
-    const doc = makeDoc([{ x: 10.25, y: 20.5 }, { x: 300, y: 40 }, { x: 5, y: 600 }], { tension: 0.8, grain: 33, closed: true, ends: 'reflect', alpha: 0.5 });
+    const doc = makeDoc(
+      [
+        { x: 10.25, y: 20.5 },
+        { x: 300, y: 40 },
+        { x: 5, y: 600 },
+      ],
+      { tension: 0.8, grain: 33, closed: true, ends: 'reflect', alpha: 0.5 },
+    );
     const hash = encodeShare(doc);
     expect(hash).toMatch(/^#path=[A-Za-z0-9_-]+$/);
     expect(decodeShare(hash)).toEqual(doc);

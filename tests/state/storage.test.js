@@ -12,7 +12,13 @@ function memoryStorage() {
 }
 
 describe('storage', () => {
-  const doc = makeDoc([{ x: 1, y: 2 }, { x: 5, y: 9 }], { grain: 7 });
+  const doc = makeDoc(
+    [
+      { x: 1, y: 2 },
+      { x: 5, y: 9 },
+    ],
+    { grain: 7 },
+  );
 
   it('saves and restores the work with extra settings', () => {
     const mem = memoryStorage();
@@ -32,12 +38,15 @@ describe('storage', () => {
   });
 
   it('survives a full or disabled storage', () => {
-    const full = createStorage(() => /** @type {any} */ ({
-      getItem: () => null,
-      setItem: () => {
-        throw Object.assign(new Error('full'), { name: 'QuotaExceededError' });
-      },
-    }));
+    const full = createStorage(
+      () =>
+        /** @type {any} */ ({
+          getItem: () => null,
+          setItem: () => {
+            throw Object.assign(new Error('full'), { name: 'QuotaExceededError' });
+          },
+        }),
+    );
     expect(full.save(doc, DEFAULT_VIEW)).toEqual({ ok: false, reason: 'storage is full' });
     const disabled = createStorage(() => {
       throw new Error('SecurityError');

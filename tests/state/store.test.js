@@ -2,7 +2,13 @@ import { describe, expect, it } from 'vitest';
 import { makeDoc } from '../../src/state/document.js';
 import { createStore, MERGE_WINDOW } from '../../src/state/store.js';
 
-function setup(points = [{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 200, y: 50 }]) {
+function setup(
+  points = [
+    { x: 0, y: 0 },
+    { x: 100, y: 0 },
+    { x: 200, y: 50 },
+  ],
+) {
   let clock = 0;
   const store = createStore({ doc: makeDoc(points), now: () => clock });
   const changes = [];

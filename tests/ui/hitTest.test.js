@@ -4,7 +4,11 @@ import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
 import { hitPoint, nearestOnCurve } from '../../src/ui/hitTest.js';
 
 describe('hitPoint', () => {
-  const pts = [{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 100, y: 100 }];
+  const pts = [
+    { x: 0, y: 0 },
+    { x: 10, y: 0 },
+    { x: 100, y: 100 },
+  ];
   it('finds the nearest point within the radius', () => {
     expect(hitPoint(pts, 7, 1, 9)).toBe(1);
     expect(hitPoint(pts, 50, 50, 9)).toBe(-1);
@@ -18,7 +22,15 @@ describe('hitPoint', () => {
 
 describe('nearestOnCurve', () => {
   it('finds the exact nearest point of a straight segment', () => {
-    const state = { doc: makeDoc([{ x: 0, y: 0 }, { x: 100, y: 0 }]), view: DEFAULT_VIEW, selected: -1, hoverSegment: -1 };
+    const state = {
+      doc: makeDoc([
+        { x: 0, y: 0 },
+        { x: 100, y: 0 },
+      ]),
+      view: DEFAULT_VIEW,
+      selected: -1,
+      hoverSegment: -1,
+    };
     const near = nearestOnCurve(createDeriver()(/** @type {any} */ (state)), 37, 12);
     expect(near?.segment).toBe(0);
     expect(near?.x).toBeCloseTo(37, 6);
