@@ -1,11 +1,12 @@
 // npm run build: dist/ for a web server, and dist/cardinal-path-studio.html, one self-contained
 // file (scripts, styles and the car inlined) that opens from disk by double-click.
-import { copyFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
+import { hashInlineBlocks } from './csp.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const outDir = process.argv[2] ? resolve(process.argv[2]) : join(root, 'dist');
@@ -16,12 +17,15 @@ const single = mkdtempSync(join(tmpdir(), 'cps-single-'));
 try {
   await build({
     root,
-    logLevel: 'warn',
+    // 'error': the plugin warns that the CSP forbids the inlined blocks, which hashInlineBlocks
+    // then allows by hash.
+    logLevel: 'error',
     // file:// pages cannot load module chunks or assets: everything goes into the one file.
     plugins: [viteSingleFile()],
     build: { outDir: single, emptyOutDir: true, assetsInlineLimit: Number.MAX_SAFE_INTEGER },
   });
-  copyFileSync(join(single, 'index.html'), join(outDir, 'cardinal-path-studio.html'));
+  const html = readFileSync(join(single, 'index.html'), 'utf8');
+  writeFileSync(join(outDir, 'cardinal-path-studio.html'), hashInlineBlocks(html));
 } finally {
   rmSync(single, { recursive: true, force: true });
 }

@@ -10,7 +10,7 @@ import { createDeriver } from '../state/derive.js';
 import { deserialize, makeDoc, serialize, validateView } from '../state/document.js';
 import { examplePoints } from '../state/examples.js';
 import { decodeShare, encodeShare } from '../state/share.js';
-import { createStorage } from '../state/storage.js';
+import { createStorage, STORAGE_KEY } from '../state/storage.js';
 import { createStore } from '../state/store.js';
 import { createAutomation } from './automation.js';
 import { createCarPanel } from './carPanel.js';
@@ -167,6 +167,11 @@ export function startApp(doc, win) {
     if (!saveTimer) saveTimer = win.setTimeout(saveNow, SAVE_INTERVAL);
   };
   win.addEventListener('pagehide', saveNow);
+  // Two tabs share one saved slot: whole states are written, so the last writer wins and
+  // nothing is ever half one tab's, half the other's. The tab that was overwritten is told.
+  win.addEventListener('storage', (e) => {
+    if (e.key === STORAGE_KEY && e.newValue !== null) notify(t('status.otherTab'));
+  });
   doc.addEventListener('visibilitychange', () => {
     if (doc.visibilityState === 'hidden') saveNow();
   });

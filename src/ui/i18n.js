@@ -86,6 +86,8 @@ export const MESSAGES = Object.freeze({
     'car.readout': '{distance} / {length} px · {speed} px/s',
     'car.plot': 'actual speed against position',
     'car.hint': 'Space: play / pause',
+    'status.otherTab':
+      'Another tab saved its work over this one. Your next change here will be saved in its place (the last one to save wins).',
     'status.saved': 'Saved',
     'status.restored': 'Restored your last work',
     'status.shared': 'Loaded the path from the link',
@@ -180,6 +182,7 @@ export const MESSAGES = Object.freeze({
     'car.readout': '{distance} / {length} 像素 · {speed} 像素/秒',
     'car.plot': '实际速度随位置变化',
     'car.hint': '空格键：播放 / 暂停',
+    'status.otherTab': '另一个标签页保存了它的工作，覆盖了本页保存的内容。你在本页的下一次修改会再覆盖回来（以最后保存的为准）。',
     'status.saved': '已保存',
     'status.restored': '已恢复上次的工作',
     'status.shared': '已从链接载入路径',

@@ -167,3 +167,20 @@ test('setState rejects invalid input and changes nothing', async ({ page }) => {
   expect(message).toBe('grain must be in [1, 100], got 0');
   expect(await state(page)).toEqual(before);
 });
+
+test('two tabs: the last writer wins and the other tab is told', async ({ context }) => {
+  const a = await context.newPage();
+  const b = await context.newPage();
+  for (const page of [a, b]) {
+    await page.goto('/?lang=en');
+    await page.waitForFunction(() => 'cardinal' in window);
+  }
+  await a.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.1 }));
+  await expect(b.locator('#status')).toContainText('Another tab saved its work over this one');
+  await b.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.9 }));
+  await expect(a.locator('#status')).toContainText('Another tab saved its work over this one');
+  await b.waitForTimeout(500);
+  const saved = await b.evaluate(() => JSON.parse(localStorage.getItem('cardinal-path-studio') ?? 'null'));
+  expect(saved.tension).toBe(0.9);
+  expect(saved.format).toBe('cardinal-path-studio');
+});
