@@ -7,6 +7,7 @@ import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { createServer } from 'vite';
+import { DEFAULT_VIEW } from '../src/state/document.js';
 import { CHROMIUM_ARGS, findChromium } from './findChromium.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -35,25 +36,15 @@ try {
   /** Applies a state (from the example road, the car hidden) and lets the page draw it. */
   const show = async (partial, example = 'road') => {
     await page.evaluate(
-      ({ partial, example }) => {
+      ({ partial, example, view }) => {
         const c = /** @type {any} */ (window).cardinal;
         c.loadExample(example);
         c.setState({ tension: 0.5, grain: 20, closed: example === 'racetrack', ends: 'duplicate', alpha: 0 });
-        c.setState({
-          view: {
-            showSamples: false,
-            showPolygon: true,
-            showTangents: false,
-            showHandles: false,
-            showPhantoms: false,
-            drawMode: 'exact',
-            compare: false,
-            showCar: false,
-          },
-        });
+        c.setState({ view });
         c.setState(partial);
       },
-      { partial, example },
+      // every figure starts from the default view, without the car unless it asks for it
+      { partial, example, view: { ...DEFAULT_VIEW, showCar: false } },
     );
     await page.clock.runFor(50);
   };
