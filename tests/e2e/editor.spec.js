@@ -215,3 +215,16 @@ test.describe('controls', () => {
     await expect(page.locator('label[for=ctl-tension]')).toContainText('Tension τ');
   });
 });
+
+test.describe('on a 360 px wide screen', () => {
+  test.use({ viewport: { width: 360, height: 740 } });
+  test('the panel collapses into a drawer that the Controls button opens', async ({ page }) => {
+    await openApp(page);
+    await expect(page.locator('#panel')).toBeHidden();
+    const canvas = await page.locator('#stage').boundingBox();
+    expect(canvas?.width).toBe(360);
+    await page.click('#panel-toggle');
+    await expect(page.locator('#panel-toggle')).toHaveAttribute('aria-expanded', 'true');
+    await expect(page.locator('#ctl-tension')).toBeVisible();
+  });
+});
