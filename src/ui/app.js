@@ -1,18 +1,17 @@
-import { advance } from '../car/advance.js';
 import { carPose } from '../car/carPose.js';
-import { createCar } from '../car/carState.js';
-import { createLoop } from '../car/createLoop.js';
-import { createSpeedTrace } from '../car/speedTrace.js';
 import { drawSpeedPlot } from '../render/drawSpeedPlot.js';
 import { render } from '../render/render.js';
 import { toSvg } from '../render/toSvg.js';
 import { createDeriver } from '../state/derive.js';
-import { deserialize, makeDoc, serialize, validateView } from '../state/document.js';
+import { deserialize, makeDoc, serialize } from '../state/document.js';
 import { examplePoints } from '../state/examples.js';
-import { decodeShare, encodeShare } from '../state/share.js';
-import { createStorage, STORAGE_KEY } from '../state/storage.js';
+import { encodeShare } from '../state/share.js';
+import { startState } from '../state/startState.js';
+import { createStorage } from '../state/storage.js';
 import { createStore } from '../state/store.js';
 import { createAutomation } from './automation.js';
+import { startAutosave } from './autosave.js';
+import { createCarMotion } from './carMotion.js';
 import { createCarPanel } from './carPanel.js';
 import { createCanvasView } from './canvasView.js';
 import { h } from './dom.js';
@@ -22,9 +21,6 @@ import { attachKeyboard } from './keyboard.js';
 import { createMatrixPanel } from './matrixPanel.js';
 import { createPanel } from './panel.js';
 import { attachPointerTool } from './pointerTool.js';
-
-/** Autosave at most this often while editing (ms); a gesture's end and leaving the page save at once. */
-const SAVE_INTERVAL = 300;
 
 /**
  * Wires the editor into the page: one store, one deriver, one render per animation frame.
@@ -65,30 +61,8 @@ export function startApp(doc, win) {
     return makeDoc(points, { closed });
   };
 
-  // Start from, in order: a share link, the autosaved work, the example.
-  let initialDoc = null;
-  let initialView = saved.status === 'ok' ? saved.view : validateView(null);
-  let startMessage = '';
-  try {
-    initialDoc = decodeShare(win.location.hash);
-    if (initialDoc) startMessage = t('status.shared');
-  } catch (e) {
-    startMessage = t('status.badLink', { reason: /** @type {Error} */ (e).message });
-  }
-  if (!initialDoc && saved.status === 'ok') {
-    initialDoc = saved.doc;
-    startMessage ||= t('status.restored');
-  }
-  if (!initialDoc && saved.status === 'corrupt') startMessage = t('status.corrupt', { reason: saved.reason });
-  let car = createCar();
-  if (saved.status === 'ok' && saved.extra.car && typeof saved.extra.car === 'object') {
-    try {
-      car = createCar(/** @type {object} */ (saved.extra.car));
-    } catch {
-      // a bad saved car setting falls back to the defaults; the curve is what matters
-    }
-  }
-  const store = createStore({ doc: initialDoc ?? exampleDoc('road'), view: initialView, car });
+  const start = startState({ hash: win.location.hash, saved, example: () => exampleDoc('road'), t });
+  const store = createStore({ doc: start.doc, view: start.view, car: start.car });
   const { actions } = store;
 
   // Derived data, in one place: computed from the state when something needs it.
@@ -101,14 +75,18 @@ export function startApp(doc, win) {
     return result;
   };
 
-  let frameRequested = false;
+  let frameRequest = 0;
   const requestFrame = () => {
-    if (frameRequested) return;
-    frameRequested = true;
-    win.requestAnimationFrame(drawFrame);
+    if (!frameRequest) frameRequest = win.requestAnimationFrame(drawFrame);
+  };
+  /** Draws now what a frame was requested for: the car's step is shown in the frame it is taken in. */
+  const drawNow = () => {
+    if (!frameRequest) return;
+    win.cancelAnimationFrame(frameRequest);
+    drawFrame();
   };
   function drawFrame() {
-    frameRequested = false;
+    frameRequest = 0;
     if (!view) return;
     const start = performance.now();
     const state = store.getState();
@@ -117,7 +95,7 @@ export function startApp(doc, win) {
     render(ctx, state, d, { width: view.width, height: view.height, t, carImage });
     matrix.update(state, d);
     panel.update(state, store.canUndo(), store.canRedo());
-    carPanel.update(state.car, carPose(state.car, d.path), state.car.playing ? lastSpeed : 0);
+    carPanel.update(state.car, carPose(state.car, d.path), motion.actualSpeed());
     drawPlot(state);
     describe(state);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
@@ -134,7 +112,7 @@ export function startApp(doc, win) {
     if (plot.height !== Math.round(height * dpr)) plot.height = Math.round(height * dpr);
     const plotCtx = /** @type {CanvasRenderingContext2D} */ (plot.getContext('2d'));
     plotCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    drawSpeedPlot(plotCtx, trace, { width, height, setSpeed: state.car.speed, label: t('car.plot') });
+    drawSpeedPlot(plotCtx, motion.trace, { width, height, setSpeed: state.car.speed, label: t('car.plot') });
   }
 
   /** @param {import('../state/store.js').State} state */
@@ -151,76 +129,32 @@ export function startApp(doc, win) {
     if (description.textContent !== text) description.textContent = text;
   }
 
-  // Autosave: throttled while editing, immediate at a gesture's end and when leaving.
-  let saveTimer = 0;
-  let saveFailed = false;
-  const saveNow = () => {
-    win.clearTimeout(saveTimer);
-    saveTimer = 0;
-    const { doc: d, view: v } = store.getState();
-    const { speed, loop, mode, size } = store.getState().car;
-    const result = storage.save(d, v, { lang, car: { speed, loop, mode, size } });
-    if (!result.ok && !saveFailed) notify(t('status.saveFailed', { reason: result.reason }));
-    saveFailed = !result.ok;
-  };
-  const scheduleSave = () => {
-    if (!saveTimer) saveTimer = win.setTimeout(saveNow, SAVE_INTERVAL);
-  };
-  win.addEventListener('pagehide', saveNow);
-  // Two tabs share one saved slot: whole states are written, so the last writer wins and
-  // nothing is ever half one tab's, half the other's. The tab that was overwritten is told.
-  win.addEventListener('storage', (e) => {
-    if (e.key === STORAGE_KEY && e.newValue !== null) notify(t('status.otherTab'));
-  });
-  doc.addEventListener('visibilitychange', () => {
-    if (doc.visibilityState === 'hidden') saveNow();
+  const autosave = startAutosave({
+    store,
+    storage,
+    win,
+    doc,
+    extra: () => {
+      const { speed, loop, mode, size } = store.getState().car;
+      return { lang, car: { speed, loop, mode, size } };
+    },
+    onFailure: (reason) => notify(t('status.saveFailed', { reason })),
+    onOtherTab: () => notify(t('status.otherTab')),
   });
 
-  // The car: a pure step per animation frame, its actual speed traced for the plot.
+  // The car's picture, drawn once it has loaded, and its motion loop.
   const carImage = new Image();
   carImage.addEventListener('load', () => requestFrame());
   carImage.src = new URL('../../assets/car.svg', import.meta.url).href;
-  const trace = createSpeedTrace(600);
-  let lastSpeed = 0;
-  let lastMode = car.mode;
-  const motion = createLoop({
-    requestFrame: (cb) => win.requestAnimationFrame(cb),
-    cancelFrame: (id) => win.cancelAnimationFrame(id),
-    onFrame(dt) {
-      const state = store.getState();
-      const d = derived();
-      if (state.car.mode !== lastMode) {
-        trace.clear();
-        lastMode = state.car.mode;
-      }
-      const next = advance(state.car, dt, d.path, { grain: state.doc.grain });
-      // Actual speed on screen: arc length covered since the last frame, over the time it took.
-      const moved = Math.abs(next.fraction - state.car.fraction) * d.path.length;
-      if (dt > 0 && next.playing && next.direction === state.car.direction && moved < d.path.length / 2) {
-        lastSpeed = moved / dt;
-        trace.push(next.fraction, lastSpeed);
-      }
-      actions.stepCar(next);
-    },
-  });
-  doc.addEventListener('visibilitychange', () => {
-    if (doc.visibilityState === 'hidden') motion.stop();
-    else if (store.getState().car.playing) motion.start();
-  });
+  const motion = createCarMotion({ store, derived, win, doc, afterStep: drawNow });
 
-  store.subscribe((state, change) => {
+  store.subscribe((_, change) => {
     if (change.kind === 'move' || change.kind === 'doc') {
       pending =
         pending === null || (pending.kind === 'move' && change.kind === 'move' && pending.index === change.index)
           ? change
           : { kind: 'doc' };
     }
-    if (change.kind !== 'ui' && change.kind !== 'car') scheduleSave();
-    if (change.kind === 'car' || change.kind === 'carSettings') {
-      if (state.car.playing && doc.visibilityState !== 'hidden') motion.start();
-      else if (!state.car.playing) motion.stop();
-    }
-    if (change.kind === 'carSettings' || (change.kind === 'car' && !state.car.playing)) lastSpeed = 0;
     requestFrame();
   });
 
@@ -287,7 +221,7 @@ export function startApp(doc, win) {
       lang = lang === 'zh' ? 'en' : 'zh';
       t = translator(lang);
       buildChrome();
-      saveNow();
+      autosave.saveNow();
       requestFrame();
     },
   };
@@ -301,7 +235,7 @@ export function startApp(doc, win) {
   const carHandlers = {
     togglePlay: () => actions.togglePlay(),
     reset: () => {
-      trace.clear();
+      motion.trace.clear();
       actions.resetCar();
     },
     scrub: (/** @type {number} */ f) => actions.scrubCar(f),
@@ -382,12 +316,12 @@ export function startApp(doc, win) {
           size: c.size,
           fraction: c.fraction,
           direction: c.direction,
-          actualSpeed: c.playing ? lastSpeed : 0,
+          actualSpeed: motion.actualSpeed(),
         },
       };
     },
   });
-  if (startMessage) notify(startMessage);
+  if (start.message) notify(start.message);
   requestFrame();
   return { store, derived, messages: MESSAGES };
 }
