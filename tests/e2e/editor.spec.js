@@ -228,3 +228,43 @@ test.describe('on a 360 px wide screen', () => {
     await expect(page.locator('#ctl-tension')).toBeVisible();
   });
 });
+
+test('a change of devicePixelRatio (zoom, another monitor) resizes the backing store and redraws', async ({ page }) => {
+  // Headless Chromium fires no media-query change when its DPR is emulated, so the test plays
+  // the browser's part: it changes devicePixelRatio and dispatches the change on the queries.
+  await page.addInitScript(() => {
+    const queries = [];
+    const original = window.matchMedia.bind(window);
+    window.matchMedia = (q) => {
+      const list = original(q);
+      queries.push(list);
+      return list;
+    };
+    /** @type {any} */ (window).__queries = queries;
+  });
+  await openApp(page);
+  const size = () =>
+    page.evaluate(() => {
+      const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+      return { w: c.width, h: c.height, cw: c.clientWidth, ch: c.clientHeight };
+    });
+  const before = await size();
+  expect(before.w).toBe(before.cw);
+  await page.evaluate(() => {
+    Object.defineProperty(window, 'devicePixelRatio', { value: 2, configurable: true });
+    for (const q of [.../** @type {any} */ (window).__queries]) q.dispatchEvent(new Event('change'));
+  });
+  await nextFrame(page);
+  const after = await size();
+  expect(after.w).toBe(after.cw * 2);
+  expect(after.h).toBe(after.ch * 2);
+  // and the picture was drawn again at the new resolution
+  const inked = await page.evaluate(() => {
+    const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+    const data = /** @type {CanvasRenderingContext2D} */ (c.getContext('2d')).getImageData(0, 0, c.width, c.height).data;
+    let blue = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i + 2] > 150 && data[i] < 80) blue++;
+    return blue;
+  });
+  expect(inked).toBeGreaterThan(4000);
+});

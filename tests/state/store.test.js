@@ -131,3 +131,15 @@ describe('store actions', () => {
     expect(store.getState().view.showSamples).toBe(true);
   });
 });
+
+describe('limits', () => {
+  it('refuses a point past the limit with a message, changing nothing', async () => {
+    const { LIMITS } = await import('../../src/state/limits.js');
+    const full = Array.from({ length: LIMITS.maxPoints }, (_, i) => ({ x: i % 1000, y: Math.floor(i / 1000) }));
+    const store = createStore({ doc: makeDoc(full, { grain: 1 }) });
+    const before = store.getState();
+    expect(() => store.actions.addPoint(1, 1)).toThrow(`the limit of ${LIMITS.maxPoints} points is reached`);
+    expect(() => store.actions.insertPoint(3, 1, 1)).toThrow('points is reached');
+    expect(store.getState()).toBe(before);
+  });
+});
