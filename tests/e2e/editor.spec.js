@@ -1,4 +1,4 @@
-import { expect, nextFrame, openApp, state, test, toPage } from './fixtures.js';
+import { expect, nextFrame, openApp, state, test, toPage, curvePixels } from './fixtures.js';
 
 test.describe('editing points', () => {
   test('first view shows the example road', async ({ page }) => {
@@ -259,12 +259,6 @@ test('a change of devicePixelRatio (zoom, another monitor) resizes the backing s
   expect(after.w).toBe(after.cw * 2);
   expect(after.h).toBe(after.ch * 2);
   // and the picture was drawn again at the new resolution
-  const inked = await page.evaluate(() => {
-    const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
-    const data = /** @type {CanvasRenderingContext2D} */ (c.getContext('2d')).getImageData(0, 0, c.width, c.height).data;
-    let blue = 0;
-    for (let i = 0; i < data.length; i += 4) if (data[i + 2] > 150 && data[i] < 80) blue++;
-    return blue;
-  });
+  const inked = await curvePixels(page);
   expect(inked).toBeGreaterThan(4000);
 });

@@ -56,3 +56,17 @@ export async function toPage(page, p) {
     return { x: r.left + (x * r.width) / c.clientWidth, y: r.top + (y * r.height) / c.clientHeight };
   }, p);
 }
+
+/**
+ * How many pixels of the stage show the curve's blue: a check that the example was drawn.
+ * @param {import('@playwright/test').Page} page
+ */
+export function curvePixels(page) {
+  return page.evaluate(() => {
+    const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+    const data = /** @type {CanvasRenderingContext2D} */ (c.getContext('2d')).getImageData(0, 0, c.width, c.height).data;
+    let blue = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i + 2] > 150 && data[i] < 80) blue++;
+    return blue;
+  });
+}

@@ -3,7 +3,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { expect, nextFrame, test } from './fixtures.js';
+import { expect, nextFrame, test, curvePixels } from './fixtures.js';
 
 let dir = '';
 test.beforeAll(() => {
@@ -20,13 +20,7 @@ test('the single-file build works from file:// with no server', async ({ page })
   await page.goto(pathToFileURL(join(dir, 'cardinal-path-studio.html')).href + '?lang=en');
   await page.waitForFunction(() => 'cardinal' in window);
   await nextFrame(page);
-  const inked = await page.evaluate(() => {
-    const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
-    const data = /** @type {CanvasRenderingContext2D} */ (c.getContext('2d')).getImageData(0, 0, c.width, c.height).data;
-    let blue = 0;
-    for (let i = 0; i < data.length; i += 4) if (data[i + 2] > 150 && data[i] < 80) blue++;
-    return blue;
-  });
+  const inked = await curvePixels(page);
   expect(inked).toBeGreaterThan(1000);
   await page.click('[data-action=play]');
   await page.clock.runFor(1000);
