@@ -18,7 +18,14 @@ export function readPoints(points, scratch) {
     throw new TypeError(`points must be an array of {x, y} or [x, y], got ${describe(points)}`);
   }
   const n = points.length;
-  const xy = scratch && scratch.length >= 2 * n ? scratch.subarray(0, 2 * n) : new Float64Array(2 * n);
+  // The scratch itself when it fits exactly (the per-frame case: the same points again), a view
+  // of it when it is larger.
+  const xy =
+    scratch && scratch.length >= 2 * n
+      ? scratch.length === 2 * n
+        ? scratch
+        : scratch.subarray(0, 2 * n)
+      : new Float64Array(2 * n);
   for (let i = 0; i < n; i++) {
     const p = points[i];
     let x, y, xName, yName;

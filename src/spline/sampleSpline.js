@@ -35,8 +35,11 @@ export function sampleCount(n, options) {
  */
 export function sampleSpline(points, options, out) {
   const opts = resolveOptions(options);
-  const xy = readPoints(points, xyScratch);
-  if (xy.buffer !== xyScratch.buffer) xyScratch = xy;
+  // Keep the scratch at the size of the last input, so that sampling the same points again and
+  // again reads them from one exact array.
+  const size = points !== null && typeof points === 'object' ? 2 * points.length : -1;
+  const xy = readPoints(points, xyScratch.length === size ? xyScratch : undefined);
+  xyScratch = xy;
   const n = xy.length >> 1;
   const count = n <= 1 ? n : segmentCount(n, opts.closed) * opts.grain + 1;
   const target = fit(out, 2 * count);
@@ -46,14 +49,22 @@ export function sampleSpline(points, options, out) {
     target[1] = xy[1];
     return target;
   }
-  const segments = segmentCount(n, opts.closed);
+  sampleInBlocks(xy, opts, target, segmentCount(n, opts.closed));
+  finishSamples(xy, opts.closed, target);
+  return target;
+}
+
+/**
+ * @param {Float64Array} xy @param {import('./resolveOptions.js').ResolvedOptions} opts
+ * @param {Float64Array} target @param {number} segments
+ */
+function sampleInBlocks(xy, opts, target, segments) {
+  const grain = opts.grain;
   for (let first = 0; first < segments; first += BLOCK) {
     const last = Math.min(segments, first + BLOCK) - 1;
     computeCoefficients(xy, opts, block, first, last, first);
-    writeSamples(block, opts.grain, target, first, last, first);
+    writeSamples(block, grain, target, first, last, first);
   }
-  finishSamples(xy, opts.closed, target);
-  return target;
 }
 
 /**
