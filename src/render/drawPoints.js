@@ -2,6 +2,13 @@ import { CHUNK } from './chunk.js';
 import { THEME } from './theme.js';
 
 /**
+ * Above this many markers they are drawn as squares: thousands of antialiased circles cost
+ * headless Chromium's software rasterizer a frame of their own (10 000 took 50 ms a frame with
+ * the curve, 17 ms as squares), and at that density they overlap into one band anyway.
+ */
+export const DENSE_MARKERS = 2000;
+
+/**
  * The control points as handles; the selected one ringed.
  * @param {CanvasRenderingContext2D} ctx
  * @param {ReadonlyArray<{x: number, y: number}>} points
@@ -10,15 +17,9 @@ import { THEME } from './theme.js';
 export function drawControlPoints(ctx, points, selected) {
   const r = THEME.pointRadius;
   ctx.fillStyle = THEME.point;
-  for (let first = 0; first < points.length; first += CHUNK) {
-    ctx.beginPath();
-    for (let i = first; i < Math.min(points.length, first + CHUNK); i++) {
-      const p = points[i];
-      ctx.moveTo(p.x + r, p.y);
-      ctx.arc(p.x, p.y, r, 0, 2 * Math.PI);
-    }
-    ctx.fill();
-  }
+  const x = (/** @type {number} */ i) => points[i].x;
+  const y = (/** @type {number} */ i) => points[i].y;
+  (points.length > DENSE_MARKERS ? fillSquares : fillCircles)(ctx, points.length, x, y, r);
   if (selected >= 0 && selected < points.length) {
     const p = points[selected];
     ctx.strokeStyle = THEME.pointSelected;
@@ -36,12 +37,34 @@ export function drawControlPoints(ctx, points, selected) {
 export function drawSamples(ctx, samples) {
   const r = THEME.sampleRadius;
   ctx.fillStyle = THEME.samples;
-  for (let first = 0; first < samples.length; first += 2 * CHUNK) {
+  const count = samples.length / 2;
+  const x = (/** @type {number} */ i) => samples[2 * i];
+  const y = (/** @type {number} */ i) => samples[2 * i + 1];
+  (count > DENSE_MARKERS ? fillSquares : fillCircles)(ctx, count, x, y, r);
+}
+
+/**
+ * Markers i = 0 … count − 1 at (x(i), y(i)): the coordinates are read through functions so that
+ * points and flat sample arrays share this code without building an object per marker.
+ * @param {CanvasRenderingContext2D} ctx @param {number} count
+ * @param {(i: number) => number} x @param {(i: number) => number} y @param {number} r radius, CSS px
+ */
+function fillCircles(ctx, count, x, y, r) {
+  for (let first = 0; first < count; first += CHUNK) {
     ctx.beginPath();
-    for (let i = first; i < Math.min(samples.length, first + 2 * CHUNK); i += 2) {
-      ctx.moveTo(samples[i] + r, samples[i + 1]);
-      ctx.arc(samples[i], samples[i + 1], r, 0, 2 * Math.PI);
+    for (let i = first; i < Math.min(count, first + CHUNK); i++) {
+      ctx.moveTo(x(i) + r, y(i));
+      ctx.arc(x(i), y(i), r, 0, 2 * Math.PI);
     }
     ctx.fill();
   }
+}
+
+/**
+ * As fillCircles, as squares of side 2r.
+ * @param {CanvasRenderingContext2D} ctx @param {number} count
+ * @param {(i: number) => number} x @param {(i: number) => number} y @param {number} r CSS px
+ */
+function fillSquares(ctx, count, x, y, r) {
+  for (let i = 0; i < count; i++) ctx.fillRect(x(i) - r, y(i) - r, 2 * r, 2 * r);
 }

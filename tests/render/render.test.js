@@ -99,3 +99,22 @@ describe('toSvg', () => {
     expect(svg.match(/<circle/g)).toHaveLength(4);
   });
 });
+
+describe('dense markers', () => {
+  it('draws control points as circles, and as squares past DENSE_MARKERS', async () => {
+    const { DENSE_MARKERS } = await import('../../src/render/drawPoints.js');
+    const few = Array.from({ length: 50 }, (_, i) => ({ x: i, y: i % 7 }));
+    const many = Array.from({ length: DENSE_MARKERS + 1 }, (_, i) => ({ x: i % 900, y: Math.floor(i / 900) * 10 }));
+    for (const [pts, arcs, rects] of [
+      [few, 50, 0],
+      [many, 0, DENSE_MARKERS + 1],
+    ]) {
+      const state = { doc: makeDoc(pts), view: { ...DEFAULT_VIEW, showPolygon: false }, selected: -1, hoverSegment: -1 };
+      const ctx = fakeContext();
+      render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
+      expect(named(ctx.calls, 'arc')).toHaveLength(arcs);
+      // one fillRect is the background
+      expect(named(ctx.calls, 'fillRect')).toHaveLength(rects + 1);
+    }
+  });
+});
