@@ -31,7 +31,7 @@ test('the page has a strict Content-Security-Policy and makes no request outside
   expect(outside).toEqual([]);
 });
 
-test('user text never becomes markup: a hostile file name and link are shown as text', async ({ page }) => {
+test('user text never becomes markup: a hostile file name is shown as text', async ({ page }) => {
   await openApp(page);
   const name = '<img src=x onerror="window.__pwned=1">.json';
   const json = JSON.stringify({
