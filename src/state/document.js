@@ -100,6 +100,19 @@ export function validateDoc(value) {
 }
 
 /**
+ * True when two documents are the same work: the same points and the same settings.
+ * @param {Doc} a @param {Doc} b
+ */
+export function sameDoc(a, b) {
+  if (a === b) return true;
+  if (a.points.length !== b.points.length) return false;
+  for (const key of /** @type {(keyof Doc)[]} */ (['tension', 'grain', 'closed', 'ends', 'alpha'])) {
+    if (a[key] !== b[key]) return false;
+  }
+  return a.points.every((p, i) => p.x === b.points[i].x && p.y === b.points[i].y);
+}
+
+/**
  * @param {unknown} value
  * @returns {View} a clean copy; unknown or bad entries fall back to the defaults (display only)
  */

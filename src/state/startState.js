@@ -1,30 +1,38 @@
 import { createCar } from '../car/carState.js';
 import { validateView } from './document.js';
-import { decodeShare } from './share.js';
+import { decodeShare, SHARE_PREFIX } from './share.js';
 
 /**
- * What the editor opens with, in order: a share link in the URL, the autosaved work, the
- * example. A damaged link or corrupt saved data is passed over with a message, never thrown.
+ * What the editor opens with: the autosaved work, or else the example. A share link in the URL
+ * is returned apart, as `incoming`: the caller opens it as an undoable edit over the saved
+ * work (which goes to Recent), so that opening a link never destroys anything. With nothing
+ * saved, the link's path is the start itself. A damaged link or corrupt saved data is passed
+ * over with a message, never thrown.
  * @param {object} input
  * @param {string} input.hash location.hash
  * @param {ReturnType<ReturnType<typeof import('./storage.js').createStorage>['load']>} input.saved
  * @param {() => import('./document.js').Doc} input.example the example document, made on demand
  * @param {(key: string, vars?: Record<string, string | number>) => string} input.t
  * @returns {{ doc: import('./document.js').Doc, view: import('./document.js').View,
- *   car: import('../car/carState.js').Car, message: string }}
+ *   car: import('../car/carState.js').Car, message: string, incoming: import('./document.js').Doc | null,
+ *   fromLink: boolean }} fromLink: the URL carried a share link (read or not)
  */
 export function startState({ hash, saved, example, t }) {
   let doc = null;
+  let incoming = null;
   let message = '';
   try {
-    doc = decodeShare(hash);
-    if (doc) message = t('status.shared');
+    incoming = decodeShare(hash);
   } catch (e) {
     message = t('status.badLink', { reason: /** @type {Error} */ (e).message });
   }
-  if (!doc && saved.status === 'ok') {
+  if (saved.status === 'ok') {
     doc = saved.doc;
-    message ||= t('status.restored');
+    if (!incoming) message ||= t('status.restored');
+  } else if (incoming) {
+    doc = incoming;
+    incoming = null;
+    message = t('work.link');
   }
   if (!doc && saved.status === 'corrupt') message = t('status.corrupt', { reason: saved.reason });
   let car = createCar();
@@ -35,5 +43,12 @@ export function startState({ hash, saved, example, t }) {
       // a bad saved car setting falls back to the defaults; the curve is what matters
     }
   }
-  return { doc: doc ?? example(), view: saved.status === 'ok' ? saved.view : validateView(null), car, message };
+  return {
+    doc: doc ?? example(),
+    view: saved.status === 'ok' ? saved.view : validateView(null),
+    car,
+    message,
+    incoming,
+    fromLink: hash.startsWith(SHARE_PREFIX),
+  };
 }

@@ -4,6 +4,15 @@ import { deserialize, serialize } from './document.js';
 export const STORAGE_KEY = 'cardinal-path-studio';
 
 /**
+ * Which tab saved the work, when, and as which revision: a small key of its own, so that a
+ * tab can check before saving that nobody saved since it last looked, without reading the
+ * whole work. Saves older than this key have no meta: revision 0.
+ */
+export const META_KEY = 'cardinal-path-studio:saved';
+
+/** @typedef {{ tab: string, revision: number, at: number }} SaveMeta at: ms since 1970 */
+
+/**
  * Autosave and restore through a Storage (localStorage). Every access is guarded: storage may
  * be disabled, full or shared with another tab, and none of that may break the editor.
  * @param {() => Storage | null} getStorage returns the storage; may throw (disabled storage)
@@ -43,16 +52,31 @@ export function createStorage(getStorage) {
       }
     },
 
+    /** @returns {SaveMeta} the last save's tab, revision and time; revision 0 when unknown */
+    meta() {
+      try {
+        const value = JSON.parse(storage()?.getItem(META_KEY) ?? 'null');
+        if (value && typeof value.tab === 'string' && Number.isInteger(value.revision) && Number.isFinite(value.at)) {
+          return { tab: value.tab, revision: value.revision, at: value.at };
+        }
+      } catch {
+        // unreadable meta reads as "unknown", like a save from before it existed
+      }
+      return { tab: '', revision: 0, at: 0 };
+    },
+
     /**
      * @param {import('./document.js').Doc} doc @param {import('./document.js').View} view
      * @param {Record<string, unknown>} [extra] other saved settings (language, car)
+     * @param {SaveMeta} [meta] who saves, written after the work
      * @returns {{ ok: true } | { ok: false, reason: string }}
      */
-    save(doc, view, extra = {}) {
+    save(doc, view, extra = {}, meta) {
       const s = storage();
       if (!s) return { ok: false, reason: 'storage is not available' };
       try {
         s.setItem(STORAGE_KEY, JSON.stringify({ ...serialize(doc, view), extra }));
+        if (meta) s.setItem(META_KEY, JSON.stringify(meta));
         return { ok: true };
       } catch (e) {
         const name = /** @type {Error} */ (e)?.name;

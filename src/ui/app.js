@@ -3,9 +3,10 @@ import { drawSpeedPlot } from '../render/drawSpeedPlot.js';
 import { render } from '../render/render.js';
 import { toSvg } from '../render/toSvg.js';
 import { createDeriver } from '../state/derive.js';
-import { deserialize, makeDoc, serialize } from '../state/document.js';
+import { deserialize, makeDoc, serialize, validateDoc } from '../state/document.js';
 import { examplePoints } from '../state/examples.js';
-import { encodeShare } from '../state/share.js';
+import { createRecent } from '../state/recent.js';
+import { decodeShare, encodeShare, SHARE_PREFIX } from '../state/share.js';
 import { startState } from '../state/startState.js';
 import { createStorage } from '../state/storage.js';
 import { createStore } from '../state/store.js';
@@ -20,6 +21,8 @@ import { MESSAGES, pickLanguage, translator } from './i18n.js';
 import { attachKeyboard } from './keyboard.js';
 import { createMatrixPanel } from './matrixPanel.js';
 import { createPanel } from './panel.js';
+import { createRecentPanel } from './recentPanel.js';
+import { createWork } from './work.js';
 import { attachPointerTool } from './pointerTool.js';
 
 /**
@@ -34,6 +37,7 @@ export function startApp(doc, win) {
   const status = /** @type {HTMLElement} */ (doc.getElementById('status'));
   const description = /** @type {HTMLElement} */ (doc.getElementById('stage-description'));
   const storage = createStorage(() => win.localStorage);
+  const recent = createRecent(() => win.localStorage);
 
   const saved = storage.load();
   let lang = pickLanguage(
@@ -132,6 +136,7 @@ export function startApp(doc, win) {
   const autosave = startAutosave({
     store,
     storage,
+    recent,
     win,
     doc,
     extra: () => {
@@ -140,7 +145,13 @@ export function startApp(doc, win) {
     },
     onFailure: (reason) => notify(t('status.saveFailed', { reason })),
     onOtherTab: () => notify(t('status.otherTab')),
+    onConflict: (kind) => {
+      notify(t(`status.conflict.${kind}`));
+      updateRecent();
+    },
   });
+  const work = createWork({ store, recent, t: (key, vars) => t(key, vars), notify, onRecentChange: () => updateRecent() });
+  const updateRecent = () => recentPanel?.update(recent.list());
 
   // The car's picture, drawn once it has loaded, and its motion loop.
   const carImage = new Image();
@@ -169,7 +180,31 @@ export function startApp(doc, win) {
 
   const loadExample = (/** @type {string} */ name) => {
     const next = exampleDoc(name);
-    actions.loadDoc({ ...store.getState().doc, points: next.points, closed: next.closed });
+    work.replace(validateDoc({ ...store.getState().doc, points: next.points, closed: next.closed }), 'example');
+  };
+
+  /** The share link of the current work: this page's address with the path in its hash. */
+  const shareLink = () => win.location.href.replace(/#.*$/, '') + encodeShare(store.getState().doc);
+
+  /**
+   * Takes in a share link from the address bar: opened over the current work (which goes to
+   * Recent), saved as the current work, and the hash removed, so that a reload restores the
+   * latest autosave and not the link again.
+   */
+  function takeLink() {
+    if (!win.location.hash.startsWith(SHARE_PREFIX)) return;
+    try {
+      const incoming = decodeShare(win.location.hash);
+      if (incoming) work.replace(incoming, 'link');
+    } catch (e) {
+      notify(t('status.badLink', { reason: /** @type {Error} */ (e).message }));
+    }
+    forgetLink();
+  }
+  const forgetLink = () => {
+    win.history.replaceState(win.history.state, '', win.location.href.replace(/#.*$/, ''));
+    autosave.markChanged();
+    autosave.saveNow();
   };
 
   /** @param {Blob & { name?: string }} file */
@@ -177,9 +212,7 @@ export function startApp(doc, win) {
     try {
       const value = await readJsonFile(file);
       const { doc: d, view: v } = deserialize(value);
-      actions.loadDoc(d);
-      actions.setView(v);
-      notify(t('status.imported', { name: file.name ?? 'file' }));
+      work.replace(d, 'import', { name: file.name ?? 'file' }, v);
     } catch (e) {
       notify(t('status.importFailed', { reason: /** @type {Error} */ (e).message }));
     }
@@ -190,7 +223,10 @@ export function startApp(doc, win) {
     setView: (/** @type {object} */ patch) => actions.setView(patch),
     undo: () => actions.undo(),
     redo: () => actions.redo(),
-    clear: () => actions.clear(),
+    clear: () => {
+      const { doc: d } = store.getState();
+      if (d.points.length > 0) work.replace(validateDoc({ ...d, points: [] }), 'clear');
+    },
     generate: () => requestFrame(),
     loadExample: (/** @type {string} */ name) => guarded(() => loadExample(name)),
     exportJson: () => {
@@ -205,17 +241,22 @@ export function startApp(doc, win) {
       canvas.toBlob((blob) => blob && download('cardinal-path.png', blob), 'image/png');
     },
     importFile: (/** @type {File} */ file) => void importFile(file),
+    // A link is for others: copying it leaves this tab's address (and so its reload) alone.
     share: () => {
-      const hash = encodeShare(store.getState().doc);
-      win.history.replaceState(null, '', hash);
-      const url = win.location.href;
-      const copy = win.navigator.clipboard?.writeText(url);
-      if (copy)
-        copy.then(
-          () => notify(t('status.linkCopied')),
-          () => notify(t('status.linkReady')),
-        );
-      else notify(t('status.linkReady'));
+      const url = shareLink();
+      const refused = () => {
+        panel.showShareLink(url);
+        notify(t('status.linkReady'));
+      };
+      panel.showShareLink('');
+      let copy;
+      try {
+        copy = win.navigator.clipboard?.writeText(url);
+      } catch {
+        copy = undefined;
+      }
+      if (copy) copy.then(() => notify(t('status.linkCopied')), refused);
+      else refused();
     },
     switchLanguage: () => {
       lang = lang === 'zh' ? 'en' : 'zh';
@@ -232,6 +273,8 @@ export function startApp(doc, win) {
   let matrix;
   /** @type {ReturnType<typeof createCarPanel>} */
   let carPanel;
+  /** @type {ReturnType<typeof createRecentPanel> | undefined} */
+  let recentPanel;
   const carHandlers = {
     togglePlay: () => actions.togglePlay(),
     reset: () => {
@@ -247,6 +290,8 @@ export function startApp(doc, win) {
     panel = createPanel(t, handlers);
     matrix = createMatrixPanel(t);
     carPanel = createCarPanel(t, carHandlers);
+    recentPanel = createRecentPanel(t, (i) => guarded(() => work.openRecent(i)), lang);
+    recentPanel.update(recent.list());
     const langButton = h('button', {
       type: 'button',
       class: 'lang',
@@ -259,6 +304,7 @@ export function startApp(doc, win) {
       h('header', { class: 'panel-header' }, [h('h1', { text: t('app.title') }), langButton]),
       carPanel.element,
       panel.element,
+      recentPanel.element,
       matrix.element,
     );
     const toggle = /** @type {HTMLButtonElement} */ (doc.getElementById('panel-toggle'));
@@ -299,6 +345,9 @@ export function startApp(doc, win) {
   /** @type {any} */ (win).cardinal = createAutomation({
     store,
     loadExample: (name) => loadExample(name),
+    recent: () => work.list(),
+    openRecent: (i) => work.openRecent(i),
+    shareLink,
     extraState: () => {
       const { car: c } = store.getState();
       const pose = carPose(c, derived().path);
@@ -322,6 +371,9 @@ export function startApp(doc, win) {
     },
   });
   if (start.message) notify(start.message);
+  if (start.incoming) work.replace(start.incoming, 'link');
+  if (start.fromLink) forgetLink();
+  win.addEventListener('hashchange', takeLink);
   requestFrame();
   return { store, derived, messages: MESSAGES };
 }

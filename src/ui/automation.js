@@ -7,9 +7,12 @@ import { serialize, validateView } from '../state/document.js';
  * @param {object} deps
  * @param {import('../state/store.js').Store} deps.store
  * @param {(name: string) => void} deps.loadExample
+ * @param {() => object[]} deps.recent the Recent list, newest first
+ * @param {(index: number) => void} deps.openRecent
+ * @param {() => string} deps.shareLink
  * @param {() => Record<string, unknown>} [deps.extraState] more state to report (the car)
  */
-export function createAutomation({ store, loadExample, extraState = () => ({}) }) {
+export function createAutomation({ store, loadExample, recent, openRecent, shareLink, extraState = () => ({}) }) {
   return Object.freeze({
     /** @returns {Record<string, unknown>} a plain, detached copy of the state */
     getState() {
@@ -42,6 +45,14 @@ export function createAutomation({ store, loadExample, extraState = () => ({}) }
     loadExample(name) {
       loadExample(name);
     },
+    /** @returns {object[]} the Recent list, newest first: { savedAt (ms since 1970), points (count), reason, tension, closed } */
+    recent: () => structuredClone(recent()),
+    /** Reopens Recent entry `index` (0 = newest) as one undoable edit. @param {number} index */
+    openRecent(index) {
+      openRecent(index);
+    },
+    /** @returns {string} the share link of the current work (the address bar is left alone) */
+    shareLink: () => shareLink(),
     play: () => store.actions.play(),
     pause: () => store.actions.pause(),
     undo: () => store.actions.undo(),

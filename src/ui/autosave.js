@@ -1,45 +1,90 @@
-import { STORAGE_KEY } from '../state/storage.js';
+import { META_KEY } from '../state/storage.js';
 
 /** Autosave at most this often while editing (ms); leaving the page saves at once. */
 export const SAVE_INTERVAL = 300;
 
 /**
+ * @typedef {'theirsKept' | 'mineKept'} Conflict what a save found when another tab had saved
+ *   since this one last looked: their work went to Recent and this tab's is current
+ *   ('theirsKept'), or theirs was newer and this tab's work went to Recent ('mineKept')
+ */
+
+/**
  * Saves the work on every change: throttled to one write per SAVE_INTERVAL while editing, and
- * immediately when the page is hidden or left. Two tabs share one saved slot: each writes its
- * whole state, so the last writer wins and nothing is ever half one tab's and half the
- * other's; the tab that was overwritten is told.
+ * at once when the page is hidden or left, but only if this tab changed something since its
+ * last save, so a stale tab never writes. Every save carries the tab and a revision; a tab
+ * that finds a revision it has not seen (another tab saved) keeps the newer work as the
+ * current one and puts the other into Recent, so no tab silently overwrites another.
  * @param {object} deps
  * @param {import('../state/store.js').Store} deps.store
  * @param {ReturnType<typeof import('../state/storage.js').createStorage>} deps.storage
+ * @param {{ push: (doc: import('../state/document.js').Doc, view: import('../state/document.js').View, reason: string) => boolean }} deps.recent
  * @param {Window} deps.win
  * @param {Document} deps.doc
  * @param {() => Record<string, unknown>} deps.extra other settings to save (language, car)
  * @param {(reason: string) => void} deps.onFailure called once when saving starts failing
- * @param {() => void} deps.onOtherTab called when another tab saved over this one
- * @returns {{ saveNow: () => void }}
+ * @param {() => void} deps.onOtherTab another tab saved (this one is now behind)
+ * @param {(conflict: Conflict) => void} deps.onConflict a save met another tab's newer save
+ * @param {() => number} [deps.now] the clock, ms since 1970
+ * @returns {{ saveNow: () => void, markChanged: () => void, tab: string }}
  */
-export function startAutosave({ store, storage, win, doc, extra, onFailure, onOtherTab }) {
+export function startAutosave({ store, storage, recent, win, doc, extra, onFailure, onOtherTab, onConflict, now = Date.now }) {
+  const tab = Math.random().toString(36).slice(2, 10) + now().toString(36);
+  let seen = storage.meta().revision;
   let timer = 0;
   let failing = false;
-  const saveNow = () => {
-    win.clearTimeout(timer);
-    timer = 0;
+  let dirty = false;
+  let changedAt = 0;
+
+  function write() {
     const { doc: d, view } = store.getState();
-    const result = storage.save(d, view, extra());
+    const meta = { tab, revision: Math.max(seen, storage.meta().revision) + 1, at: now() };
+    const result = storage.save(d, view, extra(), meta);
     if (!result.ok && !failing) onFailure(result.reason);
     failing = !result.ok;
+    if (result.ok) seen = meta.revision;
+    return result.ok;
+  }
+
+  function saveNow() {
+    win.clearTimeout(timer);
+    timer = 0;
+    if (!dirty) return;
+    dirty = false;
+    const stored = storage.meta();
+    if (stored.revision === seen || stored.tab === tab) {
+      write();
+      return;
+    }
+    // Another tab saved since this one last did: nobody's work is dropped.
+    const theirs = storage.load();
+    const { doc: d, view } = store.getState();
+    if (stored.at > changedAt) {
+      // Theirs stays the current work; `seen` stays behind, so that this tab's next edit (newer
+      // than theirs by then) keeps theirs in Recent before it saves.
+      recent.push(d, view, 'otherTab');
+      onConflict('mineKept');
+    } else {
+      if (theirs.status === 'ok') recent.push(theirs.doc, theirs.view, 'otherTab');
+      if (write()) onConflict('theirsKept');
+    }
+  }
+
+  const markChanged = () => {
+    dirty = true;
+    changedAt = now();
+    if (!timer) timer = win.setTimeout(saveNow, SAVE_INTERVAL);
   };
   store.subscribe((_, change) => {
     // The car's motion and the selection are not work to keep; its settings are.
-    if (change.kind === 'ui' || change.kind === 'car') return;
-    if (!timer) timer = win.setTimeout(saveNow, SAVE_INTERVAL);
+    if (change.kind !== 'ui' && change.kind !== 'car') markChanged();
   });
   win.addEventListener('pagehide', saveNow);
   doc.addEventListener('visibilitychange', () => {
     if (doc.visibilityState === 'hidden') saveNow();
   });
   win.addEventListener('storage', (e) => {
-    if (e.key === STORAGE_KEY && e.newValue !== null) onOtherTab();
+    if (e.key === META_KEY && e.newValue !== null) onOtherTab();
   });
-  return { saveNow };
+  return { saveNow, markChanged, tab };
 }

@@ -25,7 +25,8 @@ import { h } from './dom.js';
  * writes the state back into them (so undo moves the sliders too).
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
  * @param {PanelHandlers} on
- * @returns {{ element: HTMLElement, update: (state: import('../state/store.js').State, canUndo: boolean, canRedo: boolean) => void }}
+ * @returns {{ element: HTMLElement, update: (state: import('../state/store.js').State, canUndo: boolean, canRedo: boolean) => void,
+ *   showShareLink: (url: string) => void }}
  */
 export function createPanel(t, on) {
   /** @type {((state: import('../state/store.js').State) => void)[]} */
@@ -103,6 +104,13 @@ export function createPanel(t, on) {
     fileInput.value = '';
   });
 
+  // Shown when the clipboard refuses the link: selectable, for copying by hand.
+  const shareField = h('input', { id: 'share-link', type: 'text', readonly: true, 'aria-label': t('share.field') });
+  const shareRow = h('div', { class: 'field', hidden: true }, [
+    h('label', { for: 'share-link', text: t('share.field') }),
+    shareField,
+  ]);
+
   const [curveToggle, ...viewToggles] = toggles;
   const element = h('div', { class: 'panel-body' }, [
     h('section', {}, [
@@ -133,6 +141,7 @@ export function createPanel(t, on) {
         fileInput,
         button('share', on.share),
       ]),
+      shareRow,
       h('p', {
         class: 'hint',
         text: t('limits', { points: LIMITS.maxPoints, samples: LIMITS.maxSamples, coord: LIMITS.maxCoordinate }),
@@ -149,6 +158,15 @@ export function createPanel(t, on) {
 
   return {
     element,
+    /** Shows the link in a selected text field, or hides the field for ''. @param {string} url */
+    showShareLink(url) {
+      shareRow.hidden = url === '';
+      shareField.value = url;
+      if (url) {
+        shareField.focus();
+        shareField.select();
+      }
+    },
     update(state, canUndo, canRedo) {
       for (const u of updaters) u(state);
       undo.disabled = !canUndo;

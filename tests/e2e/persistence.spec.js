@@ -108,7 +108,7 @@ test('a JSON file dropped on the canvas is imported', async ({ page }) => {
     return dt;
   }, json);
   await page.locator('#stage').dispatchEvent('drop', { dataTransfer: transfer });
-  await expect(page.locator('#status')).toHaveText('Imported dropped.json');
+  await expect(page.locator('#status')).toHaveText('Imported dropped.json — your previous work is in Recent');
   expect(await state(page)).toMatchObject({
     points: [
       { x: 10, y: 10 },
@@ -136,8 +136,7 @@ test('SVG and PNG export produce the curve', async ({ page }) => {
 test('a share link reproduces the path and settings in a new browser', async ({ page, browser }) => {
   await openApp(page);
   await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.15, grain: 12, closed: true }));
-  await page.click('[data-action=share]');
-  const url = page.url();
+  const url = await page.evaluate(() => /** @type {any} */ (window).cardinal.shareLink());
   expect(url).toContain('#path=');
   const original = await state(page);
   const other = await browser.newContext();
@@ -168,7 +167,7 @@ test('setState rejects invalid input and changes nothing', async ({ page }) => {
   expect(await state(page)).toEqual(before);
 });
 
-test('two tabs: the last writer wins and the other tab is told', async ({ context }) => {
+test('two tabs: each is told when the other saved, and the later edit is the saved work', async ({ context }) => {
   const a = await context.newPage();
   const b = await context.newPage();
   for (const page of [a, b]) {
@@ -176,9 +175,9 @@ test('two tabs: the last writer wins and the other tab is told', async ({ contex
     await page.waitForFunction(() => 'cardinal' in window);
   }
   await a.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.1 }));
-  await expect(b.locator('#status')).toContainText('Another tab saved its work over this one');
+  await expect(b.locator('#status')).toContainText('Another tab saved newer work. Reload this tab');
   await b.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.9 }));
-  await expect(a.locator('#status')).toContainText('Another tab saved its work over this one');
+  await expect(a.locator('#status')).toContainText('Another tab saved newer work. Reload this tab');
   await b.waitForTimeout(500);
   const saved = await b.evaluate(() => JSON.parse(localStorage.getItem('cardinal-path-studio') ?? 'null'));
   expect(saved.tension).toBe(0.9);

@@ -19,17 +19,26 @@ const savedDoc = makeDoc(
 const ok = { status: 'ok', doc: savedDoc, view: { ...DEFAULT_VIEW, showSamples: true }, extra: { car: { speed: 450 } } };
 
 describe('startState', () => {
-  it('opens a share link first, then the saved work, then the example', () => {
+  it('opens the saved work, then the example; a share link comes apart, to be opened over the saved work', () => {
     const linked = makeDoc([
       { x: 7, y: 8 },
       { x: 70, y: 80 },
     ]);
     expect(startState({ hash: encodeShare(linked), saved: ok, example, t })).toMatchObject({
+      doc: savedDoc,
+      incoming: linked,
+      fromLink: true,
+      message: '',
+    });
+    // With nothing saved, the link's path is the start itself: there is nothing to keep.
+    expect(startState({ hash: encodeShare(linked), saved: { status: 'empty' }, example, t })).toMatchObject({
       doc: linked,
-      message: 'status.shared',
+      incoming: null,
+      fromLink: true,
+      message: 'work.link',
     });
     const restored = startState({ hash: '', saved: ok, example, t });
-    expect(restored).toMatchObject({ doc: savedDoc, message: 'status.restored' });
+    expect(restored).toMatchObject({ doc: savedDoc, message: 'status.restored', incoming: null, fromLink: false });
     expect(restored.view.showSamples).toBe(true);
     expect(restored.car.speed).toBe(450);
     expect(startState({ hash: '', saved: { status: 'empty' }, example, t })).toMatchObject({ doc: example(), message: '' });
@@ -39,6 +48,7 @@ describe('startState', () => {
     const bad = startState({ hash: '#path=@@', saved: ok, example, t });
     expect(bad.doc).toEqual(savedDoc);
     expect(bad.message).toContain('status.badLink');
+    expect(bad).toMatchObject({ incoming: null, fromLink: true });
     const corrupt = startState({ hash: '', saved: { status: 'corrupt', reason: 'not valid JSON' }, example, t });
     expect(corrupt).toMatchObject({ doc: example(), message: 'status.corrupt {"reason":"not valid JSON"}' });
   });

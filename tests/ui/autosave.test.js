@@ -1,36 +1,68 @@
-import { describe, expect, it, vi } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { makeDoc } from '../../src/state/document.js';
-import { STORAGE_KEY } from '../../src/state/storage.js';
+import { createRecent } from '../../src/state/recent.js';
+import { createStorage, META_KEY } from '../../src/state/storage.js';
 import { createStore } from '../../src/state/store.js';
 import { SAVE_INTERVAL, startAutosave } from '../../src/ui/autosave.js';
 
-function setup(save = () => ({ ok: true })) {
-  vi.useFakeTimers();
+/** One localStorage shared by the "tabs" of a test. */
+function memoryStorage() {
+  const data = new Map();
+  return {
+    data,
+    getItem: (k) => (data.has(k) ? data.get(k) : null),
+    setItem: (k, v) => void data.set(k, String(v)),
+    removeItem: (k) => void data.delete(k),
+  };
+}
+
+const TWO = [
+  { x: 0, y: 0 },
+  { x: 10, y: 10 },
+];
+
+/** A tab: its own store and autosave over the shared storage. */
+function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
   const win = Object.assign(new EventTarget(), { setTimeout, clearTimeout });
   const doc = Object.assign(new EventTarget(), { visibilityState: 'visible' });
-  const store = createStore({
-    doc: makeDoc([
-      { x: 0, y: 0 },
-      { x: 10, y: 10 },
-    ]),
-  });
-  const storage = { save: vi.fn(save), load: vi.fn() };
-  const events = { failures: [], otherTab: 0 };
-  startAutosave({
+  const store = createStore({ doc: makeDoc(TWO) });
+  const real = createStorage(() => /** @type {any} */ (mem));
+  const storage = {
+    load: real.load,
+    meta: real.meta,
+    save: vi.fn(failing ? () => ({ ok: false, reason: 'storage is full' }) : real.save),
+  };
+  const recent = createRecent(
+    () => /** @type {any} */ (mem),
+    () => clock.now,
+  );
+  const events = { failures: [], otherTab: 0, conflicts: [] };
+  const autosave = startAutosave({
     store,
     storage: /** @type {any} */ (storage),
+    recent,
     win: /** @type {any} */ (win),
     doc: /** @type {any} */ (doc),
     extra: () => ({ lang: 'en' }),
     onFailure: (r) => events.failures.push(r),
     onOtherTab: () => events.otherTab++,
+    onConflict: (c) => events.conflicts.push(c),
+    now: () => clock.now,
   });
-  return { win, doc, store, storage, events };
+  const hide = () => {
+    doc.visibilityState = 'hidden';
+    doc.dispatchEvent(new Event('visibilitychange'));
+    doc.visibilityState = 'visible';
+  };
+  return { win, doc, store, storage, recent, events, autosave, hide };
 }
+
+afterEach(() => vi.useRealTimers());
 
 describe('autosave', () => {
   it('saves every change, at most once per interval, and not the car moving', () => {
-    const { store, storage } = setup();
+    vi.useFakeTimers();
+    const { store, storage } = tab(memoryStorage());
     for (let i = 0; i < 10; i++) store.actions.movePoint(1, 10 + i, 10);
     expect(storage.save).not.toHaveBeenCalled();
     vi.advanceTimersByTime(SAVE_INTERVAL);
@@ -41,30 +73,95 @@ describe('autosave', () => {
     store.actions.scrubCar(0.5);
     vi.advanceTimersByTime(SAVE_INTERVAL);
     expect(storage.save).toHaveBeenCalledTimes(1);
-    vi.useRealTimers();
   });
 
-  it('saves at once when the page is hidden or left', () => {
-    const { win, doc, store, storage } = setup();
+  it('saves at once when the page is hidden or left, but only what changed since the last save', () => {
+    vi.useFakeTimers();
+    const { win, store, storage, hide } = tab(memoryStorage());
+    hide();
+    win.dispatchEvent(new Event('pagehide'));
+    expect(storage.save).not.toHaveBeenCalled();
     store.actions.addPoint(5, 5);
-    doc.visibilityState = 'hidden';
-    doc.dispatchEvent(new Event('visibilitychange'));
+    hide();
     expect(storage.save).toHaveBeenCalledTimes(1);
     win.dispatchEvent(new Event('pagehide'));
+    expect(storage.save).toHaveBeenCalledTimes(1);
+    store.actions.addPoint(6, 6);
+    win.dispatchEvent(new Event('pagehide'));
     expect(storage.save).toHaveBeenCalledTimes(2);
-    vi.useRealTimers();
   });
 
-  it('reports a failing save once, and another tab writing over this one', () => {
-    const { win, store, events } = setup(() => ({ ok: false, reason: 'storage is full' }));
+  it('every save carries the tab and a revision one past the last one stored', () => {
+    vi.useFakeTimers();
+    const mem = memoryStorage();
+    const a = tab(mem);
+    a.store.actions.addPoint(5, 5);
+    a.hide();
+    const first = JSON.parse(mem.getItem(META_KEY));
+    expect(first).toEqual({ tab: a.autosave.tab, revision: 1, at: 1000 });
+    a.store.actions.addPoint(6, 6);
+    a.hide();
+    expect(JSON.parse(mem.getItem(META_KEY)).revision).toBe(2);
+  });
+
+  it('a stale tab never writes over another tab that saved after it', () => {
+    vi.useFakeTimers();
+    const mem = memoryStorage();
+    const a = tab(mem);
+    const b = tab(mem);
+    b.store.actions.setOption('tension', 0.9);
+    b.hide();
+    a.hide();
+    a.win.dispatchEvent(new Event('pagehide'));
+    expect(JSON.parse(mem.getItem('cardinal-path-studio')).tension).toBe(0.9);
+    expect(a.storage.save).not.toHaveBeenCalled();
+  });
+
+  it('when both tabs changed, the newer is the current work and the other is kept in Recent', () => {
+    vi.useFakeTimers();
+    const mem = memoryStorage();
+    const clock = { now: 1000 };
+    const a = tab(mem, { clock });
+    const b = tab(mem, { clock });
+    b.store.actions.setOption('tension', 0.9);
+    clock.now = 2000;
+    b.hide();
+    // a changed after b saved: a's is newer, b's goes to Recent.
+    clock.now = 3000;
+    a.store.actions.setOption('tension', 0.1);
+    a.hide();
+    expect(JSON.parse(mem.getItem('cardinal-path-studio')).tension).toBe(0.1);
+    expect(a.recent.list().map((e) => e.doc.tension)).toEqual([0.9]);
+    expect(a.events.conflicts).toEqual(['theirsKept']);
+    // b changed before a saved, but saves after: a's is newer, so b's goes to Recent and a's stays.
+    clock.now = 3500;
+    b.store.actions.setOption('grain', 7);
+    clock.now = 4000;
+    a.store.actions.setOption('tension', 0.2);
+    a.hide();
+    b.hide();
+    const stored = JSON.parse(mem.getItem('cardinal-path-studio'));
+    expect(stored).toMatchObject({ tension: 0.2, grain: 20 });
+    expect(b.events.conflicts).toEqual(['mineKept']);
+    expect(b.recent.list()[0].doc).toMatchObject({ tension: 0.9, grain: 7 });
+    // b's next edit is the newest work: it saves, keeping a's in Recent first.
+    clock.now = 5000;
+    b.store.actions.setOption('grain', 8);
+    b.hide();
+    expect(JSON.parse(mem.getItem('cardinal-path-studio'))).toMatchObject({ tension: 0.9, grain: 8 });
+    expect(b.recent.list()[0].doc).toMatchObject({ tension: 0.2, grain: 20 });
+  });
+
+  it('reports a failing save once, and another tab saving', () => {
+    vi.useFakeTimers();
+    const { win, store, events } = tab(memoryStorage(), { failing: true });
     store.actions.addPoint(1, 1);
     vi.advanceTimersByTime(SAVE_INTERVAL);
     store.actions.addPoint(2, 2);
     vi.advanceTimersByTime(SAVE_INTERVAL);
     expect(events.failures).toEqual(['storage is full']);
-    win.dispatchEvent(Object.assign(new Event('storage'), { key: STORAGE_KEY, newValue: '{}' }));
+    win.dispatchEvent(Object.assign(new Event('storage'), { key: META_KEY, newValue: '{}' }));
     win.dispatchEvent(Object.assign(new Event('storage'), { key: 'other', newValue: '{}' }));
     expect(events.otherTab).toBe(1);
-    vi.useRealTimers();
   });
 });

@@ -1,0 +1,190 @@
+import { expect, nextFrame, openApp, state, test } from './fixtures.js';
+
+/** @param {import('@playwright/test').Page} page @param {Record<string, unknown>} partial */
+const set = (page, partial) => page.evaluate((p) => /** @type {any} */ (window).cardinal.setState(p), partial);
+
+/** The autosaved record, parsed. @param {import('@playwright/test').Page} page */
+const saved = (page) => page.evaluate(() => JSON.parse(localStorage.getItem('cardinal-path-studio') ?? 'null'));
+
+/** @param {import('@playwright/test').Page} page */
+const recent = (page) => page.evaluate(() => /** @type {any} */ (window).cardinal.recent());
+
+const THREE = [
+  { x: 100, y: 100 },
+  { x: 300, y: 250 },
+  { x: 500, y: 120 },
+];
+
+/** Hides the page as a switch to another tab would, then shows it again. @param {import('@playwright/test').Page} page */
+async function hideAndShow(page) {
+  await page.evaluate(() => {
+    for (const value of ['hidden', 'visible']) {
+      Object.defineProperty(document, 'visibilityState', { value, configurable: true });
+      document.dispatchEvent(new Event('visibilitychange'));
+    }
+  });
+}
+
+test.describe('never lose work', () => {
+  test('copying a share link leaves the address bar alone, so a reload restores later edits', async ({ page, context }) => {
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    await openApp(page);
+    const address = page.url();
+    await set(page, { points: THREE, tension: 0.15 });
+    await page.click('[data-action=share]');
+    await expect(page.locator('#status')).toHaveText('Share link copied');
+    expect(page.url()).toBe(address);
+    const link = await page.evaluate(() => navigator.clipboard.readText());
+    expect(link).toContain('#path=');
+    await set(page, { tension: 0.7 });
+    await page.clock.runFor(1000);
+    await page.reload();
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    expect(await state(page)).toMatchObject({ points: THREE, tension: 0.7 });
+  });
+
+  test('when the clipboard is refused the link is shown to copy by hand, and the address bar is unchanged', async ({ page }) => {
+    await page.addInitScript(() => {
+      Object.defineProperty(navigator, 'clipboard', {
+        value: { writeText: () => Promise.reject(new DOMException('denied', 'NotAllowedError')) },
+      });
+    });
+    await openApp(page);
+    const address = page.url();
+    await page.click('[data-action=share]');
+    const field = page.locator('#share-link');
+    await expect(field).toBeVisible();
+    expect(await field.inputValue()).toContain('#path=');
+    expect(page.url()).toBe(address);
+  });
+
+  test("opening someone's link keeps your work: undo, Recent, and a reload restores the link's path", async ({
+    page,
+    browser,
+  }) => {
+    // Someone else's path, as a link.
+    const other = await browser.newContext();
+    const theirs = await other.newPage();
+    await openApp(theirs);
+    await set(theirs, { points: [THREE[0], THREE[2]], tension: 0.9 });
+    const link = await theirs.evaluate(() => /** @type {any} */ (window).cardinal.shareLink());
+    await other.close();
+
+    await openApp(page);
+    await set(page, { points: THREE, tension: 0.2 });
+    await page.clock.runFor(1000);
+    await page.goto(link);
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    await expect(page.locator('#status')).toHaveText('Opened a shared path — your previous work is in Recent');
+    expect(await state(page)).toMatchObject({ tension: 0.9, canUndo: true });
+    expect((await state(page)).points).toHaveLength(2);
+    expect(new URL(page.url()).hash).toBe('');
+    const list = await recent(page);
+    expect(list[0]).toMatchObject({ points: 3, tension: 0.2 });
+    expect(typeof list[0].savedAt).toBe('number');
+
+    // The link's path is now the current work: a reload restores it, not the link.
+    await page.clock.runFor(1000);
+    expect((await saved(page)).tension).toBe(0.9);
+    await page.reload();
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    expect(await state(page)).toMatchObject({ tension: 0.9 });
+
+    // Recent reopens the previous work, as one undoable edit.
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.openRecent(0));
+    expect(await state(page)).toMatchObject({ points: THREE, tension: 0.2, canUndo: true });
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.undo());
+    expect((await state(page)).tension).toBe(0.9);
+  });
+
+  test('a link opened in the same tab (only the hash changes) is taken in, and undo brings the work back', async ({ page }) => {
+    await openApp(page);
+    await set(page, { points: THREE, tension: 0.2 });
+    const link = await page.evaluate(() => /** @type {any} */ (window).cardinal.shareLink());
+    await set(page, { tension: 0.6 });
+    await page.clock.runFor(1000);
+    await page.goto(link);
+    await nextFrame(page);
+    expect((await state(page)).tension).toBe(0.2);
+    expect(new URL(page.url()).hash).toBe('');
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.undo());
+    expect((await state(page)).tension).toBe(0.6);
+  });
+
+  test('an example, Clear and an import each keep the work they replace in Recent', async ({ page }) => {
+    await openApp(page);
+    await set(page, { points: THREE, tension: 0.2 });
+    await page.selectOption('#ctl-example', 'zigzag');
+    await page.click('[data-action="example.load"]');
+    const zigzag = (await state(page)).points.length;
+    await expect(page.locator('#status')).toHaveText('Loaded the example — your previous work is in Recent');
+    await page.locator('#import-file').setInputFiles({
+      name: 'two.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify({ format: 'cardinal-path-studio', version: 1, points: [THREE[0], THREE[1]] })),
+    });
+    await expect(page.locator('#status')).toHaveText('Imported two.json — your previous work is in Recent');
+    await page.click('[data-action=clear]');
+    await expect(page.locator('#status')).toHaveText('Cleared — your previous work is in Recent (or press Undo)');
+    expect((await state(page)).points).toHaveLength(0);
+    const list = await recent(page);
+    expect(list.map((/** @type {any} */ e) => e.points)).toEqual([2, zigzag, 3]);
+    expect(list.map((/** @type {any} */ e) => e.reason)).toEqual(['clear', 'import', 'example']);
+    // The panel lists them with a thumbnail, newest first.
+    const items = page.locator('[data-recent] button');
+    await expect(items).toHaveCount(3);
+    await expect(items.nth(2)).toContainText('3 points');
+    expect(await page.locator('[data-recent] canvas').count()).toBe(3);
+    await items.nth(2).click();
+    expect(await state(page)).toMatchObject({ points: THREE, tension: 0.2 });
+  });
+
+  test('Recent keeps the last 10, newest first, and stays within the storage', async ({ page }) => {
+    await openApp(page);
+    for (let i = 0; i < 12; i++) {
+      await set(page, { points: [{ x: 10 + i, y: 10 }, ...THREE] });
+      await page.click('[data-action=clear]');
+    }
+    const list = await recent(page);
+    expect(list).toHaveLength(10);
+    expect(list[0].points).toBe(4);
+    const firsts = await page.evaluate(() =>
+      JSON.parse(localStorage.getItem('cardinal-path-studio:recent') ?? '[]').map((/** @type {any} */ e) => e.doc.points[0].x),
+    );
+    expect(firsts).toEqual([21, 20, 19, 18, 17, 16, 15, 14, 13, 12]);
+  });
+
+  test('a stale tab does not save over newer work when it is hidden or closed', async ({ context }) => {
+    const a = await context.newPage();
+    const b = await context.newPage();
+    await openApp(a);
+    await openApp(b);
+    await set(b, { points: THREE, tension: 0.9 });
+    await b.clock.runFor(1000);
+    expect((await saved(b)).tension).toBe(0.9);
+    await hideAndShow(a);
+    await a.close({ runBeforeUnload: true });
+    expect((await saved(b)).tension).toBe(0.9);
+    expect((await saved(b)).points).toEqual(THREE);
+  });
+
+  test('when two tabs both changed, the newer is the current work and the other goes to Recent', async ({ context }) => {
+    const a = await context.newPage();
+    const b = await context.newPage();
+    await openApp(a);
+    await openApp(b);
+    await set(b, { points: THREE, tension: 0.9 });
+    await b.clock.runFor(1000);
+    await set(a, { tension: 0.1 });
+    await a.clock.runFor(1000);
+    const now = await saved(a);
+    expect(now.tension).toBe(0.1);
+    const list = await recent(a);
+    expect(list[0]).toMatchObject({ points: 3, tension: 0.9 });
+    await expect(a.locator('#status')).toContainText('Another tab');
+    await expect(a.locator('#status')).toContainText('Recent');
+  });
+});
