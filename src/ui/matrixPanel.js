@@ -2,6 +2,11 @@ import { cardinalMatrix, segmentGeometry, STRIDE } from '../spline/index.js';
 import { subscript } from '../render/drawGuides.js';
 import { h } from './dom.js';
 
+/** The lab's formula, in the same TeX-like notation as the translated strings: richText sets it. */
+const FORMULA = 'P(u) = [u³ u² u 1] · M_C · [p_{k−1} p_k p_{k+1} p_{k+2}]ᵀ';
+/** U+2212: a hyphen-minus is a dash in running text and sets too short and too high in formulas. */
+const MINUS = '\u2212';
+
 /**
  * The lab's correspondence between the matrix form and the program, live: M_C with the current
  * s filled in, and for one segment its geometry G, the coefficients M_C · G and the Horner
@@ -14,7 +19,7 @@ export function createMatrixPanel(t) {
   const segment = h('div', { 'data-matrix': 'segment' });
   const element = h('section', { class: 'matrix-panel' }, [
     h('h2', { text: t('section.matrix') }),
-    h('p', { class: 'mono', text: 'P(u) = [u³ u² u 1] · M_C · [p_{k−1} p_k p_{k+1} p_{k+2}]ᵀ' }),
+    h('p', { class: 'mono', 'data-matrix': 'formula' }, richText(FORMULA)),
     sLine,
     matrix,
     segment,
@@ -30,16 +35,13 @@ export function createMatrixPanel(t) {
     update(state, derived) {
       const { tension } = state.doc;
       const { spline } = derived;
-      const k =
-        state.hoverSegment >= 0 ? state.hoverSegment : state.selected >= 0 ? Math.min(state.selected, spline.segments - 1) : -1;
-      const coeffKey =
-        k >= 0 && k < spline.segments ? Array.from(spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8)).join(',') : '';
+      const k = segmentShown(state, spline.segments);
+      const coeffKey = k >= 0 ? Array.from(spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8)).join(',') : '';
       const key = `${tension}|${state.doc.alpha}|${k}|${coeffKey}`;
       if (key === lastKey) return;
       lastKey = key;
 
-      const s = (1 - tension) / 2;
-      sLine.textContent = t('matrix.s', { s: fmt(s) });
+      sLine.replaceChildren(...richText(t('matrix.s', { s: fmt((1 - tension) / 2) })));
       const m = cardinalMatrix(tension);
       matrix.replaceChildren(
         ...[0, 1, 2, 3].map((r) =>
@@ -50,55 +52,177 @@ export function createMatrixPanel(t) {
           ),
         ),
       );
-
-      if (k < 0 || k >= spline.segments) {
-        segment.replaceChildren(h('p', { class: 'hint', text: t('matrix.pick') }));
-        return;
-      }
-      const g = new Float64Array(8);
-      const phantom = segmentGeometry(spline.xy, k, spline.closed, spline.options.ends, g);
-      const n = spline.n;
-      const names = [-1, 0, 1, 2].map((j) => {
-        let i = k + j;
-        if (spline.closed) i = (i + n) % n;
-        return `p${i < 0 ? '₋' + subscript(-i) : subscript(i)}`;
-      });
-      const gRows = [0, 1, 2, 3].map((j) => {
-        const isPhantom = (j === 0 && phantom & 1) || (j === 3 && phantom & 8);
-        return h('tr', {}, [
-          h('th', { text: names[j] }),
-          h('td', { text: `(${fmt(g[2 * j])}, ${fmt(g[2 * j + 1])})` }),
-          h('td', { class: 'phantom', text: isPhantom ? t('matrix.phantom') : '' }),
-        ]);
-      });
-      const c = spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8);
-      const coeffRows = ['a', 'b', 'c', 'd'].map((name, i) =>
-        h('tr', {}, [h('th', { text: name }), h('td', { text: fmt(c[i]) }), h('td', { text: fmt(c[4 + i]) })]),
-      );
-      const horner = (/** @type {string} */ axis, /** @type {number} */ o) =>
-        `${axis}(u) = ((${fmt(c[o])}·u + ${fmt(c[o + 1])})·u + ${fmt(c[o + 2])})·u + ${fmt(c[o + 3])}`;
-      const children = [
-        h('h3', { text: t('matrix.segment', { k, k1: spline.closed ? (k + 1) % n : k + 1 }) }),
-        h('p', { class: 'mono', text: t('matrix.geometry') }),
-        h('table', { class: 'geometry' }, gRows),
-        h('p', { class: 'mono', text: t('matrix.coefficients') }),
-        h('table', { class: 'coefficients' }, [
-          h('tr', {}, [h('th'), h('th', { text: 'x' }), h('th', { text: 'y' })]),
-          ...coeffRows,
-        ]),
-        state.doc.alpha !== 0 ? h('p', { class: 'hint', text: t('matrix.nonuniform') }) : null,
-        h('p', { class: 'mono', text: t('matrix.horner') }),
-        h('p', { class: 'mono', 'data-matrix': 'horner-x', text: horner('x', 0) }),
-        h('p', { class: 'mono', 'data-matrix': 'horner-y', text: horner('y', 4) }),
-        h('p', { class: 'hint', text: t('matrix.source') }),
-      ];
-      segment.replaceChildren(...children.filter((c) => c !== null));
+      if (k < 0) segment.replaceChildren(h('p', { class: 'hint', text: t('matrix.pick') }));
+      else segment.replaceChildren(...segmentDetails(t, state, spline, k));
     },
   };
 }
 
-/** @param {number} v */
-function fmt(v) {
+/**
+ * The segment the panel explains: the hovered one, else the one starting at the selected point.
+ * @param {import('../state/store.js').State} state
+ * @param {number} segments
+ * @returns {number} segment index, or −1 for none
+ */
+function segmentShown(state, segments) {
+  const k = state.hoverSegment >= 0 ? state.hoverSegment : state.selected >= 0 ? Math.min(state.selected, segments - 1) : -1;
+  return k >= 0 && k < segments ? k : -1;
+}
+
+/**
+ * G, the coefficients and the Horner lines of segment k.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * @param {import('../state/store.js').State} state
+ * @param {import('../spline/buildSpline.js').Spline} spline
+ * @param {number} k a valid segment index
+ * @returns {HTMLElement[]}
+ */
+function segmentDetails(t, state, spline, k) {
+  const n = spline.n;
+  const c = spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8);
+  const coeffRows = ['a', 'b', 'c', 'd'].map((name, i) =>
+    h('tr', {}, [h('th', { text: name }), h('td', { text: fmt(c[i]) }), h('td', { text: fmt(c[4 + i]) })]),
+  );
+  const children = [
+    h('h3', { text: t('matrix.segment', { k, k1: spline.closed ? (k + 1) % n : k + 1 }) }),
+    h('p', { class: 'mono' }, richText(t('matrix.geometry'))),
+    h('table', { class: 'geometry' }, geometryRows(t, spline, k)),
+    h('p', { class: 'mono' }, richText(t('matrix.coefficients'))),
+    h('table', { class: 'coefficients' }, [h('tr', {}, [h('th'), h('th', { text: 'x' }), h('th', { text: 'y' })]), ...coeffRows]),
+    state.doc.alpha !== 0 ? h('p', { class: 'hint' }, richText(t('matrix.nonuniform'))) : null,
+    h('p', { class: 'mono' }, richText(t('matrix.horner'))),
+    h('p', { class: 'mono', 'data-matrix': 'horner-x', text: `x(u) = ${hornerText(c[0], c[1], c[2], c[3])}` }),
+    h('p', { class: 'mono', 'data-matrix': 'horner-y', text: `y(u) = ${hornerText(c[4], c[5], c[6], c[7])}` }),
+    h('p', { class: 'hint', text: t('matrix.source') }),
+  ];
+  return children.filter((e) => e !== null);
+}
+
+/**
+ * One row per entry of G = [p_{k−1}, p_k, p_{k+1}, p_{k+2}], naming the control point it is and
+ * marking the phantom ends.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * @param {import('../spline/buildSpline.js').Spline} spline
+ * @param {number} k a valid segment index
+ */
+function geometryRows(t, spline, k) {
+  const g = new Float64Array(8);
+  const phantom = segmentGeometry(spline.xy, k, spline.closed, spline.options.ends, g);
+  const n = spline.n;
+  return [-1, 0, 1, 2].map((offset, j) => {
+    let i = k + offset;
+    if (spline.closed) i = (i + n) % n;
+    const name = `p${i < 0 ? '₋' + subscript(-i) : subscript(i)}`;
+    const isPhantom = (j === 0 && phantom & 1) || (j === 3 && phantom & 8);
+    return h('tr', {}, [
+      h('th', { text: name }),
+      h('td', { text: `(${fmt(g[2 * j])}, ${fmt(g[2 * j + 1])})` }),
+      h('td', { class: 'phantom', text: isPhantom ? t('matrix.phantom') : '' }),
+    ]);
+  });
+}
+
+/**
+ * Sets the TeX-like scripts of a formula as elements: `_{…}` and `_X` (one character) become
+ * <sub>, `^{…}` and `^X` become <sup>; the rest stays text. Everything goes in as text nodes,
+ * never as markup, so a translation cannot inject anything. Nested scripts work (`p_{k_1}`).
+ * A `_` or `^` with nothing to attach to (end of text, a space, an unclosed brace) stays as it is.
+ * @param {string} text e.g. 'G = [p_{k−1}, p_k]'
+ * @returns {Node[]} text nodes and <sub>/<sup> elements, in reading order
+ */
+export function richText(text) {
+  /** @type {Node[]} */
+  const nodes = [];
+  let plain = '';
+  let i = 0;
+  while (i < text.length) {
+    const tag = text[i] === '_' ? 'sub' : text[i] === '^' ? 'sup' : null;
+    const script = tag ? scriptAt(text, i + 1) : null;
+    if (!tag || !script) {
+      plain += text[i];
+      i += 1;
+      continue;
+    }
+    if (plain) nodes.push(document.createTextNode(plain));
+    plain = '';
+    nodes.push(h(tag, {}, richText(script.body)));
+    i = script.end;
+  }
+  if (plain) nodes.push(document.createTextNode(plain));
+  return nodes;
+}
+
+/**
+ * The script that starts at text[i]: a braced group, or one character (a whole code point, so a
+ * subscript can be any letter); null when there is none.
+ * @param {string} text
+ * @param {number} i
+ * @returns {{ body: string, end: number } | null} end is the index just past the script
+ */
+function scriptAt(text, i) {
+  if (text[i] === '{') {
+    let depth = 0;
+    for (let j = i; j < text.length; j++) {
+      if (text[j] === '{') depth++;
+      else if (text[j] === '}' && --depth === 0) return j > i + 1 ? { body: text.slice(i + 1, j), end: j + 1 } : null;
+    }
+    return null;
+  }
+  const cp = text.codePointAt(i);
+  if (cp === undefined) return null;
+  const ch = String.fromCodePoint(cp);
+  return /[\s{}]/.test(ch) ? null : { body: ch, end: i + ch.length };
+}
+
+/**
+ * The Horner form ((a·u + b)·u + c)·u + d of one coordinate, written as mathematics: a binary
+ * minus "− 241.534" instead of "+ -241.534", and terms that round to 0 left out. Every ·u that
+ * remains is one Horner step, wrapped in parentheses as in the template, so the text still reads
+ * in the order writeSamples() evaluates it; a leading run of zero coefficients collapses.
+ * @param {number} a coefficient of u³ (CSS px)
+ * @param {number} b coefficient of u²
+ * @param {number} c coefficient of u
+ * @param {number} d the value at u = 0
+ * @returns {string} e.g. (−12.5, −241.534, 0, 100) → "((−12.5·u − 241.534)·u)·u + 100";
+ *   (0, 2, 3, 4) → "(2·u + 3)·u + 4"; all zero → "0"
+ */
+export function hornerText(a, b, c, d) {
+  let expr = ''; // '' while the value so far is 0: 0·u is left out
+  let bare = true; // expr is one number, which needs no parentheses before ·u
+  [a, b, c, d].forEach((v, step) => {
+    if (expr && step > 0) {
+      expr = bare ? `${expr}·u` : `(${expr})·u`;
+      bare = false;
+    }
+    const r = round3(v);
+    if (r === 0) return;
+    if (!expr) {
+      expr = number(r);
+      bare = true;
+    } else {
+      expr += r < 0 ? ` ${MINUS} ${number(-r)}` : ` + ${number(r)}`;
+      bare = false;
+    }
+  });
+  return expr || '0';
+}
+
+/**
+ * A number as the panel shows it: rounded to 3 decimals, −0 as 0, negatives with U+2212.
+ * @param {number} v
+ * @returns {string} e.g. −0.4 → "−0.4", −0.0001 → "0"
+ */
+export function fmt(v) {
+  return number(round3(v));
+}
+
+/** @param {number} v @returns {number} v to 3 decimals, with −0 made 0 (so it prints as "0") */
+function round3(v) {
   const r = Math.round(v * 1000) / 1000;
-  return Object.is(r, -0) ? '0' : String(r);
+  return r === 0 ? 0 : r;
+}
+
+/** @param {number} r an already rounded number */
+function number(r) {
+  return String(r).replace('-', MINUS);
 }

@@ -199,7 +199,7 @@ test.describe('controls', () => {
     await page.locator('#ctl-tension').fill('0.2');
     await nextFrame(page);
     await expect(page.locator('[data-matrix=s]')).toHaveText('s = (1 − τ) / 2 = 0.4');
-    await expect(page.locator('[data-matrix=mc] td').first()).toHaveText('-0.4');
+    await expect(page.locator('[data-matrix=mc] td').first()).toHaveText('−0.4');
     await page.locator('#stage').focus();
     await page.keyboard.press('Tab');
     await page.keyboard.press('Tab');
