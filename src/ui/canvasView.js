@@ -1,6 +1,8 @@
 /**
- * Keeps a canvas's backing store at its CSS size × devicePixelRatio, redrawing on resize and on
- * DPR change (zoom, another monitor), and converts pointer events to canvas CSS px.
+ * Keeps a canvas's backing store at its container's CSS size × devicePixelRatio, redrawing on
+ * resize and on DPR change (zoom, another monitor), and converts pointer events to canvas CSS
+ * px. The size is read from the container, never from the canvas itself: a canvas sized by
+ * its own box keeps its old aspect ratio when the window gets shorter.
  * @param {HTMLCanvasElement} canvas
  * @param {() => void} redraw called after every size change
  */
@@ -28,10 +30,11 @@ export function createCanvasView(canvas, redraw) {
     measure,
   };
 
+  const container = canvas.parentElement ?? canvas;
   function measure() {
     const dpr = window.devicePixelRatio || 1;
-    const width = canvas.clientWidth;
-    const height = canvas.clientHeight;
+    const width = container.clientWidth;
+    const height = container.clientHeight;
     const w = Math.max(1, Math.round(width * dpr));
     const hgt = Math.max(1, Math.round(height * dpr));
     view.width = width;
@@ -56,7 +59,7 @@ export function createCanvasView(canvas, redraw) {
     measure();
   }
 
-  new ResizeObserver(measure).observe(canvas);
+  new ResizeObserver(measure).observe(container);
   watchDpr();
   measure();
   return view;
