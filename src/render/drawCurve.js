@@ -63,29 +63,48 @@ export function drawSegmentHighlight(ctx, b, k) {
 }
 
 /**
- * The compare overlay: one thin curve per tension, under the current one, with a legend.
+ * The compare overlay: one thin curve per tension, drawn under the current one.
  * @param {CanvasRenderingContext2D} ctx
  * @param {{ tension: number, samples: Float64Array }[]} ghosts
- * @param {(tension: number) => string} label legend text for a tension
- * @param {number} width canvas width in CSS px, to place the legend
  */
-export function drawGhosts(ctx, ghosts, label, width) {
+export function drawGhosts(ctx, ghosts) {
   ctx.lineWidth = 1.5;
   ghosts.forEach((g, i) => {
     ctx.strokeStyle = THEME.ghosts[i % THEME.ghosts.length];
     strokeSamples(ctx, g.samples);
   });
+}
+
+/**
+ * The compare overlay's legend, the current curve first: drawn last, on a plate of the
+ * background colour, so that neither the curve nor the car can hide it.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {number[]} tensions of the ghosts, in their colour order
+ * @param {(tension: number) => string} label legend text for a tension
+ * @param {string} current legend text for the current curve
+ * @param {number} width canvas width in CSS px, to place the legend
+ */
+export function drawGhostLegend(ctx, tensions, label, current, width) {
   ctx.font = THEME.font;
   ctx.textBaseline = 'middle';
-  const x = width - 130;
-  ghosts.forEach((g, i) => {
+  /** @type {{ text: string, colour: string, line: number }[]} */
+  const rows = [{ text: current, colour: THEME.curve, line: THEME.curveWidth }];
+  tensions.forEach((t, i) => rows.push({ text: label(t), colour: THEME.ghosts[i % THEME.ghosts.length], line: 1.5 }));
+  const textWidth = Math.max(...rows.map((r) => ctx.measureText(r.text).width));
+  const x = width - textWidth - 54;
+  ctx.fillStyle = THEME.background;
+  ctx.globalAlpha = 0.9;
+  ctx.fillRect(x - 8, 8, textWidth + 54, rows.length * 18 + 6);
+  ctx.globalAlpha = 1;
+  rows.forEach((r, i) => {
     const y = 20 + i * 18;
-    ctx.strokeStyle = THEME.ghosts[i % THEME.ghosts.length];
+    ctx.strokeStyle = r.colour;
+    ctx.lineWidth = r.line;
     ctx.beginPath();
     ctx.moveTo(x, y);
     ctx.lineTo(x + 24, y);
     ctx.stroke();
     ctx.fillStyle = THEME.label;
-    ctx.fillText(label(g.tension), x + 30, y);
+    ctx.fillText(r.text, x + 30, y);
   });
 }

@@ -91,41 +91,62 @@ export function drawHandles(ctx, b) {
 }
 
 /**
+ * The phantom end points of an open curve: where each is, the end it extends, its name and
+ * the side its label reads to.
+ * @param {import('../state/derive.js').Derived} derived
+ * @returns {{ x: number, y: number, ax: number, ay: number, name: string, side: 'left' | 'right' }[]}
+ */
+function phantomEnds(derived) {
+  const { xy, segments, closed, options } = derived.spline;
+  if (closed || segments === 0) return [];
+  const g = new Float64Array(8);
+  segmentGeometry(xy, 0, false, options.ends, g);
+  const start = { x: g[0], y: g[1], ax: g[2], ay: g[3], name: 'p₋₁', side: /** @type {const} */ ('left') };
+  segmentGeometry(xy, segments - 1, false, options.ends, g);
+  const end = { x: g[6], y: g[7], ax: g[4], ay: g[5], name: `p${subscript(segments + 1)}`, side: /** @type {const} */ ('right') };
+  return [start, end];
+}
+
+/**
  * The phantom end points p₋₁ and pₙ of an open curve, dashed to the end they extend.
  * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived
- * @param {string} [label] text beside each, e.g. "p₋₁"
  */
-export function drawPhantoms(ctx, derived, label) {
-  const { xy, segments, closed, options } = derived.spline;
-  if (closed || segments === 0) return;
-  const g = new Float64Array(8);
-  const ends = [];
-  segmentGeometry(xy, 0, false, options.ends, g);
-  ends.push([g[0], g[1], g[2], g[3], 'p₋₁', 'left']);
-  segmentGeometry(xy, segments - 1, false, options.ends, g);
-  ends.push([g[6], g[7], g[4], g[5], `p${subscript(segments + 1)}`, 'right']);
+export function drawPhantoms(ctx, derived) {
   ctx.strokeStyle = THEME.phantom;
-  ctx.fillStyle = THEME.phantom;
-  ctx.font = THEME.font;
   ctx.lineWidth = 1.5;
-  // The start's label reads to the right of it, the end's to the left, so neither leaves the canvas
-  // when the path runs from edge to edge.
-  for (const [x, y, ax, ay, name, side] of ends) {
+  for (const { x, y, ax, ay } of phantomEnds(derived)) {
     ctx.setLineDash([3, 3]);
     ctx.beginPath();
-    ctx.moveTo(/** @type {number} */ (ax), /** @type {number} */ (ay));
-    ctx.lineTo(/** @type {number} */ (x), /** @type {number} */ (y));
+    ctx.moveTo(ax, ay);
+    ctx.lineTo(x, y);
     ctx.stroke();
     ctx.setLineDash([]);
     ctx.beginPath();
-    ctx.arc(/** @type {number} */ (x), /** @type {number} */ (y), 8, 0, 2 * Math.PI);
+    ctx.arc(x, y, 8, 0, 2 * Math.PI);
     ctx.stroke();
+  }
+}
+
+/**
+ * The phantom points' names, on a halo of the background colour: drawn after the car, so
+ * that it never hides them.
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived
+ * @param {string} [label] text after each name, e.g. "(phantom)"
+ */
+export function drawPhantomLabels(ctx, derived, label) {
+  ctx.font = THEME.font;
+  ctx.lineJoin = 'round';
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = THEME.background;
+  ctx.fillStyle = THEME.phantom;
+  // The start's label reads to the right of it, the end's to the left, so neither leaves the canvas
+  // when the path runs from edge to edge.
+  for (const { x, y, name, side } of phantomEnds(derived)) {
     ctx.textAlign = side === 'right' ? 'right' : 'left';
-    ctx.fillText(
-      `${name}${label ? ' ' + label : ''}`,
-      /** @type {number} */ (x) + (side === 'right' ? -11 : 11),
-      /** @type {number} */ (y) - 11,
-    );
+    const text = `${name}${label ? ' ' + label : ''}`;
+    const tx = x + (side === 'right' ? -11 : 11);
+    ctx.strokeText(text, tx, y - 11);
+    ctx.fillText(text, tx, y - 11);
   }
   ctx.textAlign = 'left';
 }

@@ -1,6 +1,7 @@
 import { drawControlPoints, drawSamples } from './drawPoints.js';
-import { drawCurve, drawGhosts, drawSegmentHighlight } from './drawCurve.js';
-import { drawHandles, drawPhantoms, drawPolygon, drawTangents } from './drawGuides.js';
+import { drawCurve, drawGhostLegend, drawGhosts, drawSegmentHighlight, strokeSamples } from './drawCurve.js';
+import { drawPointNumbers } from './drawPointNumbers.js';
+import { drawHandles, drawPhantomLabels, drawPhantoms, drawPolygon, drawTangents } from './drawGuides.js';
 import { THEME } from './theme.js';
 import { drawCar } from './drawCar.js';
 import { carPose } from '../car/carPose.js';
@@ -12,6 +13,8 @@ import { carPose } from '../car/carPose.js';
  * @property {(key: string, vars?: Record<string, string | number>) => string} t translations
  * @property {(CanvasImageSource & { complete?: boolean, naturalWidth?: number }) | null} [carImage]
  *   the car's picture, drawn only once loaded
+ * @property {boolean} [grainPreview] the grain is being changed: show the samples and their
+ *   polyline over the exact curve, so that the slider's effect is visible
  */
 
 /**
@@ -27,18 +30,30 @@ export function render(ctx, state, derived, frame) {
   const { view, doc, selected, hoverSegment } = state;
   ctx.fillStyle = THEME.background;
   ctx.fillRect(0, 0, frame.width, frame.height);
-  if (derived.ghosts)
-    drawGhosts(ctx, derived.ghosts, (tension) => frame.t('legend.tension', { tension: tension.toFixed(2) }), frame.width);
+  if (derived.ghosts) drawGhosts(ctx, derived.ghosts);
   if (view.showPolygon) drawPolygon(ctx, doc.points, derived.spline.closed);
   if (hoverSegment >= 0) drawSegmentHighlight(ctx, derived.bezier, hoverSegment);
   drawCurve(ctx, derived, view.drawMode);
+  if (frame.grainPreview && view.drawMode !== 'polyline') {
+    ctx.strokeStyle = THEME.samples;
+    ctx.lineWidth = 1.5;
+    strokeSamples(ctx, derived.samples);
+  }
   if (view.showHandles) drawHandles(ctx, derived.bezier);
   if (view.showTangents) drawTangents(ctx, derived);
-  if (view.showPhantoms) drawPhantoms(ctx, derived, frame.t('canvas.phantom'));
-  if (view.showSamples) drawSamples(ctx, derived.samples);
+  if (view.showPhantoms) drawPhantoms(ctx, derived);
+  if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples);
   drawControlPoints(ctx, doc.points, selected);
   if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
     drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size);
+  }
+  // Words last: nothing drawn may hide a label.
+  if (view.showPhantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'));
+  if (view.showNumbers) drawPointNumbers(ctx, doc.points);
+  if (derived.ghosts) {
+    const label = (/** @type {number} */ tension) => frame.t('legend.tension', { tension: tension.toFixed(2) });
+    const tensions = derived.ghosts.map((g) => g.tension);
+    drawGhostLegend(ctx, tensions, label, frame.t('legend.current', { tension: doc.tension.toFixed(2) }), frame.width);
   }
   if (doc.points.length === 0) {
     ctx.fillStyle = THEME.label;

@@ -1,9 +1,15 @@
 import { DEFAULTS, PARAMETRIZATIONS } from '../spline/index.js';
 import { LIMITS } from './limits.js';
 
-/** Format tag and version of saved and exported work; bump the version on any schema change. */
+/**
+ * Format tag and version of saved and exported work; bump the version on any schema change,
+ * and keep reading the older ones. 2: the view gained showNumbers (version 1 files open with
+ * its default).
+ */
 export const FORMAT = 'cardinal-path-studio';
-export const VERSION = 1;
+export const VERSION = 2;
+/** Versions this app reads. */
+export const READS_VERSIONS = Object.freeze([1, 2]);
 
 /**
  * @typedef {object} Doc the undoable part of the state: the curve and its settings
@@ -25,6 +31,7 @@ export const VERSION = 1;
  * @property {'exact' | 'polyline'} drawMode exact Bézier curve, or the polyline through the samples
  * @property {boolean} compare ghost curves for τ = 0, 0.25, 0.5, 0.75, 1
  * @property {boolean} showCar the car on the path
+ * @property {boolean} showNumbers the control points' names p₀ … pₙ₋₁ (since version 2)
  */
 
 /** @type {Readonly<View>} */
@@ -37,6 +44,7 @@ export const DEFAULT_VIEW = Object.freeze({
   drawMode: 'exact',
   compare: false,
   showCar: true,
+  showNumbers: false,
 });
 
 /** @param {ReadonlyArray<{x: number, y: number}>} points @returns {Doc} */
@@ -160,7 +168,9 @@ export function deserialize(value) {
   const v = /** @type {Record<string, unknown>} */ (value);
   if (v.format !== FORMAT)
     throw new Error(`not a Cardinal Path Studio file: "format" is ${show(v.format)}, expected "${FORMAT}"`);
-  if (v.version !== VERSION) throw new Error(`unsupported version ${show(v.version)}: this app reads version ${VERSION}`);
+  if (!READS_VERSIONS.includes(/** @type {number} */ (v.version))) {
+    throw new Error(`unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.join(' and ')}`);
+  }
   return { doc: validateDoc(v), view: validateView(v.view) };
 }
 

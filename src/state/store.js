@@ -172,6 +172,21 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       if (gestureStart === null) gestureStart = state.doc;
     },
 
+    /**
+     * Abandons a gesture: the document goes back to what it was when the gesture began, and no
+     * step is left (a second finger turning a touch into a pinch).
+     */
+    cancelGesture() {
+      if (gestureStart === null) return;
+      const start = gestureStart;
+      gestureStart = null;
+      if (start !== state.doc)
+        set({ doc: start, selected: clampSelection(state.selected, start.points.length) }, { kind: 'doc' });
+    },
+
+    /** @returns {boolean} whether a gesture (a drag) is under way */
+    inGesture: () => gestureStart !== null,
+
     /** Ends a gesture; a gesture that changed nothing leaves no step. */
     endGesture() {
       if (gestureStart === null) return;

@@ -1,5 +1,4 @@
 import { carPose } from '../car/carPose.js';
-import { drawSpeedPlot } from '../render/drawSpeedPlot.js';
 import { render } from '../render/render.js';
 import { toSvg } from '../render/toSvg.js';
 import { createDeriver } from '../state/derive.js';
@@ -13,15 +12,14 @@ import { createStore } from '../state/store.js';
 import { createAutomation } from './automation.js';
 import { startAutosave } from './autosave.js';
 import { createCarMotion } from './carMotion.js';
-import { createCarPanel } from './carPanel.js';
 import { createCanvasView } from './canvasView.js';
-import { h } from './dom.js';
 import { download, readJsonFile } from './files.js';
 import { MESSAGES, pickLanguage, translator } from './i18n.js';
 import { attachKeyboard } from './keyboard.js';
-import { createMatrixPanel } from './matrixPanel.js';
-import { createPanel } from './panel.js';
-import { createRecentPanel } from './recentPanel.js';
+import { buildChrome } from './chrome.js';
+import { createFirstHint } from './firstHint.js';
+import { createPrefs } from './prefs.js';
+import { createSpeedPlot } from './speedPlot.js';
 import { createWork } from './work.js';
 import { attachPointerTool } from './pointerTool.js';
 
@@ -38,6 +36,7 @@ export function startApp(doc, win) {
   const description = /** @type {HTMLElement} */ (doc.getElementById('stage-description'));
   const storage = createStorage(() => win.localStorage);
   const recent = createRecent(() => win.localStorage);
+  const prefs = createPrefs(() => win.localStorage);
 
   const saved = storage.load();
   let lang = pickLanguage(
@@ -96,33 +95,29 @@ export function startApp(doc, win) {
     const state = store.getState();
     const d = derived();
     view.prepare(ctx);
-    render(ctx, state, d, { width: view.width, height: view.height, t, carImage });
+    const grainPreview = performance.now() < grainPreviewUntil;
+    render(ctx, state, d, { width: view.width, height: view.height, t, carImage, grainPreview });
     matrix.update(state, d);
     panel.update(state, store.canUndo(), store.canRedo());
     carPanel.update(state.car, carPose(state.car, d.path), motion.actualSpeed());
-    drawPlot(state);
+    speedPlot?.draw(state, d, motion.trace, t('car.plot'));
     describe(state);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
     performance.measure('cps:frame', { start, end: performance.now() });
   }
 
-  /** The speed plot, on its own small HiDPI canvas. @param {import('../state/store.js').State} state */
-  function drawPlot(state) {
-    const { plot } = carPanel;
-    const width = plot.clientWidth || 300;
-    const height = plot.clientHeight || 90;
-    const dpr = win.devicePixelRatio || 1;
-    if (plot.width !== Math.round(width * dpr)) plot.width = Math.round(width * dpr);
-    if (plot.height !== Math.round(height * dpr)) plot.height = Math.round(height * dpr);
-    const plotCtx = /** @type {CanvasRenderingContext2D} */ (plot.getContext('2d'));
-    plotCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    drawSpeedPlot(plotCtx, motion.trace, { width, height, setSpeed: state.car.speed, label: t('car.plot') });
-  }
+  /** The grain slider's effect is the samples: they are shown until this time (performance.now(), ms). */
+  let grainPreviewUntil = 0;
+  const GRAIN_PREVIEW_MS = 1500;
+  const previewGrain = () => {
+    grainPreviewUntil = performance.now() + GRAIN_PREVIEW_MS;
+    win.setTimeout(requestFrame, GRAIN_PREVIEW_MS + 20);
+  };
 
   /** @param {import('../state/store.js').State} state */
   function describe(state) {
     const { doc: d } = state;
-    const text = t('canvas.alt', {
+    const text = t(d.points.length === 1 ? 'canvas.alt.one' : 'canvas.alt', {
       points: d.points.length,
       tension: d.tension.toFixed(2),
       grain: d.grain,
@@ -159,24 +154,38 @@ export function startApp(doc, win) {
   carImage.src = new URL('../../assets/car.svg', import.meta.url).href;
   const motion = createCarMotion({ store, derived, win, doc, afterStep: drawNow });
 
-  store.subscribe((_, change) => {
+  /** Whether the path has a length to drive: Play waits for one. */
+  const drivable = () => derived().path.length > 0;
+  store.subscribe((state, change) => {
     if (change.kind === 'move' || change.kind === 'doc') {
       pending =
         pending === null || (pending.kind === 'move' && change.kind === 'move' && pending.index === change.index)
           ? change
           : { kind: 'doc' };
     }
+    // A car never plays on a path without length, nor drives off by itself when one appears.
+    if (change.kind === 'doc' && state.car.playing && !drivable()) actions.pause();
     requestFrame();
   });
+  const togglePlay = () => {
+    if (store.getState().car.playing || drivable()) actions.togglePlay();
+  };
 
-  /** @param {() => void} fn */
+  /**
+   * Runs an edit from a control; a refused one is said in the page's language, and the next
+   * frame writes the state back into every control, so a slider never stays where the state
+   * is not. @param {() => void} fn
+   */
   const guarded = (fn) => {
     try {
       fn();
     } catch (e) {
-      notify(/** @type {Error} */ (e).message);
+      refused(e);
+      requestFrame();
     }
   };
+  /** A refused edit (a limit, a bad value), said in the page's language. @param {unknown} err */
+  const refused = (err) => notify(t('status.refused', { reason: /** @type {Error} */ (err).message }));
 
   const loadExample = (/** @type {string} */ name) => {
     const next = exampleDoc(name);
@@ -228,6 +237,9 @@ export function startApp(doc, win) {
       if (d.points.length > 0) work.replace(validateDoc({ ...d, points: [] }), 'clear');
     },
     generate: () => requestFrame(),
+    changing: (/** @type {string} */ key) => {
+      if (key === 'grain') previewGrain();
+    },
     loadExample: (/** @type {string} */ name) => guarded(() => loadExample(name)),
     exportJson: () => {
       const { doc: d, view: v } = store.getState();
@@ -244,7 +256,7 @@ export function startApp(doc, win) {
     // A link is for others: copying it leaves this tab's address (and so its reload) alone.
     share: () => {
       const url = shareLink();
-      const refused = () => {
+      const byHand = () => {
         panel.showShareLink(url);
         notify(t('status.linkReady'));
       };
@@ -255,28 +267,31 @@ export function startApp(doc, win) {
       } catch {
         copy = undefined;
       }
-      if (copy) copy.then(() => notify(t('status.linkCopied')), refused);
-      else refused();
+      if (copy) copy.then(() => notify(t('status.linkCopied')), byHand);
+      else byHand();
     },
     switchLanguage: () => {
       lang = lang === 'zh' ? 'en' : 'zh';
       t = translator(lang);
-      buildChrome();
+      rebuildChrome();
       autosave.saveNow();
       requestFrame();
     },
   };
 
-  /** @type {ReturnType<typeof createPanel>} */
+  /** @type {ReturnType<typeof import('./panel.js').createPanel>} */
   let panel;
-  /** @type {ReturnType<typeof createMatrixPanel>} */
+  /** @type {ReturnType<typeof import('./matrixPanel.js').createMatrixPanel>} */
   let matrix;
-  /** @type {ReturnType<typeof createCarPanel>} */
+  /** @type {ReturnType<typeof import('./carPanel.js').createCarPanel>} */
   let carPanel;
-  /** @type {ReturnType<typeof createRecentPanel> | undefined} */
+  /** @type {ReturnType<typeof import('./recentPanel.js').createRecentPanel> | undefined} */
   let recentPanel;
+  /** @type {ReturnType<typeof createSpeedPlot> | undefined} */
+  let speedPlot;
+  const hint = createFirstHint(/** @type {HTMLElement} */ (doc.getElementById('first-hint')), store, prefs);
   const carHandlers = {
-    togglePlay: () => actions.togglePlay(),
+    togglePlay,
     reset: () => {
       motion.trace.clear();
       actions.resetCar();
@@ -284,34 +299,27 @@ export function startApp(doc, win) {
     scrub: (/** @type {number} */ f) => actions.scrubCar(f),
     setCar: (/** @type {Record<string, unknown>} */ settings) => guarded(() => actions.setCar(settings)),
   };
-  function buildChrome() {
+  function rebuildChrome() {
     doc.documentElement.lang = lang === 'zh' ? 'zh-CN' : 'en';
     doc.title = t('app.title');
-    panel = createPanel(t, handlers);
-    matrix = createMatrixPanel(t);
-    carPanel = createCarPanel(t, carHandlers);
-    recentPanel = createRecentPanel(t, (i) => guarded(() => work.openRecent(i)), lang);
+    ({ panel, matrix, carPanel, recentPanel } = buildChrome({
+      host: panelHost,
+      lang,
+      t,
+      handlers,
+      carHandlers,
+      openRecent: (i) => guarded(() => work.openRecent(i)),
+      switchLanguage: handlers.switchLanguage,
+      prefs,
+    }));
     recentPanel.update(recent.list());
-    const langButton = h('button', {
-      type: 'button',
-      class: 'lang',
-      'data-action': 'lang',
-      'aria-label': t('lang.label'),
-      text: t('lang.switch'),
-    });
-    langButton.addEventListener('click', handlers.switchLanguage);
-    panelHost.replaceChildren(
-      h('header', { class: 'panel-header' }, [h('h1', { text: t('app.title') }), langButton]),
-      carPanel.element,
-      panel.element,
-      recentPanel.element,
-      matrix.element,
-    );
+    speedPlot = createSpeedPlot(carPanel.plot, win);
     const toggle = /** @type {HTMLButtonElement} */ (doc.getElementById('panel-toggle'));
     toggle.textContent = t('panel.toggle');
     canvas.setAttribute('aria-label', t('app.title'));
+    hint.setText(t('canvas.firstHint'));
   }
-  buildChrome();
+  rebuildChrome();
 
   const toggle = /** @type {HTMLButtonElement} */ (doc.getElementById('panel-toggle'));
   toggle.addEventListener('click', () => {
@@ -330,8 +338,8 @@ export function startApp(doc, win) {
   });
 
   view = createCanvasView(canvas, requestFrame);
-  attachPointerTool(canvas, { store, derived, toCanvas: view.toCanvas, notify });
-  attachKeyboard(canvas, store, notify);
+  const pointer = attachPointerTool(canvas, { store, derived, toCanvas: view.toCanvas, notify: refused });
+  attachKeyboard(canvas, store, refused, { dragging: pointer.dragging, derived });
 
   // Space plays and pauses, except where Space already means something (buttons, inputs).
   doc.addEventListener('keydown', (e) => {
@@ -339,7 +347,7 @@ export function startApp(doc, win) {
     const tag = /** @type {HTMLElement} */ (e.target)?.tagName;
     if (tag === 'BUTTON' || tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || tag === 'LABEL') return;
     e.preventDefault();
-    actions.togglePlay();
+    togglePlay();
   });
 
   /** @type {any} */ (win).cardinal = createAutomation({
@@ -348,6 +356,7 @@ export function startApp(doc, win) {
     recent: () => work.list(),
     openRecent: (i) => work.openRecent(i),
     shareLink,
+    canPlay: drivable,
     extraState: () => {
       const { car: c } = store.getState();
       const pose = carPose(c, derived().path);

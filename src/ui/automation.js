@@ -11,14 +11,30 @@ import { serialize, validateView } from '../state/document.js';
  * @param {(index: number) => void} deps.openRecent
  * @param {() => string} deps.shareLink
  * @param {() => Record<string, unknown>} [deps.extraState] more state to report (the car)
+ * @param {() => boolean} [deps.canPlay] whether the path has a length to drive
  */
-export function createAutomation({ store, loadExample, recent, openRecent, shareLink, extraState = () => ({}) }) {
+export function createAutomation({
+  store,
+  loadExample,
+  recent,
+  openRecent,
+  shareLink,
+  extraState = () => ({}),
+  canPlay = () => true,
+}) {
   return Object.freeze({
     /** @returns {Record<string, unknown>} a plain, detached copy of the state */
     getState() {
-      const { doc, view, selected } = store.getState();
+      const { doc, view, selected, hoverSegment } = store.getState();
       const { format: _format, version: _version, ...rest } = serialize(doc, view);
-      return structuredClone({ ...rest, selected, canUndo: store.canUndo(), canRedo: store.canRedo(), ...extraState() });
+      return structuredClone({
+        ...rest,
+        selected,
+        hoverSegment,
+        canUndo: store.canUndo(),
+        canRedo: store.canRedo(),
+        ...extraState(),
+      });
     },
     /**
      * Applies a validated change as one undoable edit. Throws, changing nothing, when invalid.
@@ -38,7 +54,7 @@ export function createAutomation({ store, loadExample, recent, openRecent, share
       if (view && typeof view === 'object') store.actions.setView(validateView({ ...store.getState().view, ...view }));
       if (Object.keys(carSettings).length > 0) store.actions.setCar(carSettings);
       if (fraction !== undefined) store.actions.scrubCar(/** @type {number} */ (fraction));
-      if (playing === true) store.actions.play();
+      if (playing === true && canPlay()) store.actions.play();
       if (playing === false) store.actions.pause();
     },
     /** @param {string} name road | loop | racetrack | zigzag */
@@ -53,7 +69,9 @@ export function createAutomation({ store, loadExample, recent, openRecent, share
     },
     /** @returns {string} the share link of the current work (the address bar is left alone) */
     shareLink: () => shareLink(),
-    play: () => store.actions.play(),
+    play: () => {
+      if (canPlay()) store.actions.play();
+    },
     pause: () => store.actions.pause(),
     undo: () => store.actions.undo(),
     redo: () => store.actions.redo(),

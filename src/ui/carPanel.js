@@ -1,4 +1,5 @@
 import { CAR_LIMITS } from '../car/carState.js';
+import { labSamplesPerFrame } from '../car/labStepping.js';
 import { h } from './dom.js';
 
 /**
@@ -43,6 +44,10 @@ export function createCarPanel(t, on) {
   const speed = slider('speed', 10);
   const size = slider('size', 2);
   const speedOut = h('output', { for: 'car-speed', class: 'readout' });
+  // The slider's meaning depends on the mode: px/s by arc length, N samples per frame in the lab's.
+  const speedLabel = h('span', { 'data-speed-label': '' });
+  const modeHint = h('div', { class: 'hint', hidden: true, text: t('car.speed.labHint') });
+  const emptyHint = h('div', { class: 'hint', hidden: true, text: t('car.needsPath') });
   const sizeOut = h('output', { for: 'car-size', class: 'readout' });
   const progress = h('input', { id: 'car-progress', type: 'range', min: 0, max: 1, step: 0.001 });
   progress.addEventListener('input', () => on.scrub(Number(progress.value)));
@@ -52,8 +57,9 @@ export function createCarPanel(t, on) {
   const element = h('section', { class: 'car-panel' }, [
     h('h2', { text: t('section.car') }),
     h('div', { class: 'row' }, [play, reset]),
+    emptyHint,
     h('p', { class: 'hint', text: t('car.hint') }),
-    h('div', { class: 'field' }, [h('label', { for: 'car-speed' }, [t('car.speed'), ' ', speedOut]), speed]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-speed' }, [speedLabel, ' ', speedOut]), speed, modeHint]),
     h('div', { class: 'field' }, [h('label', { for: 'car-progress', text: t('car.progress') }), progress, readout]),
     h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t('car.loop') }), loop]),
     h('div', { class: 'field' }, [h('label', { for: 'car-mode', text: t('car.mode') }), mode]),
@@ -73,9 +79,17 @@ export function createCarPanel(t, on) {
       const label = t(car.playing ? 'car.pause' : 'car.play');
       if (play.textContent !== label) play.textContent = label;
       play.setAttribute('aria-pressed', String(car.playing));
+      // A path without length has nowhere to drive: Play waits for one, and says so.
+      const drivable = pose.length > 0;
+      play.disabled = !drivable;
+      emptyHint.hidden = drivable;
+      const lab = car.mode === 'lab';
+      const speedText = t(lab ? 'car.speed.lab' : 'car.speed');
+      if (speedLabel.textContent !== speedText) speedLabel.textContent = speedText;
+      modeHint.hidden = !lab;
       if (Number(speed.value) !== car.speed) speed.value = String(car.speed);
       if (Number(size.value) !== car.size) size.value = String(car.size);
-      speedOut.textContent = String(car.speed);
+      speedOut.textContent = lab ? String(labSamplesPerFrame(car.speed)) : String(car.speed);
       sizeOut.textContent = String(car.size);
       if (loop.value !== car.loop) loop.value = car.loop;
       if (mode.value !== car.mode) mode.value = car.mode;

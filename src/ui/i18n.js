@@ -18,6 +18,18 @@ export const MESSAGES = Object.freeze({
     'tension.hint': '0 = Catmull-Rom (round) · 1 = straight chords',
     'grain.label': 'Grain (samples per segment)',
     'closed.label': 'Closed curve',
+    'closed.needs': 'A closed curve needs at least {n} points: the curve is drawn open until then.',
+    'help.what': 'What is “{term}”?',
+    'explain.grain':
+      'Grain is how many points are computed on each segment (u = 0, 1/grain, …, 1). The lab drew the curve as the polyline through them and moved its car from one to the next; the exact curve does not depend on it. While you move the slider the samples are shown.',
+    'explain.ends':
+      'An open curve has no p₋₁ before p₀ (nor one after the last point), so a phantom point stands in: duplicate repeats the end point (p₋₁ = p₀, as the lab did); reflect mirrors the neighbour (p₋₁ = 2p₀ − p₁). Both start along the first chord; reflect gives a tangent twice as long.',
+    'explain.alpha':
+      'How the knots are spaced. Uniform: every segment takes the same parameter time (the lab’s matrix M_C). Centripetal (α = 0.5): spacing by the square root of the chord length, which never makes cusps or loops inside a segment. Chordal (α = 1): spacing by the chord length.',
+    'explain.bezier':
+      'Every Cardinal segment is exactly a cubic Bézier curve: its handles are p_k + m_k / 3 and p_{k+1} − m_{k+1} / 3, with m the tangents. The canvas draws this exact form; the handles show it.',
+    'explain.phantoms':
+      'The points p₋₁ and pₙ that an open curve invents at its ends so that the first and last segments have four points to use (see End condition).',
     'ends.label': 'End condition',
     'ends.duplicate': 'duplicate (p₋₁ = p₀)',
     'ends.reflect': 'reflect (p₋₁ = 2p₀ − p₁)',
@@ -35,6 +47,7 @@ export const MESSAGES = Object.freeze({
     'show.phantoms': 'Phantom end points',
     'show.compare': 'Compare tensions (τ = 0 … 1)',
     'show.car': 'The car',
+    'show.numbers': 'Point numbers (p₀, p₁, …)',
     generate: 'Generate curve',
     undo: 'Undo',
     redo: 'Redo',
@@ -53,7 +66,11 @@ export const MESSAGES = Object.freeze({
     limits: 'Limits: {points} points, {samples} samples, coordinates within ±{coord} px.',
     help: 'Click: add a point · drag: move · click the curve: insert · double-click or right-click a point, or Delete: remove · Tab: next point · arrows: nudge (Shift ×10) · Ctrl+Z / Ctrl+Shift+Z: undo / redo',
     'legend.tension': 'τ = {tension}',
+    'legend.current': 'τ = {tension} (current)',
     'canvas.empty': 'Click to place control points',
+    'canvas.firstHint': 'Click to add points · drag to move · Space to play',
+    'canvas.alt.one':
+      'Cardinal spline with 1 control point, τ = {tension}, grain {grain}, {closed}, ends {ends}, {alpha} parametrization.',
     'canvas.phantom': '(phantom)',
     'canvas.alt':
       'Cardinal spline with {points} control points, τ = {tension}, grain {grain}, {closed}, ends {ends}, {alpha} parametrization.',
@@ -61,7 +78,7 @@ export const MESSAGES = Object.freeze({
     'canvas.closedWord': 'closed',
     'matrix.s': 's = (1 − τ) / 2 = {s}',
     'matrix.pick': 'Hover or select a segment to see its geometry and coefficients.',
-    'matrix.segment': 'Segment {k}: p{k} → p{k1}',
+    'matrix.segment': 'Segment {k}: {from} → {to}',
     'matrix.geometry': 'Geometry G = [p_{k−1}, p_k, p_{k+1}, p_{k+2}]',
     'matrix.phantom': 'phantom',
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
@@ -74,6 +91,10 @@ export const MESSAGES = Object.freeze({
     'car.pause': 'Pause',
     'car.reset': 'Reset',
     'car.speed': 'Speed (px/s)',
+    'car.speed.lab': 'Samples per frame N',
+    'car.speed.labHint':
+      'In the lab’s mode the slider sets N = ⌈slider ÷ 100⌉ samples per frame, not a speed: the speed on screen follows the sample spacing and the frame rate (see the plot).',
+    'car.needsPath': 'Add at least two points to give the car a path.',
     'car.size': 'Car length (px)',
     'car.loop': 'At the end',
     'car.loop.once': 'stop (once)',
@@ -119,7 +140,7 @@ export const MESSAGES = Object.freeze({
     'status.importFailed': 'Import failed: {reason}. Your work is unchanged.',
     'status.linkCopied': 'Share link copied',
     'status.linkReady': 'The clipboard is not available: copy the share link from the box in the File section.',
-    'status.limit': '{reason}',
+    'status.refused': 'Not done: {reason}. Your work is unchanged.',
     'status.badLink': 'The link could not be read ({reason}); it was ignored.',
   },
   zh: {
@@ -137,6 +158,17 @@ export const MESSAGES = Object.freeze({
     'tension.hint': '0 = Catmull-Rom（圆滑）· 1 = 直线弦',
     'grain.label': '插值密度 grain（每段采样点数）',
     'closed.label': '闭合曲线',
+    'closed.needs': '闭合曲线至少需要 {n} 个控制点：在此之前曲线按开放曲线绘制。',
+    'help.what': '“{term}”是什么？',
+    'explain.grain':
+      'grain 是每段曲线上计算的点数（u = 0、1/grain、…、1）。实验把曲线画成连接这些点的折线，小车也逐点移动；精确曲线与它无关。拖动滑块时会显示这些采样点。',
+    'explain.ends':
+      '开放曲线在 p₀ 之前没有 p₋₁（最后一点之后也没有），所以用隐含点代替：复制端点即 p₋₁ = p₀（实验的做法）；反射端点即 p₋₁ = 2p₀ − p₁。两者都沿第一条弦出发，反射端点的切向量长一倍。',
+    'explain.alpha':
+      '节点的间距。均匀：每段占相同的参数区间（实验的矩阵 M_C）。向心（α = 0.5）：按弦长的平方根，段内不会出现尖点或自交。弦长（α = 1）：按弦长。',
+    'explain.bezier':
+      '每一段 Cardinal 曲线都恰好是一条三次贝塞尔曲线：控制柄为 p_k + m_k / 3 与 p_{k+1} − m_{k+1} / 3，m 为切向量。画布绘制的就是这个精确形式，控制柄显示了它。',
+    'explain.phantoms': '开放曲线在两端虚构的点 p₋₁ 与 pₙ，使首末两段也有四个点可用（见“端点条件”）。',
     'ends.label': '端点条件',
     'ends.duplicate': '复制端点（p₋₁ = p₀）',
     'ends.reflect': '反射端点（p₋₁ = 2p₀ − p₁）',
@@ -154,6 +186,7 @@ export const MESSAGES = Object.freeze({
     'show.phantoms': '隐含端点',
     'show.compare': '比较不同张量（τ = 0 … 1）',
     'show.car': '小车',
+    'show.numbers': '控制点编号（p₀、p₁ …）',
     generate: '生成曲线',
     undo: '撤销',
     redo: '重做',
@@ -172,14 +205,17 @@ export const MESSAGES = Object.freeze({
     limits: '上限：{points} 个控制点，{samples} 个采样点，坐标在 ±{coord} 像素内。',
     help: '单击：添加控制点 · 拖动：移动 · 单击曲线：插入 · 双击或右键控制点、或按 Delete：删除 · Tab：下一个点 · 方向键：微调（Shift ×10）· Ctrl+Z / Ctrl+Shift+Z：撤销 / 重做',
     'legend.tension': 'τ = {tension}',
+    'legend.current': 'τ = {tension}（当前）',
     'canvas.empty': '单击画布放置控制点',
+    'canvas.firstHint': '单击添加控制点 · 拖动移动 · 空格键播放',
+    'canvas.alt.one': 'Cardinal 样条：1 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
     'canvas.phantom': '（隐含）',
     'canvas.alt': 'Cardinal 样条：{points} 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
     'canvas.open': '开放',
     'canvas.closedWord': '闭合',
     'matrix.s': 's = (1 − τ) / 2 = {s}',
     'matrix.pick': '将鼠标悬停在某一段曲线上（或选中控制点）查看其几何向量与系数。',
-    'matrix.segment': '第 {k} 段：p{k} → p{k1}',
+    'matrix.segment': '第 {k} 段：{from} → {to}',
     'matrix.geometry': '几何向量 G = [p_{k−1}, p_k, p_{k+1}, p_{k+2}]',
     'matrix.phantom': '隐含点',
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
@@ -192,6 +228,10 @@ export const MESSAGES = Object.freeze({
     'car.pause': '暂停',
     'car.reset': '回到起点',
     'car.speed': '速度（像素/秒）',
+    'car.speed.lab': '每帧采样点数 N',
+    'car.speed.labHint':
+      '实验原法中滑块设定的是每帧前进 N = ⌈滑块值 ÷ 100⌉ 个采样点，而不是速度：屏幕上的速度取决于采样点间距和帧率（见下方曲线图）。',
+    'car.needsPath': '至少添加两个控制点，小车才有路可走。',
     'car.size': '车长（像素）',
     'car.loop': '到达终点后',
     'car.loop.once': '停止（单次）',
@@ -236,7 +276,7 @@ export const MESSAGES = Object.freeze({
     'status.importFailed': '导入失败：{reason}。当前工作未改变。',
     'status.linkCopied': '分享链接已复制',
     'status.linkReady': '剪贴板不可用：请从“文件”部分的文本框中复制分享链接。',
-    'status.limit': '{reason}',
+    'status.refused': '未执行：{reason}。当前工作未改变。',
     'status.badLink': '无法读取链接（{reason}），已忽略。',
   },
 });

@@ -1,50 +1,78 @@
+import { pointOnSegment } from '../spline/index.js';
+
+/** How far a point added after the last one lands, in CSS px, when there is no chord to follow. */
+const APPEND_STEP = 60;
+
 /**
- * Keyboard editing. On the canvas: Tab / Shift+Tab walk the points (and let focus leave after
- * the last one, so the page stays navigable), arrows nudge 1 px (Shift: 10 px) as one undo
- * step per burst, Delete / Backspace remove, Escape deselects. Anywhere: Ctrl/Cmd+Z undo,
- * Ctrl/Cmd+Shift+Z or Ctrl+Y redo.
+ * Keyboard editing. On the canvas: `]` / `[` or Page Down / Page Up step through the points
+ * (Home / End: first / last), arrows nudge 1 px (Shift: 10 px) as one undo step per burst,
+ * Insert or `+` adds a point after the selected one (at its segment's midpoint), Delete /
+ * Backspace remove, Escape deselects. Tab is left to the browser: one Tab leaves the canvas,
+ * however many points there are. Anywhere: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z or Ctrl+Y redo.
+ * While a pointer drags a point, keys that change the points wait for its release: they never
+ * act on a point the drag is about to move.
  * @param {HTMLCanvasElement} canvas
  * @param {import('../state/store.js').Store} store
- * @param {(message: string) => void} notify
+ * @param {(error: unknown) => void} notify
+ * @param {{ dragging: () => boolean, derived: () => import('../state/derive.js').Derived }} tools
  */
-export function attachKeyboard(canvas, store, notify) {
+export function attachKeyboard(canvas, store, notify, { dragging, derived }) {
   const { actions } = store;
 
   canvas.addEventListener('keydown', (e) => {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
     const { doc, selected } = store.getState();
     const n = doc.points.length;
-    if (e.key === 'Tab' && n > 0) {
-      const next = selected < 0 ? (e.shiftKey ? n - 1 : 0) : selected + (e.shiftKey ? -1 : 1);
-      if (next >= 0 && next < n) {
-        e.preventDefault();
-        actions.select(next);
-      } else {
-        actions.select(-1);
-      }
+    const step = stepKey(e.key);
+    if (step !== null) {
+      e.preventDefault();
+      if (n > 0) actions.select(step === 'first' ? 0 : step === 'last' ? n - 1 : stepFrom(selected, step, n));
       return;
     }
     if (e.key === 'Escape') {
       actions.select(-1);
       return;
     }
-    if (selected < 0) return;
-    if (e.key === 'Delete' || e.key === 'Backspace') {
-      e.preventDefault();
-      actions.deletePoint(selected);
-      return;
-    }
-    const step = e.shiftKey ? 10 : 1;
-    const delta = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
-    if (delta) {
-      e.preventDefault();
-      const p = doc.points[selected];
-      try {
-        actions.movePoint(selected, p.x + delta[0], p.y + delta[1], `nudge:${selected}`);
-      } catch (err) {
-        notify(/** @type {Error} */ (err).message);
+    const edits = e.key === 'Insert' || e.key === '+' || e.key === 'Delete' || e.key === 'Backspace' || arrow(e.key);
+    if (!edits) return;
+    e.preventDefault();
+    if (dragging()) return;
+    try {
+      if (e.key === 'Insert' || e.key === '+') addAfter(selected);
+      else if (selected < 0) return;
+      else if (e.key === 'Delete' || e.key === 'Backspace') actions.deletePoint(selected);
+      else {
+        const [dx, dy] = /** @type {[number, number]} */ (arrow(e.key)).map((v) => v * (e.shiftKey ? 10 : 1));
+        const p = doc.points[selected];
+        actions.movePoint(selected, p.x + dx, p.y + dy, `nudge:${selected}`);
       }
+    } catch (err) {
+      notify(err);
     }
   });
+
+  /** Adds a point after `selected` (the last point when none is): mid-segment, or past the end. @param {number} selected */
+  function addAfter(selected) {
+    const { doc } = store.getState();
+    const n = doc.points.length;
+    if (n === 0) {
+      actions.addPoint(canvas.clientWidth / 2, canvas.clientHeight / 2);
+      return;
+    }
+    const k = selected >= 0 ? selected : n - 1;
+    const { spline } = derived();
+    if (k < spline.segments) {
+      const p = pointOnSegment(spline.coeffs, k, 0.5);
+      actions.insertPoint(k + 1, p.x, p.y);
+      return;
+    }
+    // After the last point of an open path: continue along the last chord.
+    const last = doc.points[n - 1];
+    const prev = n > 1 ? doc.points[n - 2] : { x: last.x - APPEND_STEP, y: last.y };
+    const len = Math.hypot(last.x - prev.x, last.y - prev.y) || 1;
+    const d = Math.min(len, APPEND_STEP * 2) / len;
+    actions.insertPoint(n, last.x + (last.x - prev.x) * d, last.y + (last.y - prev.y) * d);
+  }
 
   document.addEventListener('keydown', (e) => {
     if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
@@ -55,12 +83,39 @@ export function attachKeyboard(canvas, store, notify) {
     )
       return;
     const key = e.key.toLowerCase();
-    if (key === 'z' && !e.shiftKey) {
-      e.preventDefault();
-      actions.undo();
-    } else if ((key === 'z' && e.shiftKey) || (key === 'y' && e.ctrlKey)) {
-      e.preventDefault();
-      actions.redo();
-    }
+    const undo = key === 'z' && !e.shiftKey;
+    const redo = (key === 'z' && e.shiftKey) || (key === 'y' && e.ctrlKey);
+    if (!undo && !redo) return;
+    e.preventDefault();
+    if (dragging()) return;
+    if (undo) actions.undo();
+    else actions.redo();
   });
+}
+
+/** @param {string} key @returns {1 | -1 | 'first' | 'last' | null} */
+function stepKey(key) {
+  if (key === ']' || key === 'PageDown') return 1;
+  if (key === '[' || key === 'PageUp') return -1;
+  if (key === 'Home') return 'first';
+  if (key === 'End') return 'last';
+  return null;
+}
+
+/** The next point in a direction, wrapping round. @param {number} selected @param {1 | -1} step @param {number} n */
+function stepFrom(selected, step, n) {
+  if (selected < 0) return step > 0 ? 0 : n - 1;
+  return (selected + step + n) % n;
+}
+
+/** @param {string} key @returns {[number, number] | null} */
+function arrow(key) {
+  return (
+    /** @type {Record<string, [number, number]>} */ ({
+      ArrowLeft: [-1, 0],
+      ArrowRight: [1, 0],
+      ArrowUp: [0, -1],
+      ArrowDown: [0, 1],
+    })[key] ?? null
+  );
 }

@@ -84,7 +84,9 @@ function segmentDetails(t, state, spline, k) {
     h('tr', {}, [h('th', { text: name }), h('td', { text: fmt(c[i]) }), h('td', { text: fmt(c[4 + i]) })]),
   );
   const children = [
-    h('h3', { text: t('matrix.segment', { k, k1: spline.closed ? (k + 1) % n : k + 1 }) }),
+    h('h3', {
+      text: t('matrix.segment', { k, from: `p${subscript(k)}`, to: `p${subscript(spline.closed ? (k + 1) % n : k + 1)}` }),
+    }),
     h('p', { class: 'mono' }, richText(t('matrix.geometry'))),
     h('table', { class: 'geometry' }, geometryRows(t, spline, k)),
     h('p', { class: 'mono' }, richText(t('matrix.coefficients'))),

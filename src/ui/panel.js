@@ -2,6 +2,7 @@ import { EXAMPLES } from '../state/examples.js';
 import { LIMITS } from '../state/limits.js';
 import { CHOICES, SLIDERS, TOGGLES } from './controls.js';
 import { h } from './dom.js';
+import { explain } from './explain.js';
 
 /**
  * @typedef {object} PanelHandlers
@@ -17,73 +18,26 @@ import { h } from './dom.js';
  * @property {() => void} exportPng
  * @property {(file: File) => void} importFile
  * @property {() => void} share
- * @property {() => void} switchLanguage
+ * @property {(key: string) => void} [changing] a control is being changed (grain: show the samples)
  */
+
+/** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
+/** @typedef {(state: import('../state/store.js').State) => void} Updater */
 
 /**
- * Builds the control panel from the tables in controls.js. Inputs only call handlers; `update`
- * writes the state back into them (so undo moves the sliders too).
- * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * Builds the control panel's sections from the tables in controls.js. Inputs only call
+ * handlers; `update` writes the state back into every control after every change, accepted
+ * or refused (so undo moves the sliders, and a refused value springs back).
+ * @param {T} t
  * @param {PanelHandlers} on
- * @returns {{ element: HTMLElement, update: (state: import('../state/store.js').State, canUndo: boolean, canRedo: boolean) => void,
- *   showShareLink: (url: string) => void }}
+ * @param {(n: number) => string} number formats a count in the page's language (20,000)
  */
-export function createPanel(t, on) {
-  /** @type {((state: import('../state/store.js').State) => void)[]} */
+export function createPanel(t, on, number) {
+  /** @type {Updater[]} */
   const updaters = [];
-
-  const sliders = SLIDERS.map((row) => {
-    const id = `ctl-${row.key}`;
-    const input = h('input', { id, type: 'range', min: row.min, max: row.max, step: row.step, 'data-key': row.key });
-    const readout = h('output', { for: id, class: 'readout', 'data-readout': row.key });
-    input.addEventListener('input', () => on.setOption(row.key, Number(input.value)));
-    updaters.push((state) => {
-      const value = /** @type {number} */ (/** @type {Record<string, unknown>} */ (state.doc)[row.key]);
-      if (Number(input.value) !== value) input.value = String(value);
-      readout.textContent = value.toFixed(row.digits);
-    });
-    return h('div', { class: 'field' }, [
-      h('label', { for: id }, [t(`${row.key}.label`), ' ', readout]),
-      input,
-      row.hint ? h('div', { class: 'hint', text: t(row.hint) }) : null,
-    ]);
-  });
-
-  const choices = CHOICES.map((row) => {
-    const id = `ctl-${row.key}`;
-    const select = h(
-      'select',
-      { id, 'data-key': row.key },
-      row.options.map((value) => h('option', { value: String(value), text: t(`${row.key}.${value}`) })),
-    );
-    select.addEventListener('change', () => {
-      const raw = select.value;
-      const value = typeof row.options[0] === 'number' ? Number(raw) : raw;
-      if (row.scope === 'doc') on.setOption(row.key, value);
-      else on.setView({ [row.key]: value });
-    });
-    updaters.push((state) => {
-      const source = row.scope === 'doc' ? state.doc : state.view;
-      const value = String(/** @type {Record<string, unknown>} */ (source)[row.key]);
-      if (select.value !== value) select.value = value;
-    });
-    return h('div', { class: 'field' }, [h('label', { for: id, text: t(`${row.key}.label`) }), select]);
-  });
-
-  const toggles = TOGGLES.map((row) => {
-    const id = `ctl-${row.key}`;
-    const box = h('input', { id, type: 'checkbox', 'data-key': row.key });
-    box.addEventListener('change', () => {
-      if (row.scope === 'doc') on.setOption(row.key, box.checked);
-      else on.setView({ [row.key]: box.checked });
-    });
-    updaters.push((state) => {
-      const source = row.scope === 'doc' ? state.doc : state.view;
-      box.checked = Boolean(/** @type {Record<string, unknown>} */ (source)[row.key]);
-    });
-    return h('div', { class: 'toggle' }, [box, h('label', { for: id, text: t(row.label) })]);
-  });
-
+  const sliders = SLIDERS.map((row) => slider(t, row, on, updaters));
+  const choices = Object.fromEntries(CHOICES.map((row) => [row.key, choice(t, row, on, updaters)]));
+  const toggles = Object.fromEntries(TOGGLES.map((row) => [row.key, toggle(t, row, on, updaters)]));
   const button = (/** @type {string} */ key, /** @type {() => void} */ handler, attrs = {}) => {
     const b = h('button', { type: 'button', 'data-action': key, text: t(key), ...attrs });
     b.addEventListener('click', handler);
@@ -91,71 +45,175 @@ export function createPanel(t, on) {
   };
   const undo = button('undo', on.undo, { title: 'Ctrl+Z' });
   const redo = button('redo', on.redo, { title: 'Ctrl+Shift+Z' });
+  const file = fileSection(t, on, button, number);
+  const byScope = (/** @type {string} */ scope) => CHOICES.filter((r) => r.scope === scope).map((r) => choices[r.key]);
+  const togglesOf = (/** @type {string} */ scope) => TOGGLES.filter((r) => r.scope === scope).map((r) => toggles[r.key]);
 
+  const sections = {
+    curve: h('section', {}, [
+      h('h2', { text: t('section.curve') }),
+      ...sliders,
+      ...togglesOf('doc'),
+      ...byScope('doc'),
+      button('generate', on.generate),
+    ]),
+    show: h('section', {}, [h('h2', { text: t('section.show') }), ...byScope('view'), ...togglesOf('view')]),
+    edit: editSection(t, on, button, [undo, redo]),
+    file: file.element,
+  };
+  return {
+    sections,
+    showShareLink: file.showShareLink,
+    /** @param {import('../state/store.js').State} state @param {boolean} canUndo @param {boolean} canRedo */
+    update(state, canUndo, canRedo) {
+      for (const u of updaters) u(state);
+      undo.disabled = !canUndo;
+      redo.disabled = !canRedo;
+    },
+  };
+}
+
+/** A row's label, with its "?" explanation when it has one. @param {T} t @param {{ help?: string }} row */
+function labelled(t, row, /** @type {HTMLElement} */ label) {
+  if (!row.help) return { head: label, text: null };
+  const { button, text } = explain(t, row.help, label.textContent ?? '');
+  return { head: h('div', { class: 'label-row' }, [label, button]), text };
+}
+
+/** @param {T} t @param {(typeof SLIDERS)[number]} row @param {PanelHandlers} on @param {Updater[]} updaters */
+function slider(t, row, on, updaters) {
+  const id = `ctl-${row.key}`;
+  const input = h('input', { id, type: 'range', min: row.min, max: row.max, step: row.step, 'data-key': row.key });
+  const readout = h('output', { for: id, class: 'readout', 'data-readout': row.key });
+  input.addEventListener('input', () => {
+    on.changing?.(row.key);
+    on.setOption(row.key, Number(input.value));
+  });
+  updaters.push((state) => {
+    const value = /** @type {number} */ (/** @type {Record<string, unknown>} */ (state.doc)[row.key]);
+    if (Number(input.value) !== value) input.value = String(value);
+    readout.textContent = value.toFixed(row.digits);
+  });
+  const { head, text } = labelled(t, row, h('label', { for: id }, [t(`${row.key}.label`), ' ', readout]));
+  return h('div', { class: 'field' }, [head, text, input, row.hint ? h('div', { class: 'hint', text: t(row.hint) }) : null]);
+}
+
+/** @param {T} t @param {(typeof CHOICES)[number]} row @param {PanelHandlers} on @param {Updater[]} updaters */
+function choice(t, row, on, updaters) {
+  const id = `ctl-${row.key}`;
+  const options = /** @type {readonly (string | number)[]} */ (row.options);
+  const select = h(
+    'select',
+    { id, 'data-key': row.key },
+    options.map((value) => h('option', { value: String(value), text: t(`${row.key}.${value}`) })),
+  );
+  select.addEventListener('change', () => {
+    const value = typeof options[0] === 'number' ? Number(select.value) : select.value;
+    if (row.scope === 'doc') on.setOption(row.key, value);
+    else on.setView({ [row.key]: value });
+  });
+  updaters.push((state) => {
+    const source = row.scope === 'doc' ? state.doc : state.view;
+    const value = String(/** @type {Record<string, unknown>} */ (source)[row.key]);
+    if (select.value !== value) select.value = value;
+  });
+  const { head, text } = labelled(t, row, h('label', { for: id, text: t(`${row.key}.label`) }));
+  return h('div', { class: 'field' }, [head, text, select]);
+}
+
+/** @param {T} t @param {(typeof TOGGLES)[number]} row @param {PanelHandlers} on @param {Updater[]} updaters */
+function toggle(t, row, on, updaters) {
+  const id = `ctl-${row.key}`;
+  const box = h('input', { id, type: 'checkbox', 'data-key': row.key });
+  const why = row.disabledHint ? h('div', { class: 'hint', id: `${id}-why`, hidden: true }) : null;
+  box.addEventListener('change', () => {
+    if (row.scope === 'doc') on.setOption(row.key, box.checked);
+    else on.setView({ [row.key]: box.checked });
+  });
+  updaters.push((state) => {
+    const source = row.scope === 'doc' ? state.doc : state.view;
+    box.checked = Boolean(/** @type {Record<string, unknown>} */ (source)[row.key]);
+    if (!row.minPoints || !why) return;
+    const off = state.doc.points.length < row.minPoints;
+    box.disabled = off;
+    why.hidden = !off;
+    why.textContent = off ? t(row.disabledHint ?? '', { n: row.minPoints }) : '';
+    if (off) box.setAttribute('aria-describedby', why.id);
+    else box.removeAttribute('aria-describedby');
+  });
+  const label = h('label', { for: id, text: t(row.label) });
+  const { head, text } = labelled(t, row, h('span', { class: 'toggle' }, [box, label]));
+  return h('div', { class: 'toggle-row' }, [head, text, why]);
+}
+
+/**
+ * @param {T} t @param {PanelHandlers} on
+ * @param {(key: string, handler: () => void, attrs?: object) => HTMLButtonElement} button
+ * @param {HTMLButtonElement[]} undoRedo
+ */
+function editSection(t, on, button, undoRedo) {
   const exampleSelect = h(
     'select',
     { id: 'ctl-example' },
     Object.keys(EXAMPLES).map((name) => h('option', { value: name, text: t(`example.${name}`) })),
   );
-  const fileInput = h('input', { type: 'file', accept: 'application/json,.json', id: 'import-file', class: 'visually-hidden' });
+  return h('section', {}, [
+    h('h2', { text: t('section.edit') }),
+    h('div', { class: 'row' }, [...undoRedo, button('clear', on.clear)]),
+    h('div', { class: 'field' }, [
+      h('label', { for: 'ctl-example', text: t('example.label') }),
+      h('div', { class: 'row' }, [exampleSelect, button('example.load', () => on.loadExample(exampleSelect.value))]),
+    ]),
+    h('p', { class: 'hint', text: t('help') }),
+  ]);
+}
+
+/**
+ * @param {T} t @param {PanelHandlers} on
+ * @param {(key: string, handler: () => void, attrs?: object) => HTMLButtonElement} button
+ * @param {(n: number) => string} number
+ */
+function fileSection(t, on, button, number) {
+  // The label is the one Tab stop of the import; the input itself is out of the Tab order.
+  const fileInput = h('input', {
+    type: 'file',
+    accept: 'application/json,.json',
+    id: 'import-file',
+    class: 'visually-hidden',
+    tabindex: -1,
+  });
   fileInput.addEventListener('change', () => {
     const file = fileInput.files?.[0];
     if (file) on.importFile(file);
     fileInput.value = '';
   });
-
-  // Shown when the clipboard refuses the link: selectable, for copying by hand.
-  const shareField = h('input', { id: 'share-link', type: 'text', readonly: true, 'aria-label': t('share.field') });
-  const shareRow = h('div', { class: 'field', hidden: true }, [
-    h('label', { for: 'share-link', text: t('share.field') }),
-    shareField,
-  ]);
-
-  const [curveToggle, ...viewToggles] = toggles;
-  const element = h('div', { class: 'panel-body' }, [
-    h('section', {}, [
-      h('h2', { text: t('section.curve') }),
-      ...sliders,
-      curveToggle,
-      choices[0],
-      choices[1],
-      button('generate', on.generate),
-    ]),
-    h('section', {}, [h('h2', { text: t('section.show') }), choices[2], ...viewToggles]),
-    h('section', {}, [
-      h('h2', { text: t('section.edit') }),
-      h('div', { class: 'row' }, [undo, redo, button('clear', on.clear)]),
-      h('div', { class: 'field' }, [
-        h('label', { for: 'ctl-example', text: t('example.label') }),
-        h('div', { class: 'row' }, [exampleSelect, button('example.load', () => on.loadExample(exampleSelect.value))]),
-      ]),
-      h('p', { class: 'hint', text: t('help') }),
-    ]),
-    h('section', {}, [
-      h('h2', { text: t('section.file') }),
-      h('div', { class: 'row wrap' }, [
-        button('export.json', on.exportJson),
-        button('export.svg', on.exportSvg),
-        button('export.png', on.exportPng),
-        h('label', { for: 'import-file', class: 'button', role: 'button', tabindex: 0, text: t('import.json') }),
-        fileInput,
-        button('share', on.share),
-      ]),
-      shareRow,
-      h('p', {
-        class: 'hint',
-        text: t('limits', { points: LIMITS.maxPoints, samples: LIMITS.maxSamples, coord: LIMITS.maxCoordinate }),
-      }),
-    ]),
-  ]);
-  const importLabel = /** @type {HTMLElement} */ (element.querySelector('label[for="import-file"]'));
+  const importLabel = h('label', { for: 'import-file', class: 'button', role: 'button', tabindex: 0, text: t('import.json') });
   importLabel.addEventListener('keydown', (e) => {
     if (e.key === 'Enter' || e.key === ' ') {
       e.preventDefault();
       fileInput.click();
     }
   });
-
+  // Shown when the clipboard refuses the link: selectable, for copying by hand.
+  const shareField = h('input', { id: 'share-link', type: 'text', readonly: true });
+  const shareRow = h('div', { class: 'field', hidden: true }, [
+    h('label', { for: 'share-link', text: t('share.field') }),
+    shareField,
+  ]);
+  const limits = { points: number(LIMITS.maxPoints), samples: number(LIMITS.maxSamples), coord: number(LIMITS.maxCoordinate) };
+  const element = h('section', {}, [
+    h('h2', { text: t('section.file') }),
+    h('div', { class: 'row wrap' }, [
+      button('export.json', on.exportJson),
+      button('export.svg', on.exportSvg),
+      button('export.png', on.exportPng),
+      importLabel,
+      fileInput,
+      button('share', on.share),
+    ]),
+    shareRow,
+    h('p', { class: 'hint', 'data-limits': '', text: t('limits', limits) }),
+  ]);
   return {
     element,
     /** Shows the link in a selected text field, or hides the field for ''. @param {string} url */
@@ -166,11 +224,6 @@ export function createPanel(t, on) {
         shareField.focus();
         shareField.select();
       }
-    },
-    update(state, canUndo, canRedo) {
-      for (const u of updaters) u(state);
-      undo.disabled = !canUndo;
-      redo.disabled = !canRedo;
     },
   };
 }

@@ -1,54 +1,84 @@
 import { HIT_RADIUS, hitPoint, nearestOnCurve } from './hitTest.js';
 
+/** A second click on the point the first click of a double-click added comes within this (ms). */
+const DOUBLE_CLICK_MS = 600;
+
 /**
  * Mouse, touch and pen editing on the canvas, with Pointer Events. Handlers only call store
  * actions and ask for a frame; a drag (with what it started: an add or an insert) is one
- * undo gesture, and a press that does not move leaves no undo step.
+ * undo gesture, and a press that does not move leaves no undo step. One radius decides both
+ * what is highlighted under the pointer and what a press there does, so the highlight never
+ * promises an insert that a click would not make.
  * @param {HTMLCanvasElement} canvas
  * @param {object} deps
  * @param {import('../state/store.js').Store} deps.store
  * @param {() => import('../state/derive.js').Derived} deps.derived
  * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
- * @param {(message: string) => void} deps.notify shows a refused edit (limits)
+ * @param {(error: unknown) => void} deps.notify shows a refused edit (limits)
+ * @returns {{ dragging: () => boolean }}
  */
 export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) {
   const { actions } = store;
   /** @type {{ id: number, index: number, dx: number, dy: number } | null} */
   let drag = null;
+  /** Touch pointers on the canvas: a second one makes the gesture a pinch, not an edit. */
+  const touches = new Set();
+  /** The point the last press added, so that the double-click it begins does not delete it. */
+  let added = { index: -1, time: -Infinity };
 
   /** @param {PointerEvent} e */
   const radiusOf = (e) => HIT_RADIUS[/** @type {'mouse' | 'pen' | 'touch'} */ (e.pointerType)] ?? HIT_RADIUS.mouse;
 
+  /**
+   * What a press at p would do: grab a point, insert into a segment, or append.
+   * @param {{x: number, y: number}} p @param {number} radius
+   * @returns {{ kind: 'point', index: number } | { kind: 'insert', near: NonNullable<ReturnType<typeof nearestOnCurve>> }
+   *   | { kind: 'append' }}
+   */
+  function target(p, radius) {
+    const { doc, selected } = store.getState();
+    const hit = hitPoint(doc.points, p.x, p.y, radius, selected);
+    if (hit >= 0) return { kind: 'point', index: hit };
+    const near = nearestOnCurve(derived(), p.x, p.y);
+    if (near && near.distance <= radius) return { kind: 'insert', near };
+    return { kind: 'append' };
+  }
+
   canvas.addEventListener('pointerdown', (e) => {
+    if (e.pointerType === 'touch') {
+      touches.add(e.pointerId);
+      if (touches.size > 1) {
+        cancelDrag();
+        return;
+      }
+    }
     if (e.button !== 0 || drag) return;
     canvas.focus({ preventScroll: true });
     const p = toCanvas(e);
-    const { doc, selected } = store.getState();
-    const radius = radiusOf(e);
-    const hit = hitPoint(doc.points, p.x, p.y, radius, selected);
+    const { doc } = store.getState();
     try {
       actions.beginGesture();
-      let index = hit;
-      let grab = { dx: 0, dy: 0 };
-      if (hit >= 0) {
-        actions.select(hit);
-        grab = { dx: doc.points[hit].x - p.x, dy: doc.points[hit].y - p.y };
+      const aim = target(p, radiusOf(e));
+      let index, grab;
+      if (aim.kind === 'point') {
+        index = aim.index;
+        actions.select(index);
+        grab = { dx: doc.points[index].x - p.x, dy: doc.points[index].y - p.y };
+      } else if (aim.kind === 'insert') {
+        index = aim.near.segment + 1;
+        actions.insertPoint(index, aim.near.x, aim.near.y);
+        grab = { dx: aim.near.x - p.x, dy: aim.near.y - p.y };
       } else {
-        const near = nearestOnCurve(derived(), p.x, p.y);
-        if (near && near.distance <= radius) {
-          index = near.segment + 1;
-          actions.insertPoint(index, near.x, near.y);
-          grab = { dx: near.x - p.x, dy: near.y - p.y };
-        } else {
-          actions.addPoint(p.x, p.y);
-          index = store.getState().doc.points.length - 1;
-        }
+        actions.addPoint(p.x, p.y);
+        index = store.getState().doc.points.length - 1;
+        grab = { dx: 0, dy: 0 };
       }
+      if (aim.kind !== 'point') added = { index, time: e.timeStamp };
       drag = { id: e.pointerId, index, ...grab };
       canvas.setPointerCapture(e.pointerId);
     } catch (err) {
       actions.endGesture();
-      notify(/** @type {Error} */ (err).message);
+      notify(err);
     }
   });
 
@@ -59,18 +89,28 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
       try {
         actions.movePoint(drag.index, p.x + drag.dx, p.y + drag.dy);
       } catch (err) {
-        notify(/** @type {Error} */ (err).message);
+        notify(err);
       }
       performance.measure('cps:drag-input', { start, end: performance.now() });
       return;
     }
     if (drag || e.pointerType === 'touch') return;
-    const near = nearestOnCurve(derived(), p.x, p.y);
-    actions.hover(near && near.distance <= 12 ? near.segment : -1);
+    const aim = target(p, radiusOf(e));
+    actions.hover(aim.kind === 'insert' ? aim.near.segment : -1);
   });
+
+  /** A pinch or a lost pointer: the drag's edit is undone and leaves no step. */
+  function cancelDrag() {
+    if (!drag) return;
+    if (canvas.hasPointerCapture(drag.id)) canvas.releasePointerCapture(drag.id);
+    drag = null;
+    added = { index: -1, time: -Infinity };
+    actions.cancelGesture();
+  }
 
   /** @param {PointerEvent} e */
   const end = (e) => {
+    touches.delete(e.pointerId);
     if (!drag || e.pointerId !== drag.id) return;
     drag = null;
     actions.endGesture();
@@ -91,9 +131,16 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
     return hit >= 0;
   };
   canvas.addEventListener('dblclick', (e) => {
+    // A double-click on empty canvas adds one point (its first click's), as one step: it
+    // does not also delete the point it has just made.
+    const p = toCanvas(e);
+    const hit = hitPoint(store.getState().doc.points, p.x, p.y, HIT_RADIUS.mouse, store.getState().selected);
+    if (hit >= 0 && hit === added.index && e.timeStamp - added.time < DOUBLE_CLICK_MS) return;
     removeAt(e);
   });
   canvas.addEventListener('contextmenu', (e) => {
     if (removeAt(e)) e.preventDefault();
   });
+
+  return { dragging: () => drag !== null };
 }

@@ -99,7 +99,7 @@ test.describe('editing points', () => {
     await page.mouse.click(at.x, at.y, { button: 'right' });
     expect((await state(page)).points).toHaveLength(n - 2);
     await page.locator('#stage').focus();
-    await page.keyboard.press('Tab');
+    await page.keyboard.press(']');
     await page.keyboard.press('Delete');
     expect((await state(page)).points).toHaveLength(n - 3);
   });
@@ -108,11 +108,15 @@ test.describe('editing points', () => {
     await openApp(page);
     const before = (await state(page)).points;
     await page.locator('#stage').focus();
-    await page.keyboard.press('Tab');
-    await page.keyboard.press('Tab');
+    await page.keyboard.press(']');
+    await page.keyboard.press('PageDown');
     expect((await state(page)).selected).toBe(1);
-    await page.keyboard.press('Shift+Tab');
-    await page.keyboard.press('Tab');
+    await page.keyboard.press('[');
+    expect((await state(page)).selected).toBe(0);
+    await page.keyboard.press('PageUp');
+    expect((await state(page)).selected).toBe(before.length - 1);
+    await page.keyboard.press('Home');
+    await page.keyboard.press(']');
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('Shift+ArrowDown');
@@ -201,10 +205,10 @@ test.describe('controls', () => {
     await expect(page.locator('[data-matrix=s]')).toHaveText('s = (1 − τ) / 2 = 0.4');
     await expect(page.locator('[data-matrix=mc] td').first()).toHaveText('−0.4');
     await page.locator('#stage').focus();
-    await page.keyboard.press('Tab');
-    await page.keyboard.press('Tab');
+    await page.keyboard.press(']');
+    await page.keyboard.press(']');
     await nextFrame(page);
-    await expect(page.locator('[data-matrix=segment] h3')).toHaveText('Segment 1: p1 → p2');
+    await expect(page.locator('[data-matrix=segment] h3')).toHaveText('Segment 1: p₁ → p₂');
     await expect(page.locator('[data-matrix=horner-x]')).toContainText('x(u) = ((');
   });
 

@@ -43,7 +43,7 @@ test('user text never becomes markup: a hostile file name is shown as text', asy
     ],
   });
   await page.locator('#import-file').setInputFiles({ name, mimeType: 'application/json', buffer: Buffer.from(json) });
-  await expect(page.locator('#status')).toHaveText(`Imported ${name}`);
+  await expect(page.locator('#status')).toHaveText(`Imported ${name} — your previous work is in Recent`);
   expect(await page.locator('#status img').count()).toBe(0);
   expect(await page.evaluate(() => /** @type {any} */ (window).__pwned)).toBeUndefined();
 });

@@ -11,6 +11,8 @@ export function fakeContext() {
       if (name in t) return t[name];
       return (...args) => {
         calls.push([String(name), ...args]);
+        // Text is measured as 6 px a character: enough for layout code to place things.
+        if (name === 'measureText') return { width: 6 * String(args[0]).length };
       };
     },
     set(t, name, value) {

@@ -56,9 +56,50 @@ describe('render', () => {
 
   it('draws five ghost curves and a legend when comparing tensions', () => {
     const { calls } = draw({ compare: true, showPolygon: false });
-    expect(named(calls, 'fillText').map((c) => c[1])).toEqual(
-      [0, 0.25, 0.5, 0.75, 1].map((t) => `legend.tension{"tension":"${t.toFixed(2)}"}`),
-    );
+    expect(named(calls, 'fillText').map((c) => c[1])).toEqual([
+      'legend.current{"tension":"0.50"}',
+      ...[0, 0.25, 0.5, 0.75, 1].map((t) => `legend.tension{"tension":"${t.toFixed(2)}"}`),
+    ]);
+  });
+
+  it('draws every word after the car, so the car never hides a label', () => {
+    const carImage = { complete: true, naturalWidth: 10, naturalHeight: 5 };
+    const state = {
+      doc: makeDoc(points),
+      view: { ...DEFAULT_VIEW, showPhantoms: true, showNumbers: true, compare: true },
+      selected: -1,
+      hoverSegment: -1,
+      car: { fraction: 0, direction: 1, heading: 0, size: 48 },
+    };
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), {
+      ...frame,
+      carImage: /** @type {any} */ (carImage),
+    });
+    const car = ctx.calls.findIndex((c) => c[0] === 'drawImage');
+    const words = ctx.calls.map((c, i) => (c[0] === 'fillText' ? i : -1)).filter((i) => i >= 0);
+    expect(car).toBeGreaterThan(0);
+    expect(words.length).toBe(2 + 4 + 6);
+    expect(Math.min(...words)).toBeGreaterThan(car);
+    expect(
+      named(ctx.calls, 'fillText')
+        .slice(2, 6)
+        .map((c) => c[1]),
+    ).toEqual(['p₀', 'p₁', 'p₂', 'p₃']);
+  });
+
+  it('shows the samples and their polyline while the grain changes', () => {
+    const state = {
+      doc: makeDoc(points, { grain: 4 }),
+      view: { ...DEFAULT_VIEW, showPolygon: false },
+      selected: -1,
+      hoverSegment: -1,
+    };
+    const derived = createDeriver()(/** @type {any} */ (state));
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, { ...frame, grainPreview: true });
+    expect(named(ctx.calls, 'arc')).toHaveLength(4 + 13);
+    expect(named(ctx.calls, 'lineTo')).toHaveLength(12);
   });
 
   it('rings the selected point and invites a click on an empty canvas', () => {

@@ -14,17 +14,23 @@ describe('document', () => {
   it('round-trips through the saved form', () => {
     const saved = JSON.parse(JSON.stringify(serialize(doc, DEFAULT_VIEW)));
     expect(saved.format).toBe('cardinal-path-studio');
-    expect(saved.version).toBe(1);
+    expect(saved.version).toBe(2);
     const back = deserialize(saved);
     expect(back.doc).toEqual(doc);
     expect(back.view).toEqual(DEFAULT_VIEW);
+  });
+
+  it('still opens version 1 files, with the view fields that came later at their defaults', () => {
+    const v1 = { format: 'cardinal-path-studio', version: 1, points: [{ x: 1, y: 2 }], view: { showSamples: true } };
+    const { view } = deserialize(v1);
+    expect(view).toEqual({ ...DEFAULT_VIEW, showSamples: true, showNumbers: false });
   });
 
   it.each([
     [null, 'expected a JSON object'],
     [[1, 2], 'expected a JSON object'],
     [{ format: 'other', version: 1 }, '"format" is "other"'],
-    [{ format: 'cardinal-path-studio', version: 2, points: [] }, 'unsupported version 2'],
+    [{ format: 'cardinal-path-studio', version: 3, points: [] }, 'unsupported version 3: this app reads versions 1 and 2'],
     [{ format: 'cardinal-path-studio', version: 1 }, 'points must be an array, got nothing'],
     [
       { format: 'cardinal-path-studio', version: 1, points: [{ x: 1, y: 'abc' }] },

@@ -1,0 +1,27 @@
+/** The preference that remembers the hint was dismissed. */
+const DISMISSED = 'firstHintDismissed';
+
+/**
+ * The first-time hint over the canvas ("Click to add points · drag to move · Space to play"):
+ * shown until the first edit, and never again after that.
+ * @param {HTMLElement} element
+ * @param {import('../state/store.js').Store} store
+ * @param {{ get: (key: string) => unknown, set: (key: string, value: unknown) => void }} prefs
+ */
+export function createFirstHint(element, store, prefs) {
+  element.hidden = prefs.get(DISMISSED) === true;
+  if (!element.hidden) {
+    const stop = store.subscribe((_, change) => {
+      if (change.kind !== 'doc' && change.kind !== 'move') return;
+      element.hidden = true;
+      prefs.set(DISMISSED, true);
+      stop();
+    });
+  }
+  return {
+    /** @param {string} text */
+    setText(text) {
+      element.textContent = text;
+    },
+  };
+}
