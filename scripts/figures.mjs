@@ -42,6 +42,8 @@ try {
         c.setState({ tension: 0.5, grain: 20, closed: example === 'racetrack', ends: 'duplicate', alpha: 0 });
         c.setState({ view });
         c.setState(partial);
+        // A figure shows the curve, not the toast that says an example was loaded.
+        /** @type {HTMLElement} */ (document.getElementById('status')).textContent = '';
       },
       // every figure starts from the default view, without the car unless it asks for it
       { partial, example, view: { ...DEFAULT_VIEW, showCar: false } },

@@ -61,3 +61,27 @@ test.describe('the canvas follows its container', () => {
     expect((await stage(page)).css).toEqual([390, 844]);
   });
 });
+
+test('on a phone the panel is a bottom sheet: the curve stays in view and the Controls button covers nothing', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await openApp(page);
+  await page.click('#panel-toggle');
+  await expect(page.locator('#ctl-tension')).toBeVisible();
+  await page.waitForTimeout(300); // the sheet's slide-in transition runs on real time
+  const sheet = await page.locator('#panel').boundingBox();
+  const toggle = await page.locator('#panel-toggle').boundingBox();
+  const lang = await page.locator('[data-action=lang]').boundingBox();
+  if (!sheet || !toggle || !lang) throw new Error('missing boxes');
+  expect(sheet.y).toBeGreaterThanOrEqual(844 * 0.45);
+  const overlap =
+    toggle.x < lang.x + lang.width &&
+    lang.x < toggle.x + toggle.width &&
+    toggle.y < lang.y + lang.height &&
+    lang.y < toggle.y + toggle.height;
+  expect(overlap).toBe(false);
+  // The top of the example's curve is above the sheet.
+  const top = Math.min(...(await state(page)).points.map((/** @type {{y: number}} */ p) => p.y));
+  expect(top).toBeLessThan(sheet.y);
+});
