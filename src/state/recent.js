@@ -42,15 +42,27 @@ export function createRecent(getStorage, now = () => Date.now()) {
     }
   }
 
-  /** @param {unknown[]} raw @returns {boolean} whether some prefix of it was written */
-  function writeRaw(raw) {
+  /**
+   * Writes the list, dropping its oldest entries until it fits the storage; never fewer than
+   * `least` entries (a new entry that does not fit with those leaves the stored list as it was).
+   * @param {unknown[]} raw newest first @param {number} least
+   * @returns {boolean} whether it was written
+   */
+  function writeRaw(raw, least) {
     const s = storage();
     if (!s) return false;
-    for (let keep = raw.length; keep >= 0; keep--) {
+    if (raw.length === 0) {
       try {
-        if (keep === 0) s.removeItem(RECENT_KEY);
-        else s.setItem(RECENT_KEY, JSON.stringify(raw.slice(0, keep)));
-        return keep > 0;
+        s.removeItem(RECENT_KEY);
+        return true;
+      } catch {
+        return false;
+      }
+    }
+    for (let keep = raw.length; keep >= Math.max(1, least); keep--) {
+      try {
+        s.setItem(RECENT_KEY, JSON.stringify(raw.slice(0, keep)));
+        return true;
       } catch {
         // too large for what is left of the storage: drop the oldest and try again
       }
@@ -76,34 +88,41 @@ export function createRecent(getStorage, now = () => Date.now()) {
   return {
     list,
     /**
-     * Keeps a work that is about to be replaced. Empty work, and work equal to the newest
-     * entry, are not kept: there is nothing to lose, or it is already there.
+     * Keeps a work that is about to be replaced, as the newest entry (an equal older entry
+     * moves up rather than being kept twice). Empty work is not kept: there is nothing to lose.
      * @param {import('./document.js').Doc} doc @param {import('./document.js').View} view
      * @param {string} reason
-     * @returns {boolean} whether it is now in the list
+     * @returns {boolean} whether it is now in the list (false: empty, or the storage is full)
      */
     push(doc, view, reason) {
       if (doc.points.length === 0) return false;
-      const raw = readRaw();
       const value = serialize(doc, view);
-      if (raw.length > 0 && sameWork(raw[0].doc, value)) return true;
-      return writeRaw([{ savedAt: now(), reason, doc: value }, ...raw].slice(0, RECENT_MAX));
+      const raw = readRaw().filter((e) => !sameWork(e.doc, value));
+      return writeRaw([{ savedAt: now(), reason, doc: value }, ...raw].slice(0, RECENT_MAX), 1);
     },
     /**
-     * Takes entry `index` out of the list (it becomes the current work).
+     * Entry `index`, to reopen. It stays in the list: if the reopening is undone, the work is
+     * still here.
      * @param {number} index 0 = newest
      * @returns {RecentEntry}
      * @throws {RangeError} when there is no such entry
      */
-    take(index) {
+    get(index) {
       const entries = list();
+      if (entries.length === 0) throw new RangeError('there is no recent work to open');
       if (!Number.isInteger(index) || index < 0 || index >= entries.length) {
         throw new RangeError(`recent index must be an integer in [0, ${entries.length - 1}], got ${index}`);
       }
-      const entry = entries[index];
-      const raw = readRaw().filter((e) => !sameWork(e.doc, serialize(entry.doc, entry.view)));
-      writeRaw(raw);
-      return entry;
+      return entries[index];
+    },
+    /**
+     * Drops the oldest entry, to make room for the current work's autosave, which matters more.
+     * @returns {boolean} whether there was one to drop
+     */
+    dropOldest() {
+      const raw = readRaw();
+      if (raw.length === 0) return false;
+      return writeRaw(raw.slice(0, -1), 0);
     },
   };
 }

@@ -34,7 +34,10 @@ export function startState({ hash, saved, example, t }) {
     incoming = null;
     message = t('work.link');
   }
-  if (!doc && saved.status === 'corrupt') message = t('status.corrupt', { reason: saved.reason });
+  if (saved.status === 'corrupt') {
+    const corrupt = t(doc ? 'status.corruptKept' : 'status.corrupt', { reason: saved.reason });
+    message = doc ? `${message} — ${corrupt}` : corrupt;
+  }
   let car = createCar();
   if (saved.status === 'ok' && saved.extra.car && typeof saved.extra.car === 'object') {
     try {

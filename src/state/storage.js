@@ -12,12 +12,17 @@ export const META_KEY = 'cardinal-path-studio:saved';
 
 /** @typedef {{ tab: string, revision: number, at: number }} SaveMeta at: ms since 1970 */
 
+/** Where saved data that could not be read is kept, before anything saves over it. */
+export const UNREADABLE_KEY = 'cardinal-path-studio:unreadable';
+
 /**
  * Autosave and restore through a Storage (localStorage). Every access is guarded: storage may
  * be disabled, full or shared with another tab, and none of that may break the editor.
  * @param {() => Storage | null} getStorage returns the storage; may throw (disabled storage)
+ * @param {{ makeRoom?: () => boolean }} [options] `makeRoom` frees some space (drops the
+ *   oldest Recent entry) when the storage is full; false when there is nothing left to drop
  */
-export function createStorage(getStorage) {
+export function createStorage(getStorage, { makeRoom = () => false } = {}) {
   /** @returns {Storage | null} */
   function storage() {
     try {
@@ -48,6 +53,12 @@ export function createStorage(getStorage) {
         const extra = value && typeof value.extra === 'object' && value.extra !== null ? value.extra : {};
         return { status: 'ok', doc, view, extra };
       } catch (e) {
+        // Kept aside: the next save overwrites the slot, and the data may be from a newer version.
+        try {
+          if (s.getItem(UNREADABLE_KEY) === null) s.setItem(UNREADABLE_KEY, text);
+        } catch {
+          // no room for the copy: the message still says the saved work was not read
+        }
         return { status: 'corrupt', reason: e instanceof SyntaxError ? 'not valid JSON' : /** @type {Error} */ (e).message };
       }
     },
@@ -74,13 +85,18 @@ export function createStorage(getStorage) {
     save(doc, view, extra = {}, meta) {
       const s = storage();
       if (!s) return { ok: false, reason: 'storage is not available' };
-      try {
-        s.setItem(STORAGE_KEY, JSON.stringify({ ...serialize(doc, view), extra }));
-        if (meta) s.setItem(META_KEY, JSON.stringify(meta));
-        return { ok: true };
-      } catch (e) {
-        const name = /** @type {Error} */ (e)?.name;
-        return { ok: false, reason: name === 'QuotaExceededError' ? 'storage is full' : 'storage refused the data' };
+      const text = JSON.stringify({ ...serialize(doc, view), extra });
+      for (;;) {
+        try {
+          s.setItem(STORAGE_KEY, text);
+          if (meta) s.setItem(META_KEY, JSON.stringify(meta));
+          return { ok: true };
+        } catch (e) {
+          const full = /** @type {Error} */ (e)?.name === 'QuotaExceededError';
+          // The current work comes first: Recent gives way to it, oldest entry first.
+          if (full && makeRoom()) continue;
+          return { ok: false, reason: full ? 'storage is full' : 'storage refused the data' };
+        }
       }
     },
   };

@@ -13,7 +13,7 @@ import { LIMITS } from './limits.js';
  * @property {number} hoverSegment segment under the pointer, −1 for none
  * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
- * @typedef {{ kind: 'move', index: number } | { kind: 'doc' } | { kind: 'view' } | { kind: 'ui' }
+ * @typedef {{ kind: 'move', index: number } | { kind: 'doc', via?: 'undo' | 'redo' } | { kind: 'view' } | { kind: 'ui' }
  *   | { kind: 'car' } | { kind: 'carSettings' }} Change
  *   what an action changed: 'move' lets derived data update locally, 'doc' needs a rebuild,
  *   'car' is the car moving, 'carSettings' its speed, size, loop or mode
@@ -267,7 +267,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       if (!prev) return false;
       future.push(state.doc);
       lastMerge = null;
-      set({ doc: prev, selected: clampSelection(state.selected, prev.points.length) }, { kind: 'doc' });
+      set({ doc: prev, selected: clampSelection(state.selected, prev.points.length) }, { kind: 'doc', via: 'undo' });
       return true;
     },
 
@@ -277,7 +277,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       if (!next) return false;
       past.push(state.doc);
       lastMerge = null;
-      set({ doc: next, selected: clampSelection(state.selected, next.points.length) }, { kind: 'doc' });
+      set({ doc: next, selected: clampSelection(state.selected, next.points.length) }, { kind: 'doc', via: 'redo' });
       return true;
     },
   };

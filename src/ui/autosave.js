@@ -12,9 +12,11 @@ export const SAVE_INTERVAL = 300;
 /**
  * Saves the work on every change: throttled to one write per SAVE_INTERVAL while editing, and
  * at once when the page is hidden or left, but only if this tab changed something since its
- * last save, so a stale tab never writes. Every save carries the tab and a revision; a tab
- * that finds a revision it has not seen (another tab saved) keeps the newer work as the
- * current one and puts the other into Recent, so no tab silently overwrites another.
+ * last save, so a stale tab never writes. Every save carries the tab and a revision. A tab
+ * that has nothing unsaved follows another tab's save (it adopts the newer work, so it is not
+ * stale any more); a tab that has unsaved changes when it finds a revision it has not seen
+ * keeps the newer of the two as the current work and puts the other into Recent, so no tab
+ * silently overwrites another.
  * @param {object} deps
  * @param {import('../state/store.js').Store} deps.store
  * @param {ReturnType<typeof import('../state/storage.js').createStorage>} deps.storage
@@ -23,17 +25,20 @@ export const SAVE_INTERVAL = 300;
  * @param {Document} deps.doc
  * @param {() => Record<string, unknown>} deps.extra other settings to save (language, car)
  * @param {(reason: string) => void} deps.onFailure called once when saving starts failing
- * @param {() => void} deps.onOtherTab another tab saved (this one is now behind)
+ * @param {(doc: import('../state/document.js').Doc, view: import('../state/document.js').View) => void} deps.adopt
+ *   shows another tab's newer work here (this tab had nothing unsaved)
  * @param {(conflict: Conflict) => void} deps.onConflict a save met another tab's newer save
  * @param {() => number} [deps.now] the clock, ms since 1970
- * @returns {{ saveNow: () => void, markChanged: () => void, tab: string }}
+ * @returns {{ saveNow: () => boolean, markChanged: () => void, tab: string }} saveNow: whether
+ *   the work in this tab is now the saved work (false: storage failed)
  */
-export function startAutosave({ store, storage, recent, win, doc, extra, onFailure, onOtherTab, onConflict, now = Date.now }) {
+export function startAutosave({ store, storage, recent, win, doc, extra, onFailure, adopt, onConflict, now = Date.now }) {
   const tab = Math.random().toString(36).slice(2, 10) + now().toString(36);
   let seen = storage.meta().revision;
   let timer = 0;
   let failing = false;
   let dirty = false;
+  let adopting = false;
   let changedAt = 0;
 
   function write() {
@@ -43,20 +48,18 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     if (!result.ok && !failing) onFailure(result.reason);
     failing = !result.ok;
     if (result.ok) seen = meta.revision;
+    else dirty = true;
     return result.ok;
   }
 
   function saveNow() {
     win.clearTimeout(timer);
     timer = 0;
-    if (!dirty) return;
+    if (!dirty) return !failing;
     dirty = false;
     const stored = storage.meta();
-    if (stored.revision === seen || stored.tab === tab) {
-      write();
-      return;
-    }
-    // Another tab saved since this one last did: nobody's work is dropped.
+    if (stored.revision === seen || stored.tab === tab) return write();
+    // Another tab saved since this one last did, and both changed: nobody's work is dropped.
     const theirs = storage.load();
     const { doc: d, view } = store.getState();
     if (stored.at > changedAt) {
@@ -64,10 +67,12 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
       // than theirs by then) keeps theirs in Recent before it saves.
       recent.push(d, view, 'otherTab');
       onConflict('mineKept');
-    } else {
-      if (theirs.status === 'ok') recent.push(theirs.doc, theirs.view, 'otherTab');
-      if (write()) onConflict('theirsKept');
+      return false;
     }
+    if (theirs.status === 'ok') recent.push(theirs.doc, theirs.view, 'otherTab');
+    const ok = write();
+    if (ok) onConflict('theirsKept');
+    return ok;
   }
 
   const markChanged = () => {
@@ -77,14 +82,24 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
   };
   store.subscribe((_, change) => {
     // The car's motion and the selection are not work to keep; its settings are.
-    if (change.kind !== 'ui' && change.kind !== 'car') markChanged();
+    if (!adopting && change.kind !== 'ui' && change.kind !== 'car') markChanged();
   });
   win.addEventListener('pagehide', saveNow);
   doc.addEventListener('visibilitychange', () => {
     if (doc.visibilityState === 'hidden') saveNow();
   });
   win.addEventListener('storage', (e) => {
-    if (e.key === META_KEY && e.newValue !== null) onOtherTab();
+    if (e.key !== META_KEY || e.newValue === null || dirty) return;
+    const stored = storage.meta();
+    const theirs = storage.load();
+    if (stored.revision === seen || theirs.status !== 'ok') return;
+    seen = stored.revision;
+    adopting = true;
+    try {
+      adopt(theirs.doc, theirs.view);
+    } finally {
+      adopting = false;
+    }
   });
   return { saveNow, markChanged, tab };
 }

@@ -13,6 +13,15 @@ import { sameDoc } from '../state/document.js';
  */
 export function createWork({ store, recent, t, notify, onRecentChange }) {
   const { actions } = store;
+  /** The documents that a replacement brought in: undoing one keeps it in Recent, not only on the redo stack. */
+  const brought = new WeakSet();
+  let previous = store.getState().doc;
+  store.subscribe((state, change) => {
+    if (change.kind === 'doc' && change.via === 'undo' && brought.has(previous) && recent.push(previous, state.view, 'undone')) {
+      onRecentChange();
+    }
+    previous = state.doc;
+  });
 
   /**
    * @param {import('../state/document.js').Doc} next validated
@@ -25,10 +34,14 @@ export function createWork({ store, recent, t, notify, onRecentChange }) {
     const { doc, view: current } = store.getState();
     const changes = !sameDoc(doc, next);
     const kept = changes && recent.push(doc, current, reason);
-    if (changes) actions.loadDoc(next);
+    if (changes) {
+      actions.loadDoc(next);
+      brought.add(store.getState().doc);
+    }
     if (view) actions.setView(view);
     if (kept) onRecentChange();
-    notify(t(`work.${reason}${kept ? '.kept' : ''}`, vars));
+    const lost = changes && !kept && doc.points.length > 0;
+    notify(lost ? t('work.notKept', { what: t(`work.${reason}`, vars) }) : t(`work.${reason}${kept ? '.kept' : ''}`, vars));
     return kept;
   }
 
@@ -44,13 +57,13 @@ export function createWork({ store, recent, t, notify, onRecentChange }) {
         closed: e.doc.closed,
       })),
     /**
-     * Reopens Recent entry `index` as one undoable edit; the work it replaces takes its place in Recent.
+     * Reopens Recent entry `index` as one undoable edit; the work it replaces goes into Recent too.
      * @param {number} index 0 = newest
+     * @param {(ms: number) => string} [date] formats the entry's date for the message
      */
-    openRecent(index) {
-      const entry = recent.take(index);
-      onRecentChange();
-      replace(entry.doc, 'recent', { date: new Date(entry.savedAt).toLocaleString() }, entry.view);
+    openRecent(index, date = (ms) => new Date(ms).toLocaleString()) {
+      const entry = recent.get(index);
+      replace(entry.doc, 'recent', { date: date(entry.savedAt) }, entry.view);
     },
   };
 }

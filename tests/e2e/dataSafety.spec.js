@@ -6,6 +6,20 @@ const set = (page, partial) => page.evaluate((p) => /** @type {any} */ (window).
 /** The autosaved record, parsed. @param {import('@playwright/test').Page} page */
 const saved = (page) => page.evaluate(() => JSON.parse(localStorage.getItem('cardinal-path-studio') ?? 'null'));
 
+/**
+ * Writes a save as another tab would, `dt` ms from this page's clock.
+ * @param {import('@playwright/test').Page} page @param {Record<string, unknown>} doc @param {number} dt
+ */
+const otherTabSaves = (page, doc, dt) =>
+  page.evaluate(
+    ({ doc, dt }) => {
+      const value = { format: 'cardinal-path-studio', version: 2, grain: 20, closed: false, ends: 'duplicate', alpha: 0, ...doc };
+      localStorage.setItem('cardinal-path-studio', JSON.stringify({ ...value, extra: {} }));
+      localStorage.setItem('cardinal-path-studio:saved', JSON.stringify({ tab: 'other', revision: 99, at: Date.now() + dt }));
+    },
+    { doc, dt },
+  );
+
 /** @param {import('@playwright/test').Page} page */
 const recent = (page) => page.evaluate(() => /** @type {any} */ (window).cardinal.recent());
 
@@ -171,20 +185,139 @@ test.describe('never lose work', () => {
     expect((await saved(b)).points).toEqual(THREE);
   });
 
-  test('when two tabs both changed, the newer is the current work and the other goes to Recent', async ({ context }) => {
+  // Two tabs saving within the same 300 ms cannot be staged with two real pages: they share one
+  // clock, and localStorage reaches the other page a moment later. So the other tab's save is
+  // written into this page's storage while it has unsaved changes (no storage event fires for
+  // a page's own writes), at a time before or after this tab's change.
+  test('when both changed, the newer (this tab) is the current work and the other goes to Recent', async ({ page }) => {
+    await openApp(page);
+    await set(page, { tension: 0.1 });
+    await otherTabSaves(page, { points: THREE, tension: 0.9 }, -1000);
+    await page.clock.runFor(1000);
+    expect((await saved(page)).tension).toBe(0.1);
+    expect((await recent(page))[0]).toMatchObject({ points: 3, tension: 0.9, reason: 'otherTab' });
+    await expect(page.locator('#status')).toHaveText(
+      'Another tab had saved changes too: its version is in Recent, and this tab’s is the current work.',
+    );
+  });
+
+  test('when both changed and the other tab’s is newer, it stays the current work and this tab’s goes to Recent', async ({
+    page,
+  }) => {
+    await openApp(page);
+    await set(page, { tension: 0.1 });
+    await otherTabSaves(page, { points: THREE, tension: 0.9 }, +1000);
+    await page.clock.runFor(1000);
+    expect(await saved(page)).toMatchObject({ points: THREE, tension: 0.9 });
+    expect((await recent(page))[0]).toMatchObject({ tension: 0.1, reason: 'otherTab' });
+    await expect(page.locator('#status')).toHaveText(
+      'Another tab saved newer work, which stays the current work; this tab’s version is in Recent.',
+    );
+    // This tab's next edit is the newest work: it saves, keeping the other tab's in Recent.
+    await set(page, { grain: 9 });
+    await page.clock.runFor(1000);
+    expect(await saved(page)).toMatchObject({ tension: 0.1, grain: 9 });
+    expect((await recent(page))[0]).toMatchObject({ points: 3, tension: 0.9 });
+  });
+
+  test('a tab that changed nothing follows the other tab, so it is never stale', async ({ context }) => {
     const a = await context.newPage();
     const b = await context.newPage();
     await openApp(a);
     await openApp(b);
     await set(b, { points: THREE, tension: 0.9 });
     await b.clock.runFor(1000);
-    await set(a, { tension: 0.1 });
+    await expect(a.locator('#status')).toContainText('Another tab saved newer work');
+    expect(await state(a)).toMatchObject({ points: THREE, tension: 0.9 });
+    // An edit in a builds on b's work: nothing is pushed aside.
+    await set(a, { grain: 7 });
     await a.clock.runFor(1000);
-    const now = await saved(a);
-    expect(now.tension).toBe(0.1);
-    const list = await recent(a);
-    expect(list[0]).toMatchObject({ points: 3, tension: 0.9 });
-    await expect(a.locator('#status')).toContainText('Another tab');
-    await expect(a.locator('#status')).toContainText('Recent');
+    expect(await saved(a)).toMatchObject({ points: THREE, tension: 0.9, grain: 7 });
+    expect(await recent(a)).toEqual([]);
+  });
+
+  test('a link opened in a new tab over saved work: the saved work is in Recent, Undo brings it back', async ({ context }) => {
+    const mine = await context.newPage();
+    await openApp(mine);
+    await set(mine, { points: THREE, tension: 0.2 });
+    await mine.clock.runFor(1000);
+    const link = (await mine.evaluate(() => /** @type {any} */ (window).cardinal.shareLink())).replace(
+      /#.*/,
+      '#' +
+        (await mine.evaluate(async () =>
+          (await import('/src/state/share.js'))
+            .encodeShare(
+              (await import('/src/state/document.js')).makeDoc(
+                [
+                  { x: 5, y: 5 },
+                  { x: 400, y: 300 },
+                ],
+                { tension: 0.8 },
+              ),
+            )
+            .slice(1),
+        )),
+    );
+    await mine.close();
+    const page = await context.newPage();
+    await page.clock.install({ time: new Date('2026-01-01T00:00:00Z') });
+    await page.clock.pauseAt(new Date('2026-01-01T00:00:01Z'));
+    await page.goto(link);
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    await expect(page.locator('#status')).toHaveText('Opened a shared path — your previous work is in Recent');
+    expect(await state(page)).toMatchObject({ tension: 0.8, canUndo: true });
+    expect(new URL(page.url()).hash).toBe('');
+    expect((await saved(page)).tension).toBe(0.8);
+    expect((await recent(page))[0]).toMatchObject({ points: 3, tension: 0.2, reason: 'link' });
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.undo());
+    expect(await state(page)).toMatchObject({ points: THREE, tension: 0.2 });
+    // The undone link's path is not only on the redo stack: it is in Recent.
+    expect((await recent(page))[0]).toMatchObject({ points: 2, tension: 0.8, reason: 'undone' });
+  });
+
+  test('with the storage refusing, an opened link stays in the address bar (its only copy)', async ({ page }) => {
+    await page.addInitScript(() => {
+      Storage.prototype.setItem = function () {
+        throw new DOMException('full', 'QuotaExceededError');
+      };
+    });
+    await openApp(page);
+    const link = await page.evaluate(() => /** @type {any} */ (window).cardinal.shareLink());
+    await page.goto('about:blank');
+    await page.goto(link);
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    expect(new URL(page.url()).hash).toContain('#path=');
+    await expect(page.locator('#status')).toContainText('Could not save (storage is full)');
+  });
+
+  test('the language chosen is kept across a reload', async ({ page }) => {
+    await openApp(page);
+    await page.click('[data-action=lang]');
+    await page.clock.runFor(500);
+    await page.goto('/');
+    await page.waitForFunction(() => 'cardinal' in window);
+    await expect(page.locator('html')).toHaveAttribute('lang', 'zh-CN');
+  });
+
+  test('reopening Recent work and undoing it leaves the entry in Recent', async ({ page }) => {
+    await openApp(page);
+    await set(page, { points: THREE, tension: 0.2 });
+    await page.click('[data-action=clear]');
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.openRecent(0));
+    expect((await state(page)).points).toEqual(THREE);
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.undo());
+    expect((await state(page)).points).toEqual([]);
+    expect((await recent(page)).map((/** @type {any} */ e) => e.points)).toContain(3);
+    const message = await page.evaluate(() => {
+      try {
+        /** @type {any} */ (window).cardinal.openRecent(5);
+        return 'opened';
+      } catch (e) {
+        return /** @type {Error} */ (e).message;
+      }
+    });
+    expect(message).toBe('recent index must be an integer in [0, 0], got 5');
   });
 });

@@ -167,7 +167,7 @@ test('setState rejects invalid input and changes nothing', async ({ page }) => {
   expect(await state(page)).toEqual(before);
 });
 
-test('two tabs: each is told when the other saved, and the later edit is the saved work', async ({ context }) => {
+test('two tabs: a tab with nothing unsaved follows the other, and the later edit is the saved work', async ({ context }) => {
   const a = await context.newPage();
   const b = await context.newPage();
   for (const page of [a, b]) {
@@ -175,11 +175,13 @@ test('two tabs: each is told when the other saved, and the later edit is the sav
     await page.waitForFunction(() => 'cardinal' in window);
   }
   await a.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.1 }));
-  await expect(b.locator('#status')).toContainText('Another tab saved newer work. Reload this tab');
+  await expect(b.locator('#status')).toContainText('Another tab saved newer work: this tab now shows it');
+  expect(await b.evaluate(() => /** @type {any} */ (window).cardinal.getState().tension)).toBe(0.1);
   await b.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.9 }));
-  await expect(a.locator('#status')).toContainText('Another tab saved newer work. Reload this tab');
+  await expect(a.locator('#status')).toContainText('Another tab saved newer work: this tab now shows it');
   await b.waitForTimeout(500);
   const saved = await b.evaluate(() => JSON.parse(localStorage.getItem('cardinal-path-studio') ?? 'null'));
   expect(saved.tension).toBe(0.9);
   expect(saved.format).toBe('cardinal-path-studio');
+  expect(await a.evaluate(() => /** @type {any} */ (window).cardinal.recent())).toEqual([]);
 });

@@ -35,24 +35,49 @@ describe('recent', () => {
     expect(list[0]).toMatchObject({ savedAt: 13, reason: 'clear' });
   });
 
-  it('keeps neither empty work nor the same work twice in a row', () => {
+  it('keeps no empty work, and the same work once: an equal older entry moves to the top', () => {
     const mem = /** @type {any} */ (memoryStorage());
     const recent = createRecent(() => mem);
     expect(recent.push(makeDoc([]), DEFAULT_VIEW, 'clear')).toBe(false);
     recent.push(doc(1), DEFAULT_VIEW, 'clear');
+    recent.push(doc(2), DEFAULT_VIEW, 'clear');
     recent.push(doc(1), { ...DEFAULT_VIEW, showSamples: true }, 'example');
-    expect(recent.list()).toHaveLength(1);
+    expect(recent.list().map((e) => [e.doc.points[0].x, e.reason])).toEqual([
+      [1, 'example'],
+      [2, 'clear'],
+    ]);
   });
 
-  it('take() removes the entry it returns; a bad index throws and changes nothing', () => {
+  it('get() leaves the entry in the list (an undone reopening loses nothing); a bad index throws', () => {
+    const mem = /** @type {any} */ (memoryStorage());
+    const recent = createRecent(() => mem);
+    expect(() => recent.get(0)).toThrow('there is no recent work to open');
+    recent.push(doc(1), DEFAULT_VIEW, 'clear');
+    recent.push(doc(2), DEFAULT_VIEW, 'link');
+    expect(() => recent.get(2)).toThrow('recent index must be an integer in [0, 1], got 2');
+    expect(recent.get(1).doc).toEqual(doc(1));
+    expect(recent.list()).toHaveLength(2);
+  });
+
+  it('an entry too large for the storage is refused and the list stays as it was', () => {
+    const mem = memoryStorage(2500);
+    const recent = createRecent(() => /** @type {any} */ (mem));
+    recent.push(doc(1), DEFAULT_VIEW, 'clear');
+    recent.push(doc(2), DEFAULT_VIEW, 'clear');
+    expect(recent.push(doc(3, 200), DEFAULT_VIEW, 'clear')).toBe(false);
+    expect(recent.list().map((e) => e.doc.points[0].x)).toEqual([2, 1]);
+  });
+
+  it('dropOldest() makes room, one entry at a time', () => {
     const mem = /** @type {any} */ (memoryStorage());
     const recent = createRecent(() => mem);
     recent.push(doc(1), DEFAULT_VIEW, 'clear');
-    recent.push(doc(2), DEFAULT_VIEW, 'link');
-    expect(() => recent.take(2)).toThrow('recent index must be an integer in [0, 1], got 2');
-    expect(recent.list()).toHaveLength(2);
-    expect(recent.take(1).doc).toEqual(doc(1));
-    expect(recent.list().map((e) => e.doc)).toEqual([doc(2)]);
+    recent.push(doc(2), DEFAULT_VIEW, 'clear');
+    expect(recent.dropOldest()).toBe(true);
+    expect(recent.list().map((e) => e.doc.points[0].x)).toEqual([2]);
+    expect(recent.dropOldest()).toBe(true);
+    expect(recent.dropOldest()).toBe(false);
+    expect(mem.getItem(RECENT_KEY)).toBeNull();
   });
 
   it('drops the oldest entries until the list fits the storage', () => {

@@ -51,6 +51,12 @@ describe('startState', () => {
     expect(bad).toMatchObject({ incoming: null, fromLink: true });
     const corrupt = startState({ hash: '', saved: { status: 'corrupt', reason: 'not valid JSON' }, example, t });
     expect(corrupt).toMatchObject({ doc: example(), message: 'status.corrupt {"reason":"not valid JSON"}' });
+    const linked = makeDoc([
+      { x: 1, y: 2 },
+      { x: 3, y: 4 },
+    ]);
+    const both = startState({ hash: encodeShare(linked), saved: { status: 'corrupt', reason: 'x' }, example, t });
+    expect(both).toMatchObject({ doc: linked, message: 'work.link — status.corruptKept {"reason":"x"}' });
   });
 
   it('ignores bad saved car settings', () => {

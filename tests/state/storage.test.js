@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
-import { createStorage, STORAGE_KEY } from '../../src/state/storage.js';
+import { createStorage, STORAGE_KEY, UNREADABLE_KEY } from '../../src/state/storage.js';
 
 function memoryStorage() {
   const data = new Map();
@@ -35,6 +35,35 @@ describe('storage', () => {
     expect(storage.load()).toEqual({ status: 'corrupt', reason: 'not valid JSON' });
     mem.data.set(STORAGE_KEY, JSON.stringify({ format: 'cardinal-path-studio', version: 99 }));
     expect(storage.load()).toMatchObject({ status: 'corrupt', reason: expect.stringContaining('unsupported version 99') });
+  });
+
+  it('keeps unreadable saved data aside before anything can save over it', () => {
+    const mem = memoryStorage();
+    const storage = createStorage(() => /** @type {any} */ (mem));
+    mem.data.set(STORAGE_KEY, '{"format":"cardinal-path-studio","version":7}');
+    expect(storage.load().status).toBe('corrupt');
+    storage.save(doc, DEFAULT_VIEW);
+    expect(mem.getItem(UNREADABLE_KEY)).toBe('{"format":"cardinal-path-studio","version":7}');
+  });
+
+  it('when the storage is full it asks for room (Recent gives way) and tries again', () => {
+    let room = 2;
+    let refusals = 0;
+    const storage = createStorage(
+      () =>
+        /** @type {any} */ ({
+          getItem: () => null,
+          setItem: () => {
+            if (room > 0) {
+              refusals++;
+              throw Object.assign(new Error('full'), { name: 'QuotaExceededError' });
+            }
+          },
+        }),
+      { makeRoom: () => room-- > 0 },
+    );
+    expect(storage.save(doc, DEFAULT_VIEW)).toEqual({ ok: true });
+    expect(refusals).toBe(2);
   });
 
   it('survives a full or disabled storage', () => {

@@ -1,17 +1,25 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { makeDoc } from '../../src/state/document.js';
+import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
 import { createRecent } from '../../src/state/recent.js';
 import { createStorage, META_KEY } from '../../src/state/storage.js';
 import { createStore } from '../../src/state/store.js';
 import { SAVE_INTERVAL, startAutosave } from '../../src/ui/autosave.js';
 
-/** One localStorage shared by the "tabs" of a test. */
-function memoryStorage() {
+/** One localStorage shared by the "tabs" of a test, refusing more than `quota` characters in all. */
+function memoryStorage(quota = Infinity) {
   const data = new Map();
+  const used = () => [...data.values()].reduce((n, v) => n + v.length, 0);
   return {
     data,
+    used,
+    set quota(q) {
+      quota = q;
+    },
     getItem: (k) => (data.has(k) ? data.get(k) : null),
-    setItem: (k, v) => void data.set(k, String(v)),
+    setItem(k, v) {
+      if (used() - (data.get(k)?.length ?? 0) + String(v).length > quota) throw new DOMException('full', 'QuotaExceededError');
+      data.set(k, String(v));
+    },
     removeItem: (k) => void data.delete(k),
   };
 }
@@ -26,17 +34,17 @@ function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
   const win = Object.assign(new EventTarget(), { setTimeout, clearTimeout });
   const doc = Object.assign(new EventTarget(), { visibilityState: 'visible' });
   const store = createStore({ doc: makeDoc(TWO) });
-  const real = createStorage(() => /** @type {any} */ (mem));
+  const recent = createRecent(
+    () => /** @type {any} */ (mem),
+    () => clock.now,
+  );
+  const real = createStorage(() => /** @type {any} */ (mem), { makeRoom: () => recent.dropOldest() });
   const storage = {
     load: real.load,
     meta: real.meta,
     save: vi.fn(failing ? () => ({ ok: false, reason: 'storage is full' }) : real.save),
   };
-  const recent = createRecent(
-    () => /** @type {any} */ (mem),
-    () => clock.now,
-  );
-  const events = { failures: [], otherTab: 0, conflicts: [] };
+  const events = { failures: [], adopted: [], conflicts: [] };
   const autosave = startAutosave({
     store,
     storage: /** @type {any} */ (storage),
@@ -45,7 +53,11 @@ function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
     doc: /** @type {any} */ (doc),
     extra: () => ({ lang: 'en' }),
     onFailure: (r) => events.failures.push(r),
-    onOtherTab: () => events.otherTab++,
+    adopt: (d, v) => {
+      events.adopted.push(d);
+      store.actions.loadDoc(d);
+      store.actions.setView(v);
+    },
     onConflict: (c) => events.conflicts.push(c),
     now: () => clock.now,
   });
@@ -54,7 +66,9 @@ function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
     doc.dispatchEvent(new Event('visibilitychange'));
     doc.visibilityState = 'visible';
   };
-  return { win, doc, store, storage, recent, events, autosave, hide };
+  /** What the browser does in every other tab when one writes: a storage event. */
+  const told = () => win.dispatchEvent(Object.assign(new Event('storage'), { key: META_KEY, newValue: mem.getItem(META_KEY) }));
+  return { win, doc, store, storage, recent, events, autosave, hide, told };
 }
 
 afterEach(() => vi.useRealTimers());
@@ -152,16 +166,55 @@ describe('autosave', () => {
     expect(b.recent.list()[0].doc).toMatchObject({ tension: 0.2, grain: 20 });
   });
 
-  it('reports a failing save once, and another tab saving', () => {
+  it('reports a failing save once, and saveNow says the work is not saved', () => {
     vi.useFakeTimers();
-    const { win, store, events } = tab(memoryStorage(), { failing: true });
+    const { store, events, autosave } = tab(memoryStorage(), { failing: true });
     store.actions.addPoint(1, 1);
     vi.advanceTimersByTime(SAVE_INTERVAL);
     store.actions.addPoint(2, 2);
     vi.advanceTimersByTime(SAVE_INTERVAL);
     expect(events.failures).toEqual(['storage is full']);
-    win.dispatchEvent(Object.assign(new Event('storage'), { key: META_KEY, newValue: '{}' }));
-    win.dispatchEvent(Object.assign(new Event('storage'), { key: 'other', newValue: '{}' }));
-    expect(events.otherTab).toBe(1);
+    expect(autosave.saveNow()).toBe(false);
+  });
+
+  it('a tab with nothing unsaved follows another tab’s save, without saving it back', () => {
+    vi.useFakeTimers();
+    const mem = memoryStorage();
+    const a = tab(mem);
+    const b = tab(mem);
+    b.store.actions.setOption('tension', 0.9);
+    b.hide();
+    a.told();
+    expect(a.store.getState().doc.tension).toBe(0.9);
+    expect(a.events.adopted).toHaveLength(1);
+    vi.advanceTimersByTime(SAVE_INTERVAL * 2);
+    a.hide();
+    expect(a.storage.save).not.toHaveBeenCalled();
+    // Its next edit builds on the adopted work: no conflict, nothing pushed to Recent.
+    a.store.actions.setOption('grain', 5);
+    a.hide();
+    expect(a.events.conflicts).toEqual([]);
+    expect(JSON.parse(mem.getItem('cardinal-path-studio'))).toMatchObject({ tension: 0.9, grain: 5 });
+    expect(a.recent.list()).toEqual([]);
+  });
+
+  it('the current work is saved even when Recent filled the storage: Recent gives way, oldest first', () => {
+    vi.useFakeTimers();
+    const mem = memoryStorage();
+    const a = tab(mem);
+    for (let i = 0; i < 5; i++) {
+      a.recent.push(makeDoc(Array.from({ length: 20 }, (_, j) => ({ x: i * 100 + j, y: j }))), DEFAULT_VIEW, 'clear');
+    }
+    // Room for about one more Recent entry: not for the 60-point work.
+    mem.quota = mem.used() + 1000;
+    const before = a.recent.list().length;
+    a.store.actions.loadDoc(makeDoc(Array.from({ length: 60 }, (_, j) => ({ x: j + 0.123456, y: 2 * j + 0.654321 }))));
+    a.hide();
+    expect(JSON.parse(mem.getItem('cardinal-path-studio')).points).toHaveLength(60);
+    const after = a.recent.list();
+    expect(after.length).toBeLessThan(before);
+    expect(after.length).toBeGreaterThan(0);
+    // the newest entries are the ones kept
+    expect(after[0].doc.points[0].x).toBe(400);
   });
 });

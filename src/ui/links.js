@@ -1,0 +1,70 @@
+import { decodeShare, encodeShare, SHARE_PREFIX } from '../state/share.js';
+
+/**
+ * Share links, both ways. Copying one leaves this tab's address alone (a link is for others, and
+ * a reload here must restore the autosave, not the link). Opening one — at load, or when only
+ * the hash changes — takes the path in as an undoable replacement (the previous work goes to
+ * Recent), saves it as the current work, and only then removes the hash: if the save fails,
+ * the address bar keeps the only copy.
+ * @param {object} deps
+ * @param {Window} deps.win
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {ReturnType<typeof import('./work.js').createWork>} deps.work
+ * @param {{ saveNow: () => boolean, markChanged: () => void }} deps.autosave
+ * @param {(text: string) => void} deps.notify
+ * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
+ * @param {(url: string) => void} deps.showByHand shows the link to copy by hand ('' hides it)
+ */
+export function createLinks({ win, store, work, autosave, notify, t, showByHand }) {
+  const here = () => win.location.href.replace(/#.*$/, '');
+  /** The share link of the current work: this page's address with the path in its hash. */
+  const shareLink = () => here() + encodeShare(store.getState().doc);
+
+  /** Saves what the link brought, then drops the hash from the address bar. */
+  function settle() {
+    autosave.markChanged();
+    if (autosave.saveNow()) win.history.replaceState(win.history.state, '', here());
+  }
+
+  function takeLink() {
+    if (!win.location.hash.startsWith(SHARE_PREFIX)) return;
+    try {
+      const incoming = decodeShare(win.location.hash);
+      if (incoming) work.replace(incoming, 'link');
+      settle();
+    } catch (e) {
+      notify(t('status.badLink', { reason: /** @type {Error} */ (e).message }));
+      win.history.replaceState(win.history.state, '', here());
+    }
+  }
+
+  return {
+    shareLink,
+    /** Copies the link; when the clipboard is refused, shows it to copy by hand. */
+    share() {
+      const url = shareLink();
+      const byHand = () => {
+        showByHand(url);
+        notify(t('status.linkReady'));
+      };
+      showByHand('');
+      let copy;
+      try {
+        copy = win.navigator.clipboard?.writeText(url);
+      } catch {
+        copy = undefined;
+      }
+      if (copy) copy.then(() => notify(t('status.linkCopied')), byHand);
+      else byHand();
+    },
+    /**
+     * What the page opened with (see startState), then every later hash change.
+     * @param {{ incoming: import('../state/document.js').Doc | null, fromLink: boolean }} start
+     */
+    start({ incoming, fromLink }) {
+      if (incoming) work.replace(incoming, 'link');
+      if (fromLink) settle();
+      win.addEventListener('hashchange', takeLink);
+    },
+  };
+}
