@@ -4,8 +4,7 @@ import { toSvg } from '../render/toSvg.js';
 import { createDeriver } from '../state/derive.js';
 import { deserialize, makeDoc, serialize, validateDoc } from '../state/document.js';
 import { examplePoints } from '../state/examples.js';
-import { createRecent } from '../state/recent.js';
-import { decodeShare, encodeShare, SHARE_PREFIX } from '../state/share.js';
+import { createRecent, RECENT_KEY } from '../state/recent.js';
 import { startState } from '../state/startState.js';
 import { createStorage } from '../state/storage.js';
 import { createStore } from '../state/store.js';
@@ -13,6 +12,9 @@ import { createAutomation } from './automation.js';
 import { startAutosave } from './autosave.js';
 import { createCarMotion } from './carMotion.js';
 import { createCanvasView } from './canvasView.js';
+import { describeCanvas } from './describeCanvas.js';
+import { attachPageInput } from './pageInput.js';
+import { createStatus } from './status.js';
 import { download, readJsonFile } from './files.js';
 import { MESSAGES, pickLanguage, translator } from './i18n.js';
 import { attachKeyboard } from './keyboard.js';
@@ -20,6 +22,7 @@ import { buildChrome } from './chrome.js';
 import { createFirstHint } from './firstHint.js';
 import { createPrefs } from './prefs.js';
 import { createSpeedPlot } from './speedPlot.js';
+import { createLinks } from './links.js';
 import { createWork } from './work.js';
 import { attachPointerTool } from './pointerTool.js';
 
@@ -34,8 +37,9 @@ export function startApp(doc, win) {
   const panelHost = /** @type {HTMLElement} */ (doc.getElementById('panel'));
   const status = /** @type {HTMLElement} */ (doc.getElementById('status'));
   const description = /** @type {HTMLElement} */ (doc.getElementById('stage-description'));
-  const storage = createStorage(() => win.localStorage);
   const recent = createRecent(() => win.localStorage);
+  // The current work's autosave comes first: when the storage is full, Recent gives way.
+  const storage = createStorage(() => win.localStorage, { makeRoom: () => recent.dropOldest() });
   const prefs = createPrefs(() => win.localStorage);
 
   const saved = storage.load();
@@ -46,13 +50,7 @@ export function startApp(doc, win) {
   );
   let t = translator(lang);
 
-  let statusTimer = 0;
-  /** Shows a message in the live region (read out by screen readers), for a few seconds. @param {string} text */
-  const notify = (text) => {
-    status.textContent = text;
-    win.clearTimeout(statusTimer);
-    statusTimer = win.setTimeout(() => (status.textContent = ''), 8000);
-  };
+  const notify = createStatus(status, win);
 
   let view = /** @type {ReturnType<typeof createCanvasView> | null} */ (null);
   const size = () => ({ width: view?.width || canvas.clientWidth || 800, height: view?.height || canvas.clientHeight || 600 });
@@ -101,7 +99,8 @@ export function startApp(doc, win) {
     panel.update(state, store.canUndo(), store.canRedo());
     carPanel.update(state.car, carPose(state.car, d.path), motion.actualSpeed());
     speedPlot?.draw(state, d, motion.trace, t('car.plot'));
-    describe(state);
+    const text = describeCanvas(t, state.doc);
+    if (description.textContent !== text) description.textContent = text;
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
     performance.measure('cps:frame', { start, end: performance.now() });
   }
@@ -114,20 +113,6 @@ export function startApp(doc, win) {
     win.setTimeout(requestFrame, GRAIN_PREVIEW_MS + 20);
   };
 
-  /** @param {import('../state/store.js').State} state */
-  function describe(state) {
-    const { doc: d } = state;
-    const text = t(d.points.length === 1 ? 'canvas.alt.one' : 'canvas.alt', {
-      points: d.points.length,
-      tension: d.tension.toFixed(2),
-      grain: d.grain,
-      closed: d.closed ? t('canvas.closedWord') : t('canvas.open'),
-      ends: d.ends,
-      alpha: t(`alpha.${d.alpha}`),
-    });
-    if (description.textContent !== text) description.textContent = text;
-  }
-
   const autosave = startAutosave({
     store,
     storage,
@@ -139,7 +124,11 @@ export function startApp(doc, win) {
       return { lang, car: { speed, loop, mode, size } };
     },
     onFailure: (reason) => notify(t('status.saveFailed', { reason })),
-    onOtherTab: () => notify(t('status.otherTab')),
+    adopt: (d, v) => {
+      actions.loadDoc(d);
+      actions.setView(v);
+      notify(t('status.adopted'));
+    },
     onConflict: (kind) => {
       notify(t(`status.conflict.${kind}`));
       updateRecent();
@@ -147,6 +136,22 @@ export function startApp(doc, win) {
   });
   const work = createWork({ store, recent, t: (key, vars) => t(key, vars), notify, onRecentChange: () => updateRecent() });
   const updateRecent = () => recentPanel?.update(recent.list());
+  /** A Recent entry's date, in the page's language. @param {number} ms */
+  const recentDate = (ms) =>
+    new Intl.DateTimeFormat(lang === 'zh' ? 'zh-CN' : 'en', { dateStyle: 'medium', timeStyle: 'short' }).format(ms);
+  const links = createLinks({
+    win,
+    store,
+    work,
+    autosave,
+    notify,
+    t: (key, vars) => t(key, vars),
+    showByHand: (url) => panel.showShareLink(url),
+  });
+  // Another tab's Recent changed: the list here must show the same entries (a click opens by index).
+  win.addEventListener('storage', (e) => {
+    if (e.key === RECENT_KEY) updateRecent();
+  });
 
   // The car's picture, drawn once it has loaded, and its motion loop.
   const carImage = new Image();
@@ -192,30 +197,6 @@ export function startApp(doc, win) {
     work.replace(validateDoc({ ...store.getState().doc, points: next.points, closed: next.closed }), 'example');
   };
 
-  /** The share link of the current work: this page's address with the path in its hash. */
-  const shareLink = () => win.location.href.replace(/#.*$/, '') + encodeShare(store.getState().doc);
-
-  /**
-   * Takes in a share link from the address bar: opened over the current work (which goes to
-   * Recent), saved as the current work, and the hash removed, so that a reload restores the
-   * latest autosave and not the link again.
-   */
-  function takeLink() {
-    if (!win.location.hash.startsWith(SHARE_PREFIX)) return;
-    try {
-      const incoming = decodeShare(win.location.hash);
-      if (incoming) work.replace(incoming, 'link');
-    } catch (e) {
-      notify(t('status.badLink', { reason: /** @type {Error} */ (e).message }));
-    }
-    forgetLink();
-  }
-  const forgetLink = () => {
-    win.history.replaceState(win.history.state, '', win.location.href.replace(/#.*$/, ''));
-    autosave.markChanged();
-    autosave.saveNow();
-  };
-
   /** @param {Blob & { name?: string }} file */
   async function importFile(file) {
     try {
@@ -253,27 +234,12 @@ export function startApp(doc, win) {
       canvas.toBlob((blob) => blob && download('cardinal-path.png', blob), 'image/png');
     },
     importFile: (/** @type {File} */ file) => void importFile(file),
-    // A link is for others: copying it leaves this tab's address (and so its reload) alone.
-    share: () => {
-      const url = shareLink();
-      const byHand = () => {
-        panel.showShareLink(url);
-        notify(t('status.linkReady'));
-      };
-      panel.showShareLink('');
-      let copy;
-      try {
-        copy = win.navigator.clipboard?.writeText(url);
-      } catch {
-        copy = undefined;
-      }
-      if (copy) copy.then(() => notify(t('status.linkCopied')), byHand);
-      else byHand();
-    },
+    share: () => links.share(),
     switchLanguage: () => {
       lang = lang === 'zh' ? 'en' : 'zh';
       t = translator(lang);
       rebuildChrome();
+      autosave.markChanged();
       autosave.saveNow();
       requestFrame();
     },
@@ -308,7 +274,7 @@ export function startApp(doc, win) {
       t,
       handlers,
       carHandlers,
-      openRecent: (i) => guarded(() => work.openRecent(i)),
+      openRecent: (i) => guarded(() => work.openRecent(i, recentDate)),
       switchLanguage: handlers.switchLanguage,
       prefs,
     }));
@@ -321,41 +287,18 @@ export function startApp(doc, win) {
   }
   rebuildChrome();
 
-  const toggle = /** @type {HTMLButtonElement} */ (doc.getElementById('panel-toggle'));
-  toggle.addEventListener('click', () => {
-    const open = doc.body.classList.toggle('panel-open');
-    toggle.setAttribute('aria-expanded', String(open));
-  });
-
-  // Drop a JSON file on the canvas to import it.
-  canvas.addEventListener('dragover', (e) => {
-    e.preventDefault();
-  });
-  canvas.addEventListener('drop', (e) => {
-    e.preventDefault();
-    const file = e.dataTransfer?.files?.[0];
-    if (file) void importFile(file);
-  });
+  attachPageInput({ doc, canvas, importFile: (file) => void importFile(file), togglePlay });
 
   view = createCanvasView(canvas, requestFrame);
   const pointer = attachPointerTool(canvas, { store, derived, toCanvas: view.toCanvas, notify: refused });
   attachKeyboard(canvas, store, refused, { dragging: pointer.dragging, derived });
 
-  // Space plays and pauses, except where Space already means something (buttons, inputs).
-  doc.addEventListener('keydown', (e) => {
-    if (e.key !== ' ' || e.ctrlKey || e.metaKey || e.altKey) return;
-    const tag = /** @type {HTMLElement} */ (e.target)?.tagName;
-    if (tag === 'BUTTON' || tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || tag === 'LABEL') return;
-    e.preventDefault();
-    togglePlay();
-  });
-
   /** @type {any} */ (win).cardinal = createAutomation({
     store,
     loadExample: (name) => loadExample(name),
     recent: () => work.list(),
-    openRecent: (i) => work.openRecent(i),
-    shareLink,
+    openRecent: (i) => work.openRecent(i, recentDate),
+    shareLink: links.shareLink,
     canPlay: drivable,
     extraState: () => {
       const { car: c } = store.getState();
@@ -380,9 +323,8 @@ export function startApp(doc, win) {
     },
   });
   if (start.message) notify(start.message);
-  if (start.incoming) work.replace(start.incoming, 'link');
-  if (start.fromLink) forgetLink();
-  win.addEventListener('hashchange', takeLink);
+  links.start(start);
+  hint.watch();
   requestFrame();
   return { store, derived, messages: MESSAGES };
 }

@@ -56,6 +56,10 @@ function focusKey(el) {
   if (el.id) return `#${CSS.escape(el.id)}`;
   const action = el.getAttribute('data-action');
   if (action) return `[data-action="${CSS.escape(action)}"]`;
+  const section = el.tagName === 'SUMMARY' ? el.parentElement?.getAttribute('data-section') : null;
+  if (section) return `[data-section="${CSS.escape(section)}"] > summary`;
+  const forId = el.getAttribute('for');
+  if (forId) return `label[for="${CSS.escape(forId)}"]`;
   const explainKey = el.getAttribute('data-explain');
   return explainKey ? `[data-explain="${CSS.escape(explainKey)}"]` : '';
 }

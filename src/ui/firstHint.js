@@ -10,15 +10,17 @@ const DISMISSED = 'firstHintDismissed';
  */
 export function createFirstHint(element, store, prefs) {
   element.hidden = prefs.get(DISMISSED) === true;
-  if (!element.hidden) {
-    const stop = store.subscribe((_, change) => {
-      if (change.kind !== 'doc' && change.kind !== 'move') return;
-      element.hidden = true;
-      prefs.set(DISMISSED, true);
-      stop();
-    });
-  }
   return {
+    /** Starts watching for the first edit: called once the page has opened (a link it opened is no edit of the user's). */
+    watch() {
+      if (element.hidden) return;
+      const stop = store.subscribe((_, change) => {
+        if (change.kind !== 'doc' && change.kind !== 'move') return;
+        element.hidden = true;
+        prefs.set(DISMISSED, true);
+        stop();
+      });
+    },
     /** @param {string} text */
     setText(text) {
       element.textContent = text;

@@ -132,12 +132,13 @@ function toggle(t, row, on, updaters) {
   });
   updaters.push((state) => {
     const source = row.scope === 'doc' ? state.doc : state.view;
-    box.checked = Boolean(/** @type {Record<string, unknown>} */ (source)[row.key]);
-    if (!row.minPoints || !why) return;
-    const off = state.doc.points.length < row.minPoints;
+    const off = row.minPoints !== undefined && state.doc.points.length < row.minPoints;
+    // Below its minimum the setting does not act, and the box shows what the curve does.
+    box.checked = !off && Boolean(/** @type {Record<string, unknown>} */ (source)[row.key]);
+    if (!why) return;
     box.disabled = off;
     why.hidden = !off;
-    why.textContent = off ? t(row.disabledHint ?? '', { n: row.minPoints }) : '';
+    why.textContent = off ? t(row.disabledHint ?? '', { n: row.minPoints ?? 0 }) : '';
     if (off) box.setAttribute('aria-describedby', why.id);
     else box.removeAttribute('aria-describedby');
   });

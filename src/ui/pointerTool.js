@@ -75,10 +75,16 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
       }
       if (aim.kind !== 'point') added = { index, time: e.timeStamp };
       drag = { id: e.pointerId, index, ...grab };
-      canvas.setPointerCapture(e.pointerId);
     } catch (err) {
       actions.endGesture();
       notify(err);
+      return;
+    }
+    try {
+      canvas.setPointerCapture(e.pointerId);
+    } catch {
+      // No capture (the pointer is already gone): the drag still ends on this pointer's up,
+      // cancel or lost capture, so it cannot stay stuck.
     }
   });
 
@@ -118,6 +124,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
   };
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
+  canvas.addEventListener('lostpointercapture', end);
   canvas.addEventListener('pointerleave', () => {
     if (!drag) actions.hover(-1);
   });

@@ -5,8 +5,9 @@ import { drawSpeedPlot, speedScale } from '../render/drawSpeedPlot.js';
 const ASSUMED_HZ = 60;
 
 /**
- * The speed plot on its small HiDPI canvas, with an axis that only grows while the mode, the
- * speed and the path stay the same: points are added every frame, the scale must not jump.
+ * The speed plot on its small HiDPI canvas, with an axis that only grows while the mode and the
+ * speed stay the same: points are added every frame and the path may be edited while the car
+ * drives, and the scale must not jump.
  * @param {HTMLCanvasElement} plot
  * @param {Window} win
  */
@@ -30,9 +31,11 @@ export function createSpeedPlot(plot, win) {
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       const { mode, speed } = state.car;
       const lab = mode === 'lab';
-      if (scale.mode !== mode || scale.speed !== speed || scale.doc !== derived.doc) {
+      if (scale.mode !== mode || scale.speed !== speed) scale = { mode, speed, doc: null, floor: 0, top: 0 };
+      if (scale.doc !== derived.doc) {
+        // An edit may widen the samples' gaps (and so the lab's speed): the axis may grow, never shrink.
         const floor = lab ? labSamplesPerFrame(speed) * widestGap(derived.samples) * ASSUMED_HZ : 2 * speed;
-        scale = { mode, speed, doc: derived.doc, floor, top: 0 };
+        scale = { ...scale, doc: derived.doc, floor: Math.max(scale.floor, floor) };
       }
       scale.top = Math.max(scale.top, speedScale(trace, scale.floor));
       drawSpeedPlot(ctx, trace, { width, height, setSpeed: lab ? null : speed, top: scale.top, label });
