@@ -169,7 +169,10 @@ export function deserialize(value) {
   if (v.format !== FORMAT)
     throw new Error(`not a Cardinal Path Studio file: "format" is ${show(v.format)}, expected "${FORMAT}"`);
   if (!READS_VERSIONS.includes(/** @type {number} */ (v.version))) {
-    throw new Error(`unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.join(' and ')}`);
+    const newer = typeof v.version === 'number' && v.version > VERSION;
+    throw new Error(
+      `${newer ? 'made by a newer version of the app: ' : ''}unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.join(' and ')}`,
+    );
   }
   return { doc: validateDoc(v), view: validateView(v.view) };
 }

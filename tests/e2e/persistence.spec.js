@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import { expect, nextFrame, openApp, state, test } from './fixtures.js';
 
 test('a reload restores the work', async ({ page }) => {
@@ -184,4 +185,26 @@ test('two tabs: a tab with nothing unsaved follows the other, and the later edit
   expect(saved.tension).toBe(0.9);
   expect(saved.format).toBe('cardinal-path-studio');
   expect(await a.evaluate(() => /** @type {any} */ (window).cardinal.recent())).toEqual([]);
+});
+
+test('an autosave and a share link made by version 1 of the app still open', async ({ page }) => {
+  const fixture = (name) => readFileSync(new URL(`../fixtures/v1/${name}`, import.meta.url), 'utf8').trim();
+  const then = JSON.parse(fixture('state.json'));
+  await page.addInitScript((text) => {
+    if (!sessionStorage.getItem('seeded')) localStorage.setItem('cardinal-path-studio', text);
+    sessionStorage.setItem('seeded', '1');
+  }, fixture('autosave.json'));
+  await openApp(page);
+  expect(await state(page)).toMatchObject({
+    points: then.points,
+    tension: 0.3,
+    grain: 12,
+    ends: 'reflect',
+    alpha: 0.5,
+    view: { ...then.view, showNumbers: false },
+    car: { speed: 350, loop: 'pingpong', size: 60 },
+  });
+  await page.goto('/?lang=en' + fixture('share-link.txt'));
+  await page.waitForFunction(() => 'cardinal' in window);
+  expect((await state(page)).points).toEqual(then.points);
 });
