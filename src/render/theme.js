@@ -1,7 +1,6 @@
 /** Colours and sizes of everything drawn on the canvas, in CSS px. */
 export const THEME = Object.freeze({
   background: '#fbfaf7',
-  grid: '#ece8df',
   curve: '#1d4ed8',
   curveWidth: 3,
   hover: '#f59e0b',

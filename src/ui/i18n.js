@@ -5,7 +5,6 @@
 export const MESSAGES = Object.freeze({
   en: {
     'app.title': 'Cardinal Path Studio',
-    'app.tagline': 'Cardinal splines, τ and a car',
     'lang.switch': '中文',
     'lang.label': 'Language',
     'panel.toggle': 'Controls',
@@ -134,7 +133,6 @@ export const MESSAGES = Object.freeze({
     'work.notKept': '{what} — the storage is full, so your previous work is not in Recent; Undo still brings it back',
     'status.adopted': 'Another tab saved newer work: this tab now shows it (Undo goes back to what was here).',
     'share.field': 'Share link (copy it from here)',
-    'status.saved': 'Saved',
     'status.restored': 'Restored your last work',
     'status.corrupt':
       'The saved work could not be read ({reason}); the example was loaded instead. The unreadable data is kept aside in this browser’s storage.',
@@ -148,7 +146,6 @@ export const MESSAGES = Object.freeze({
   },
   zh: {
     'app.title': 'Cardinal 路径工作室',
-    'app.tagline': 'Cardinal 样条、张量 τ 与小车',
     'lang.switch': 'English',
     'lang.label': '语言',
     'panel.toggle': '控制面板',
@@ -273,7 +270,6 @@ export const MESSAGES = Object.freeze({
     'work.notKept': '{what}——存储已满，之前的工作未能放入“最近的工作”；撤销仍可恢复',
     'status.adopted': '另一个标签页保存了更新的工作：本页现在显示它（撤销可回到本页原来的内容）。',
     'share.field': '分享链接（从这里复制）',
-    'status.saved': '已保存',
     'status.restored': '已恢复上次的工作',
     'status.corrupt': '无法读取保存的工作（{reason}），已载入示例。无法读取的数据已另存在本浏览器的存储中。',
     'status.corruptKept': '无法读取保存的工作（{reason}），已另存在本浏览器的存储中',

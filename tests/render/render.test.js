@@ -136,7 +136,11 @@ describe('toSvg', () => {
   it('writes the exact path and the control points', () => {
     const svg = toSvg(makeDoc(points), 400, 300);
     expect(svg).toMatch(/^<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="400" height="300"/);
-    expect(svg.match(/C/g)?.length).toBeGreaterThanOrEqual(3);
+    // The path's own commands, not the whole document (its <title> has capitals too).
+    const d = /<path d="([^"]+)"/.exec(svg)?.[1] ?? '';
+    expect(d.match(/C/g)).toHaveLength(3);
+    expect(d).toMatch(/^M10,10C/);
+    expect(d).toMatch(/ 300,90$/);
     expect(svg.match(/<circle/g)).toHaveLength(4);
   });
 });

@@ -176,8 +176,14 @@ describe('createPath', () => {
         expect(Number.isFinite(path.length)).toBe(true);
         const p = path.pointAt(d);
         expect([p.x, p.y, p.angle, p.u, p.segment].every(Number.isFinite)).toBe(true);
-        expect(Math.abs(p.x - (pts.length ? p.x : 0))).toBe(0);
-        expect(scaleOf(pts)).toBeGreaterThan(0);
+        expect(p.u).toBeGreaterThanOrEqual(0);
+        expect(p.u).toBeLessThanOrEqual(1);
+        expect(Number.isInteger(p.segment)).toBe(true);
+        // The point found for distance d is where the curve is d along (clamped to the path).
+        if (path.length > 0) {
+          const target = Math.min(Math.max(d, 0), path.length);
+          expect(Math.abs(path.distanceAt(p.segment, p.u) - target)).toBeLessThanOrEqual(1e-6 * Math.max(1, scaleOf(pts)));
+        }
       }),
     );
   });

@@ -1,9 +1,24 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { MESSAGES, pickLanguage, translator } from '../../src/ui/i18n.js';
 
 describe('i18n', () => {
   it('has every key in both languages', () => {
     expect(Object.keys(MESSAGES.zh).sort()).toEqual(Object.keys(MESSAGES.en).sort());
+  });
+  it("has every key the code asks for by name (t('…'), and the rows of the control tables)", () => {
+    const root = new URL('../../src/', import.meta.url).pathname;
+    const files = readdirSync(root, { recursive: true }).filter((f) => String(f).endsWith('.js'));
+    const asked = new Set();
+    for (const file of files) {
+      const text = readFileSync(join(root, String(file)), 'utf8');
+      for (const m of text.matchAll(/\bt\(\s*'([^']+)'/g)) asked.add(m[1]);
+      for (const m of text.matchAll(/(?:label|hint|help|disabledHint): '([a-z][\w.]+)'/g)) asked.add(m[1]);
+    }
+    expect(asked.size).toBeGreaterThan(40);
+    const missing = [...asked].filter((key) => !(key in MESSAGES.en));
+    expect(missing).toEqual([]);
   });
   it('picks ?lang= first, then the saved choice, then the browser', () => {
     expect(pickLanguage('?lang=zh', ['en-US'], 'en')).toBe('zh');
