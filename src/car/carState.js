@@ -1,3 +1,4 @@
+import { show, UserError, valueOf } from '../state/userError.js';
 /**
  * The car's settings and their defaults, in one place (the UI reads its sliders from here).
  * Speed in CSS px per second of screen time; size is the car's length in CSS px.
@@ -55,13 +56,17 @@ export function validateCarSettings(value) {
   if (value.size !== undefined) out.size = inRange(value.size, 'size', CAR_LIMITS.size);
   if (value.loop !== undefined) {
     if (value.loop !== 'once' && value.loop !== 'loop' && value.loop !== 'pingpong') {
-      throw new Error(`loop must be "once", "loop" or "pingpong", got ${JSON.stringify(value.loop)}`);
+      throw new UserError(
+        'car.loop',
+        { got: valueOf(value.loop) },
+        `loop must be "once", "loop" or "pingpong", got ${show(value.loop)}`,
+      );
     }
     out.loop = value.loop;
   }
   if (value.mode !== undefined) {
     if (value.mode !== 'arc' && value.mode !== 'lab')
-      throw new Error(`mode must be "arc" or "lab", got ${JSON.stringify(value.mode)}`);
+      throw new UserError('car.mode', { got: valueOf(value.mode) }, `mode must be "arc" or "lab", got ${show(value.mode)}`);
     out.mode = value.mode;
   }
   return out;
@@ -70,7 +75,11 @@ export function validateCarSettings(value) {
 /** @param {unknown} v @param {string} name @param {{min: number, max: number}} range */
 function inRange(v, name, range) {
   if (typeof v !== 'number' || !Number.isFinite(v) || v < range.min || v > range.max) {
-    throw new Error(`${name} must be a number in [${range.min}, ${range.max}], got ${JSON.stringify(v)}`);
+    throw new UserError(
+      'number.outOfRange',
+      { name, min: range.min, max: range.max, value: valueOf(v) },
+      `${name} must be a number in [${range.min}, ${range.max}], got ${show(v)}`,
+    );
   }
   return v;
 }

@@ -1,5 +1,6 @@
 import { DEFAULTS, PARAMETRIZATIONS } from '../spline/index.js';
 import { LIMITS } from './limits.js';
+import { show, UserError, valueOf } from './userError.js';
 
 /**
  * Format tag and version of saved and exported work; bump the version on any schema change,
@@ -73,35 +74,56 @@ function freezeDoc(doc) {
  * @throws {Error} e.g. "points[3].y is not a finite number (got "abc")"
  */
 export function validateDoc(value) {
-  if (!isPlainObject(value)) throw new Error(`the document must be an object, got ${show(value)}`);
+  if (!isPlainObject(value)) {
+    throw new UserError('doc.notObject', { got: valueOf(value) }, `the document must be an object, got ${show(value)}`);
+  }
   const v = /** @type {Record<string, unknown>} */ (value);
   const { points } = v;
-  if (!Array.isArray(points)) throw new Error(`points must be an array, got ${show(points)}`);
+  if (!Array.isArray(points)) {
+    throw new UserError('points.notArray', { got: valueOf(points) }, `points must be an array, got ${show(points)}`);
+  }
   if (points.length > LIMITS.maxPoints) {
-    throw new Error(`too many points: ${points.length}, the limit is ${LIMITS.maxPoints}`);
+    throw new UserError(
+      'points.tooMany',
+      { count: points.length, limit: LIMITS.maxPoints },
+      `too many points: ${points.length}, the limit is ${LIMITS.maxPoints}`,
+    );
   }
   const clean = points.map((p, i) => {
     let x, y;
     if (Array.isArray(p) && p.length === 2) [x, y] = p;
     else if (isPlainObject(p)) ({ x, y } = /** @type {{x: unknown, y: unknown}} */ (p));
-    else throw new Error(`points[${i}] must be {x, y}, got ${show(p)}`);
+    else throw new UserError('point.notPoint', { index: i, got: valueOf(p) }, `points[${i}] must be {x, y}, got ${show(p)}`);
     return { x: coordinate(x, `points[${i}].x`), y: coordinate(y, `points[${i}].y`) };
   });
   const tension = number(v.tension ?? DEFAULTS.tension, 'tension', LIMITS.tension.min, LIMITS.tension.max);
   const grain = number(v.grain ?? DEFAULTS.grain, 'grain', LIMITS.grain.min, LIMITS.grain.max);
-  if (!Number.isInteger(grain)) throw new Error(`grain must be a whole number, got ${show(grain)}`);
+  if (!Number.isInteger(grain)) {
+    throw new UserError('grain.notWhole', { got: valueOf(grain) }, `grain must be a whole number, got ${show(grain)}`);
+  }
   const closed = v.closed ?? DEFAULTS.closed;
-  if (typeof closed !== 'boolean') throw new Error(`closed must be true or false, got ${show(closed)}`);
+  if (typeof closed !== 'boolean') {
+    throw new UserError('closed.notBoolean', { got: valueOf(closed) }, `closed must be true or false, got ${show(closed)}`);
+  }
   const ends = v.ends ?? DEFAULTS.ends;
-  if (ends !== 'duplicate' && ends !== 'reflect') throw new Error(`ends must be "duplicate" or "reflect", got ${show(ends)}`);
+  if (ends !== 'duplicate' && ends !== 'reflect') {
+    throw new UserError('ends.invalid', { got: valueOf(ends) }, `ends must be "duplicate" or "reflect", got ${show(ends)}`);
+  }
   const alpha = v.alpha ?? DEFAULTS.alpha;
   if (!(/** @type {number[]} */ (Object.values(PARAMETRIZATIONS)).includes(/** @type {number} */ (alpha)))) {
-    throw new Error(`alpha must be 0 (uniform), 0.5 (centripetal) or 1 (chordal), got ${show(alpha)}`);
+    throw new UserError(
+      'alpha.invalid',
+      { got: valueOf(alpha) },
+      `alpha must be 0 (uniform), 0.5 (centripetal) or 1 (chordal), got ${show(alpha)}`,
+    );
   }
   const segments = closed && clean.length >= 3 ? clean.length : Math.max(0, clean.length - 1);
-  if (segments * grain + 1 > LIMITS.maxSamples) {
-    throw new Error(
-      `${clean.length} points at grain ${grain} make ${segments * grain + 1} samples, the limit is ${LIMITS.maxSamples}`,
+  const samples = segments * grain + 1;
+  if (samples > LIMITS.maxSamples) {
+    throw new UserError(
+      'samples.tooMany',
+      { points: clean.length, grain, samples, limit: LIMITS.maxSamples },
+      `${clean.length} points at grain ${grain} make ${samples} samples, the limit is ${LIMITS.maxSamples}`,
     );
   }
   return freezeDoc({ points: clean, tension, grain, closed, ends, alpha: /** @type {number} */ (alpha) });
@@ -164,13 +186,27 @@ export function serialize(doc, view) {
  * @throws {Error} saying what is wrong: not ours, another version, or a bad field
  */
 export function deserialize(value) {
-  if (!isPlainObject(value)) throw new Error(`not a Cardinal Path Studio file: expected a JSON object, got ${show(value)}`);
+  if (!isPlainObject(value)) {
+    throw new UserError(
+      'file.notObject',
+      { got: valueOf(value) },
+      `not a Cardinal Path Studio file: expected a JSON object, got ${show(value)}`,
+    );
+  }
   const v = /** @type {Record<string, unknown>} */ (value);
-  if (v.format !== FORMAT)
-    throw new Error(`not a Cardinal Path Studio file: "format" is ${show(v.format)}, expected "${FORMAT}"`);
+  if (v.format !== FORMAT) {
+    throw new UserError(
+      'file.wrongFormat',
+      { got: valueOf(v.format), expected: FORMAT },
+      `not a Cardinal Path Studio file: "format" is ${show(v.format)}, expected "${FORMAT}"`,
+    );
+  }
   if (!READS_VERSIONS.includes(/** @type {number} */ (v.version))) {
     const newer = typeof v.version === 'number' && v.version > VERSION;
-    throw new Error(
+    const reads = READS_VERSIONS.join(', ');
+    throw new UserError(
+      newer ? 'file.newerVersion' : 'file.badVersion',
+      { version: valueOf(v.version), reads },
       `${newer ? 'made by a newer version of the app: ' : ''}unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.join(' and ')}`,
     );
   }
@@ -179,15 +215,27 @@ export function deserialize(value) {
 
 /** @param {unknown} v @param {string} where */
 function coordinate(v, where) {
-  if (typeof v !== 'number' || !Number.isFinite(v)) throw new Error(`${where} is not a finite number (got ${show(v)})`);
-  if (Math.abs(v) > LIMITS.maxCoordinate) throw new Error(`${where} is ${v}, outside ±${LIMITS.maxCoordinate}`);
+  if (typeof v !== 'number' || !Number.isFinite(v)) {
+    throw new UserError('coord.notFinite', { where, got: valueOf(v) }, `${where} is not a finite number (got ${show(v)})`);
+  }
+  if (Math.abs(v) > LIMITS.maxCoordinate) {
+    throw new UserError(
+      'coord.outOfRange',
+      { where, value: v, limit: LIMITS.maxCoordinate },
+      `${where} is ${v}, outside ±${LIMITS.maxCoordinate}`,
+    );
+  }
   return v;
 }
 
 /** @param {unknown} v @param {string} name @param {number} min @param {number} max */
 function number(v, name, min, max) {
-  if (typeof v !== 'number' || !Number.isFinite(v)) throw new Error(`${name} must be a number, got ${show(v)}`);
-  if (v < min || v > max) throw new Error(`${name} must be in [${min}, ${max}], got ${v}`);
+  if (typeof v !== 'number' || !Number.isFinite(v)) {
+    throw new UserError('number.notNumber', { name, got: valueOf(v) }, `${name} must be a number, got ${show(v)}`);
+  }
+  if (v < min || v > max) {
+    throw new UserError('number.outOfRange', { name, min, max, value: v }, `${name} must be in [${min}, ${max}], got ${v}`);
+  }
   return v;
 }
 
@@ -196,15 +244,5 @@ function isPlainObject(v) {
   return v !== null && typeof v === 'object' && !Array.isArray(v);
 }
 
-/**
- * A value as text for messages, short and never markup (messages go to textContent).
- * @param {unknown} v
- */
-export function show(v) {
-  if (v === undefined) return 'nothing';
-  if (typeof v === 'number') return String(v);
-  if (Array.isArray(v)) return `a list of ${v.length}`;
-  if (v !== null && typeof v === 'object') return 'an object';
-  const s = JSON.stringify(v) ?? String(v);
-  return s.length > 40 ? s.slice(0, 40) + '…' : s;
-}
+/** A value as English text for messages (one formatter, in userError.js). */
+export { show };

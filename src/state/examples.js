@@ -1,3 +1,5 @@
+import { UserError, valueOf } from './userError.js';
+
 /**
  * Built-in example paths, in a unit box [0, 1]², mapped to the canvas when loaded so that they
  * fit any window. Each one shows something: the S-road the first view, the loop and the
@@ -67,7 +69,10 @@ export const EXAMPLES = Object.freeze({
  */
 export function examplePoints(name, width, height) {
   const example = /** @type {Record<string, {closed: boolean, points: number[][]}>} */ (EXAMPLES)[name];
-  if (!example) throw new RangeError(`unknown example '${name}': use one of ${Object.keys(EXAMPLES).join(', ')}`);
+  if (!example) {
+    const names = Object.keys(EXAMPLES).join(', ');
+    throw new UserError('example.unknown', { name: valueOf(name), names }, `unknown example '${name}': use one of ${names}`);
+  }
   const margin = Math.min(40, width * 0.05, height * 0.05);
   const w = Math.max(1, width - 2 * margin);
   const h = Math.max(1, height - 2 * margin);

@@ -1,4 +1,5 @@
 import { deserialize, serialize } from './document.js';
+import { UserError, valueOf } from './userError.js';
 
 /** The localStorage key of the Recent list, beside the autosave's. */
 export const RECENT_KEY = 'cardinal-path-studio:recent';
@@ -109,9 +110,13 @@ export function createRecent(getStorage, now = () => Date.now()) {
      */
     get(index) {
       const entries = list();
-      if (entries.length === 0) throw new RangeError('there is no recent work to open');
+      if (entries.length === 0) throw new UserError('recent.empty', {}, 'there is no recent work to open');
       if (!Number.isInteger(index) || index < 0 || index >= entries.length) {
-        throw new RangeError(`recent index must be an integer in [0, ${entries.length - 1}], got ${index}`);
+        throw new UserError(
+          'recent.badIndex',
+          { max: entries.length - 1, index: valueOf(index) },
+          `recent index must be an integer in [0, ${entries.length - 1}], got ${index}`,
+        );
       }
       return entries[index];
     },

@@ -1,4 +1,8 @@
+import { UserError } from './userError.js';
 import { validateDoc } from './document.js';
+
+/** Longest share-link data read, in characters: far above the 20 000-point limit's ~400 kB. */
+const MAX_LINK_CHARS = 4 * 1024 * 1024;
 
 /** The URL hash prefix of a share link: #path=<base64url of a compact JSON>. */
 export const SHARE_PREFIX = '#path=';
@@ -30,15 +34,18 @@ export function encodeShare(doc) {
 export function decodeShare(hash) {
   if (!hash.startsWith(SHARE_PREFIX)) return null;
   const data = hash.slice(SHARE_PREFIX.length);
-  if (data.length > 4 * 1024 * 1024) throw new Error('the link is too long');
+  if (data.length > MAX_LINK_CHARS) throw new UserError('link.tooLong', {}, 'the link is too long');
   let value;
   try {
     value = JSON.parse(fromBase64url(data));
   } catch {
-    throw new Error('the link is damaged (not valid data)');
+    throw new UserError('link.damaged', {}, 'the link is damaged (not valid data)');
   }
-  if (!value || typeof value !== 'object' || value.v !== 1) throw new Error('the link is from another version');
-  if (!Array.isArray(value.p) || value.p.length % 2 !== 0) throw new Error("the link's points are damaged");
+  if (!value || typeof value !== 'object' || value.v !== 1) {
+    throw new UserError('link.otherVersion', {}, 'the link is from another version');
+  }
+  if (!Array.isArray(value.p) || value.p.length % 2 !== 0)
+    throw new UserError('link.badPoints', {}, "the link's points are damaged");
   const points = [];
   for (let i = 0; i < value.p.length; i += 2) points.push({ x: value.p[i], y: value.p[i + 1] });
   return validateDoc({

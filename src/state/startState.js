@@ -13,18 +13,19 @@ import { decodeShare, SHARE_PREFIX } from './share.js';
  * @param {ReturnType<ReturnType<typeof import('./storage.js').createStorage>['load']>} input.saved
  * @param {() => import('./document.js').Doc} input.example the example document, made on demand
  * @param {(key: string, vars?: Record<string, string | number>) => string} input.t
+ * @param {(error: unknown) => string} [input.explain] an error in the page's language (its English message by default)
  * @returns {{ doc: import('./document.js').Doc, view: import('./document.js').View,
  *   car: import('../car/carState.js').Car, message: string, incoming: import('./document.js').Doc | null,
  *   fromLink: boolean }} fromLink: the URL carried a share link (read or not)
  */
-export function startState({ hash, saved, example, t }) {
+export function startState({ hash, saved, example, t, explain = (e) => String(/** @type {Error} */ (e)?.message ?? e) }) {
   let doc = null;
   let incoming = null;
   let message = '';
   try {
     incoming = decodeShare(hash);
   } catch (e) {
-    message = t('status.badLink', { reason: /** @type {Error} */ (e).message });
+    message = t('status.badLink', { reason: explain(e) });
   }
   if (saved.status === 'ok') {
     doc = saved.doc;
@@ -35,7 +36,8 @@ export function startState({ hash, saved, example, t }) {
     message = t('work.link');
   }
   if (saved.status === 'corrupt') {
-    const corrupt = t(doc ? 'status.corruptKept' : 'status.corrupt', { reason: saved.reason });
+    const reason = saved.error ? explain(saved.error) : saved.reason;
+    const corrupt = t(doc ? 'status.corruptKept' : 'status.corrupt', { reason });
     message = doc ? `${message} — ${corrupt}` : corrupt;
   }
   let car = createCar();

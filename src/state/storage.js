@@ -1,4 +1,5 @@
 import { deserialize, serialize } from './document.js';
+import { UserError } from './userError.js';
 
 /** The localStorage key; the version inside the value is checked on load. */
 export const STORAGE_KEY = 'cardinal-path-studio';
@@ -35,7 +36,7 @@ export function createStorage(getStorage, { makeRoom = () => false } = {}) {
   return {
     /**
      * @returns {{ status: 'empty' } | { status: 'ok', doc: import('./document.js').Doc, view: import('./document.js').View, extra: Record<string, unknown> }
-     *   | { status: 'corrupt', reason: string }}
+     *   | { status: 'corrupt', reason: string, error?: unknown }} reason in English; error for the UI's words
      */
     load() {
       const s = storage();
@@ -59,7 +60,8 @@ export function createStorage(getStorage, { makeRoom = () => false } = {}) {
         } catch {
           // no room for the copy: the message still says the saved work was not read
         }
-        return { status: 'corrupt', reason: e instanceof SyntaxError ? 'not valid JSON' : /** @type {Error} */ (e).message };
+        const error = e instanceof SyntaxError ? new UserError('file.notJson', {}, 'not valid JSON') : e;
+        return { status: 'corrupt', reason: /** @type {Error} */ (error).message, error };
       }
     },
 
@@ -80,11 +82,12 @@ export function createStorage(getStorage, { makeRoom = () => false } = {}) {
      * @param {import('./document.js').Doc} doc @param {import('./document.js').View} view
      * @param {Record<string, unknown>} [extra] other saved settings (language, car)
      * @param {SaveMeta} [meta] who saves, written after the work
-     * @returns {{ ok: true } | { ok: false, reason: string }}
+     * @returns {{ ok: true } | { ok: false, reason: string, code: string }} reason in English; code
+     *   for the UI's words ('storage.full', 'storage.unavailable', 'storage.refused')
      */
     save(doc, view, extra = {}, meta) {
       const s = storage();
-      if (!s) return { ok: false, reason: 'storage is not available' };
+      if (!s) return { ok: false, reason: 'storage is not available', code: 'storage.unavailable' };
       const text = JSON.stringify({ ...serialize(doc, view), extra });
       for (;;) {
         try {
@@ -95,7 +98,9 @@ export function createStorage(getStorage, { makeRoom = () => false } = {}) {
           const full = /** @type {Error} */ (e)?.name === 'QuotaExceededError';
           // The current work comes first: Recent gives way to it, oldest entry first.
           if (full && makeRoom()) continue;
-          return { ok: false, reason: full ? 'storage is full' : 'storage refused the data' };
+          return full
+            ? { ok: false, reason: 'storage is full', code: 'storage.full' }
+            : { ok: false, reason: 'storage refused the data', code: 'storage.refused' };
         }
       }
     },

@@ -1,6 +1,7 @@
 import { createCar, validateCarSettings } from '../car/carState.js';
 import { DEFAULT_VIEW, validateDoc } from './document.js';
 import { LIMITS } from './limits.js';
+import { UserError, valueOf } from './userError.js';
 
 /**
  * @typedef {import('./document.js').Doc} Doc
@@ -74,7 +75,11 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
   /** @param {number} index */
   function checkIndex(index, length = state.doc.points.length) {
     if (!Number.isInteger(index) || index < 0 || index >= length) {
-      throw new RangeError(`point index must be an integer in [0, ${length - 1}], got ${index}`);
+      throw new UserError(
+        'point.badIndex',
+        { max: length - 1, index: valueOf(index) },
+        `point index must be an integer in [0, ${length - 1}], got ${index}`,
+      );
     }
   }
 
@@ -84,15 +89,27 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       ['x', x],
       ['y', y],
     ]) {
-      if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`${name} must be a finite number, got ${v}`);
-      if (Math.abs(v) > LIMITS.maxCoordinate) throw new RangeError(`${name} is ${v}, outside ±${LIMITS.maxCoordinate}`);
+      if (typeof v !== 'number' || !Number.isFinite(v)) {
+        throw new UserError('coord.notFinite', { where: name, got: valueOf(v) }, `${name} must be a finite number, got ${v}`);
+      }
+      if (Math.abs(v) > LIMITS.maxCoordinate) {
+        throw new UserError(
+          'coord.outOfRange',
+          { where: name, value: v, limit: LIMITS.maxCoordinate },
+          `${name} is ${v}, outside ±${LIMITS.maxCoordinate}`,
+        );
+      }
     }
     return Object.freeze({ x, y });
   }
 
   function roomForOneMore() {
     if (state.doc.points.length >= LIMITS.maxPoints) {
-      throw new RangeError(`the limit of ${LIMITS.maxPoints} points is reached`);
+      throw new UserError(
+        'points.limitReached',
+        { limit: LIMITS.maxPoints },
+        `the limit of ${LIMITS.maxPoints} points is reached`,
+      );
     }
   }
 
@@ -146,7 +163,9 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
      * @param {'tension' | 'grain' | 'closed' | 'ends' | 'alpha'} key @param {unknown} value
      */
     setOption(key, value) {
-      if (!['tension', 'grain', 'closed', 'ends', 'alpha'].includes(key)) throw new RangeError(`unknown setting ${key}`);
+      if (!['tension', 'grain', 'closed', 'ends', 'alpha'].includes(key)) {
+        throw new UserError('option.unknown', { key: valueOf(key) }, `unknown setting ${key}`);
+      }
       const next = validateDoc({ ...state.doc, [key]: value });
       if (next[key] === state.doc[key]) return;
       edit(Object.freeze({ ...state.doc, [key]: next[key] }), { kind: 'doc' }, `option:${key}`);
@@ -243,7 +262,11 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     /** @param {number} fraction ∈ [0, 1] of the path's length */
     scrubCar(fraction) {
       if (typeof fraction !== 'number' || !Number.isFinite(fraction))
-        throw new TypeError(`fraction must be a finite number, got ${fraction}`);
+        throw new UserError(
+          'number.notNumber',
+          { name: 'fraction', got: valueOf(fraction) },
+          `fraction must be a finite number, got ${fraction}`,
+        );
       set({ car: Object.freeze({ ...state.car, fraction: Math.min(1, Math.max(0, fraction)) }) }, { kind: 'car' });
     },
 

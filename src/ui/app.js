@@ -15,6 +15,7 @@ import { createCanvasView } from './canvasView.js';
 import { describeCanvas } from './describeCanvas.js';
 import { attachPageInput } from './pageInput.js';
 import { createStatus } from './status.js';
+import { errorText } from './errorText.js';
 import { download, readJsonFile } from './files.js';
 import { MESSAGES, pickLanguage, translator } from './i18n.js';
 import { attachKeyboard } from './keyboard.js';
@@ -62,7 +63,13 @@ export function startApp(doc, win) {
     return makeDoc(points, { closed });
   };
 
-  const start = startState({ hash: win.location.hash, saved, example: () => exampleDoc('road'), t });
+  const start = startState({
+    hash: win.location.hash,
+    saved,
+    example: () => exampleDoc('road'),
+    t,
+    explain: (e) => errorText(t, e),
+  });
   const store = createStore({ doc: start.doc, view: start.view, car: start.car });
   const { actions } = store;
 
@@ -123,7 +130,7 @@ export function startApp(doc, win) {
       const { speed, loop, mode, size } = store.getState().car;
       return { lang, car: { speed, loop, mode, size } };
     },
-    onFailure: (reason) => notify(t('status.saveFailed', { reason })),
+    onFailure: (code) => notify(t('status.saveFailed', { reason: errorText(t, { code }) })),
     adopt: (d, v) => {
       actions.loadDoc(d);
       actions.setView(v);
@@ -146,6 +153,7 @@ export function startApp(doc, win) {
     autosave,
     notify,
     t: (key, vars) => t(key, vars),
+    explain: (e) => errorText(t, e),
     showByHand: (url) => panel.showShareLink(url),
   });
   // Another tab's Recent changed: the list here must show the same entries (a click opens by index).
@@ -190,7 +198,7 @@ export function startApp(doc, win) {
     }
   };
   /** A refused edit (a limit, a bad value), said in the page's language. @param {unknown} err */
-  const refused = (err) => notify(t('status.refused', { reason: /** @type {Error} */ (err).message }));
+  const refused = (err) => notify(t('status.refused', { reason: errorText(t, err) }));
 
   const loadExample = (/** @type {string} */ name) => {
     const next = exampleDoc(name);
@@ -204,7 +212,7 @@ export function startApp(doc, win) {
       const { doc: d, view: v } = deserialize(value);
       work.replace(d, 'import', { name: file.name ?? 'file' }, v);
     } catch (e) {
-      notify(t('status.importFailed', { reason: /** @type {Error} */ (e).message }));
+      notify(t('status.importFailed', { reason: errorText(t, e) }));
     }
   }
 

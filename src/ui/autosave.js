@@ -24,7 +24,8 @@ export const SAVE_INTERVAL = 300;
  * @param {Window} deps.win
  * @param {Document} deps.doc
  * @param {() => Record<string, unknown>} deps.extra other settings to save (language, car)
- * @param {(reason: string) => void} deps.onFailure called once when saving starts failing
+ * @param {(code: string) => void} deps.onFailure called once when saving starts failing, with the
+ *   storage's code ('storage.full', 'storage.unavailable', 'storage.refused')
  * @param {(doc: import('../state/document.js').Doc, view: import('../state/document.js').View) => void} deps.adopt
  *   shows another tab's newer work here (this tab had nothing unsaved)
  * @param {(conflict: Conflict) => void} deps.onConflict a save met another tab's newer save
@@ -45,7 +46,7 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     const { doc: d, view } = store.getState();
     const meta = { tab, revision: Math.max(seen, storage.meta().revision) + 1, at: now() };
     const result = storage.save(d, view, extra(), meta);
-    if (!result.ok && !failing) onFailure(result.reason);
+    if (!result.ok && !failing) onFailure(result.code);
     failing = !result.ok;
     if (result.ok) seen = meta.revision;
     else dirty = true;

@@ -1,4 +1,5 @@
 import { LIMITS } from '../state/limits.js';
+import { UserError } from '../state/userError.js';
 
 /**
  * Offers a Blob as a download.
@@ -23,16 +24,25 @@ export function download(name, blob) {
  */
 export async function readJsonFile(file) {
   if (file.size > LIMITS.maxImportBytes) {
-    throw new Error(`the file is ${(file.size / 1048576).toFixed(1)} MB, the limit is ${LIMITS.maxImportBytes / 1048576} MB`);
+    const size = (file.size / 1048576).toFixed(1);
+    const limit = LIMITS.maxImportBytes / 1048576;
+    throw new UserError('file.tooLarge', { size, limit }, `the file is ${size} MB, the limit is ${limit} MB`);
   }
   const bytes = new Uint8Array(await file.slice(0, 8).arrayBuffer());
   if (bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47) {
-    throw new Error('this is a PNG image, not a JSON file');
+    throw new UserError('file.isPng', {}, 'this is a PNG image, not a JSON file');
   }
   const text = await file.text();
   try {
     return JSON.parse(text);
   } catch (e) {
-    throw new Error(`the file is not valid JSON (${/** @type {Error} */ (e).message})`, { cause: e });
+    // The parser's own words are English; where it names a position, that is said in any language.
+    const detail = /** @type {Error} */ (e).message;
+    const position = /position (\d+)/.exec(detail)?.[1];
+    const error = position
+      ? new UserError('file.notJsonAt', { position: Number(position) }, `the file is not valid JSON (${detail})`)
+      : new UserError('file.notJson', {}, `the file is not valid JSON (${detail})`);
+    error.cause = e;
+    throw error;
   }
 }

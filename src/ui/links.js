@@ -13,9 +13,10 @@ import { decodeShare, encodeShare, SHARE_PREFIX } from '../state/share.js';
  * @param {{ saveNow: () => boolean, markChanged: () => void }} deps.autosave
  * @param {(text: string) => void} deps.notify
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
+ * @param {(error: unknown) => string} deps.explain an error in the page's language
  * @param {(url: string) => void} deps.showByHand shows the link to copy by hand ('' hides it)
  */
-export function createLinks({ win, store, work, autosave, notify, t, showByHand }) {
+export function createLinks({ win, store, work, autosave, notify, t, explain, showByHand }) {
   const here = () => win.location.href.replace(/#.*$/, '');
   /** The share link of the current work: this page's address with the path in its hash. */
   const shareLink = () => here() + encodeShare(store.getState().doc);
@@ -33,7 +34,7 @@ export function createLinks({ win, store, work, autosave, notify, t, showByHand 
       if (incoming) work.replace(incoming, 'link');
       settle();
     } catch (e) {
-      notify(t('status.badLink', { reason: /** @type {Error} */ (e).message }));
+      notify(t('status.badLink', { reason: explain(e) }));
       win.history.replaceState(win.history.state, '', here());
     }
   }

@@ -32,7 +32,7 @@ describe('storage', () => {
     const mem = memoryStorage();
     const storage = createStorage(() => /** @type {any} */ (mem));
     mem.data.set(STORAGE_KEY, '{not json');
-    expect(storage.load()).toEqual({ status: 'corrupt', reason: 'not valid JSON' });
+    expect(storage.load()).toMatchObject({ status: 'corrupt', reason: 'not valid JSON', error: { code: 'file.notJson' } });
     mem.data.set(STORAGE_KEY, JSON.stringify({ format: 'cardinal-path-studio', version: 99 }));
     expect(storage.load()).toMatchObject({ status: 'corrupt', reason: expect.stringContaining('unsupported version 99') });
   });
@@ -76,11 +76,15 @@ describe('storage', () => {
           },
         }),
     );
-    expect(full.save(doc, DEFAULT_VIEW)).toEqual({ ok: false, reason: 'storage is full' });
+    expect(full.save(doc, DEFAULT_VIEW)).toEqual({ ok: false, reason: 'storage is full', code: 'storage.full' });
     const disabled = createStorage(() => {
       throw new Error('SecurityError');
     });
     expect(disabled.load()).toEqual({ status: 'empty' });
-    expect(disabled.save(doc, DEFAULT_VIEW)).toEqual({ ok: false, reason: 'storage is not available' });
+    expect(disabled.save(doc, DEFAULT_VIEW)).toEqual({
+      ok: false,
+      reason: 'storage is not available',
+      code: 'storage.unavailable',
+    });
   });
 });

@@ -42,7 +42,7 @@ function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
   const storage = {
     load: real.load,
     meta: real.meta,
-    save: vi.fn(failing ? () => ({ ok: false, reason: 'storage is full' }) : real.save),
+    save: vi.fn(failing ? () => ({ ok: false, reason: 'storage is full', code: 'storage.full' }) : real.save),
   };
   const events = { failures: [], adopted: [], conflicts: [] };
   const autosave = startAutosave({
@@ -173,7 +173,7 @@ describe('autosave', () => {
     vi.advanceTimersByTime(SAVE_INTERVAL);
     store.actions.addPoint(2, 2);
     vi.advanceTimersByTime(SAVE_INTERVAL);
-    expect(events.failures).toEqual(['storage is full']);
+    expect(events.failures).toEqual(['storage.full']);
     expect(autosave.saveNow()).toBe(false);
   });
 

@@ -20,6 +20,25 @@ describe('i18n', () => {
     const missing = [...asked].filter((key) => !(key in MESSAGES.en));
     expect(missing).toEqual([]);
   });
+  it('has an English and a Chinese text for every error code the code can throw', () => {
+    const root = new URL('../../src/', import.meta.url).pathname;
+    const codes = new Set();
+    for (const file of readdirSync(root, { recursive: true }).filter((f) => String(f).endsWith('.js'))) {
+      const text = readFileSync(join(root, String(file)), 'utf8');
+      for (const m of text.matchAll(/new UserError\(\s*(?:[\w.]+\s*\?\s*)?'([\w.]+)'(?:\s*:\s*'([\w.]+)')?/g)) {
+        codes.add(m[1]);
+        if (m[2]) codes.add(m[2]);
+      }
+      for (const m of text.matchAll(/code: '(storage\.\w+)'/g)) codes.add(m[1]);
+    }
+    expect(codes.size).toBeGreaterThan(30);
+    for (const code of codes) {
+      expect(MESSAGES.en, code).toHaveProperty([`error.${code}`]);
+      expect(MESSAGES.zh, code).toHaveProperty([`error.${code}`]);
+      // a Chinese text that is not simply the English one
+      expect(/[\u4e00-\u9fff]/.test(MESSAGES.zh[`error.${code}`]), code).toBe(true);
+    }
+  });
   it('picks ?lang= first, then the saved choice, then the browser', () => {
     expect(pickLanguage('?lang=zh', ['en-US'], 'en')).toBe('zh');
     expect(pickLanguage('', ['en-US'], 'zh')).toBe('zh');
