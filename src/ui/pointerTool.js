@@ -29,21 +29,6 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
   /** @param {PointerEvent} e */
   const radiusOf = (e) => HIT_RADIUS[/** @type {'mouse' | 'pen' | 'touch'} */ (e.pointerType)] ?? HIT_RADIUS.mouse;
 
-  /**
-   * What a press at p would do: grab a point, insert into a segment, or append.
-   * @param {{x: number, y: number}} p @param {number} radius
-   * @returns {{ kind: 'point', index: number } | { kind: 'insert', near: NonNullable<ReturnType<typeof nearestOnCurve>> }
-   *   | { kind: 'append' }}
-   */
-  function target(p, radius) {
-    const { doc, selected } = store.getState();
-    const hit = hitPoint(doc.points, p.x, p.y, radius, selected);
-    if (hit >= 0) return { kind: 'point', index: hit };
-    const near = nearestOnCurve(derived(), p.x, p.y);
-    if (near && near.distance <= radius) return { kind: 'insert', near };
-    return { kind: 'append' };
-  }
-
   canvas.addEventListener('pointerdown', (e) => {
     if (e.pointerType === 'touch') {
       touches.add(e.pointerId);
@@ -55,24 +40,10 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
     if (e.button !== 0 || drag) return;
     canvas.focus({ preventScroll: true });
     const p = toCanvas(e);
-    const { doc } = store.getState();
     try {
       actions.beginGesture();
-      const aim = target(p, radiusOf(e));
-      let index, grab;
-      if (aim.kind === 'point') {
-        index = aim.index;
-        actions.select(index);
-        grab = { dx: doc.points[index].x - p.x, dy: doc.points[index].y - p.y };
-      } else if (aim.kind === 'insert') {
-        index = aim.near.segment + 1;
-        actions.insertPoint(index, aim.near.x, aim.near.y);
-        grab = { dx: aim.near.x - p.x, dy: aim.near.y - p.y };
-      } else {
-        actions.addPoint(p.x, p.y);
-        index = store.getState().doc.points.length - 1;
-        grab = { dx: 0, dy: 0 };
-      }
+      const aim = target(store, derived, p, radiusOf(e));
+      const { index, grab } = press(store, aim, p);
       if (aim.kind !== 'point') added = { index, time: e.timeStamp };
       drag = { id: e.pointerId, index, ...grab };
     } catch (err) {
@@ -101,7 +72,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
       return;
     }
     if (drag || e.pointerType === 'touch') return;
-    const aim = target(p, radiusOf(e));
+    const aim = target(store, derived, p, radiusOf(e));
     actions.hover(aim.kind === 'insert' ? aim.near.segment : -1);
   });
 
@@ -129,25 +100,80 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
     if (!drag) actions.hover(-1);
   });
 
-  /** Deletes the point under a double-click or a right-click. @param {MouseEvent} e */
-  const removeAt = (e) => {
-    const p = toCanvas(e);
-    const { doc, selected } = store.getState();
-    const hit = hitPoint(doc.points, p.x, p.y, HIT_RADIUS.mouse, selected);
-    if (hit >= 0) actions.deletePoint(hit);
-    return hit >= 0;
-  };
-  canvas.addEventListener('dblclick', (e) => {
-    // A double-click on empty canvas adds one point (its first click's), as one step: it
-    // does not also delete the point it has just made.
-    const p = toCanvas(e);
-    const hit = hitPoint(store.getState().doc.points, p.x, p.y, HIT_RADIUS.mouse, store.getState().selected);
-    if (hit >= 0 && hit === added.index && e.timeStamp - added.time < DOUBLE_CLICK_MS) return;
-    removeAt(e);
-  });
-  canvas.addEventListener('contextmenu', (e) => {
-    if (removeAt(e)) e.preventDefault();
-  });
+  attachRemoveTool(
+    canvas,
+    store,
+    toCanvas,
+    (index, time) => index >= 0 && index === added.index && time - added.time < DOUBLE_CLICK_MS,
+  );
 
   return { dragging: () => drag !== null };
+}
+
+/**
+ * Double-click or right-click on a point deletes it. A double-click on empty canvas adds one
+ * point (its first click's), as one step: it does not also delete the point it has just made.
+ * @param {HTMLCanvasElement} canvas
+ * @param {import('../state/store.js').Store} store
+ * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} toCanvas
+ * @param {(index: number, time: number) => boolean} justAdded whether point `index` was added by
+ *   the press that began this double-click (event time `time`, ms)
+ */
+function attachRemoveTool(canvas, store, toCanvas, justAdded) {
+  /** @param {MouseEvent} e */
+  const hitAt = (e) => {
+    const p = toCanvas(e);
+    const { doc, selected } = store.getState();
+    return hitPoint(doc.points, p.x, p.y, HIT_RADIUS.mouse, selected);
+  };
+  canvas.addEventListener('dblclick', (e) => {
+    const hit = hitAt(e);
+    if (hit >= 0 && !justAdded(hit, e.timeStamp)) store.actions.deletePoint(hit);
+  });
+  canvas.addEventListener('contextmenu', (e) => {
+    const hit = hitAt(e);
+    if (hit < 0) return;
+    store.actions.deletePoint(hit);
+    e.preventDefault();
+  });
+}
+
+/** @typedef {{ kind: 'point', index: number } | { kind: 'insert', near: NonNullable<ReturnType<typeof nearestOnCurve>> } | { kind: 'append' }} Aim */
+
+/**
+ * What a press at p would do: grab a point, insert into a segment, or append. The same radius
+ * decides the hover highlight, so what is highlighted is what a click does.
+ * @param {import('../state/store.js').Store} store
+ * @param {() => import('../state/derive.js').Derived} derived
+ * @param {{x: number, y: number}} p canvas CSS px @param {number} radius CSS px
+ * @returns {Aim}
+ */
+function target(store, derived, p, radius) {
+  const { doc, selected } = store.getState();
+  const hit = hitPoint(doc.points, p.x, p.y, radius, selected);
+  if (hit >= 0) return { kind: 'point', index: hit };
+  const near = nearestOnCurve(derived(), p.x, p.y);
+  if (near && near.distance <= radius) return { kind: 'insert', near };
+  return { kind: 'append' };
+}
+
+/**
+ * Does what a press aims at, inside the gesture already begun: selects, inserts or appends.
+ * @param {import('../state/store.js').Store} store @param {Aim} aim @param {{x: number, y: number}} p
+ * @returns {{ index: number, grab: { dx: number, dy: number } }} the point the drag moves, and
+ *   where the pointer holds it
+ */
+function press(store, aim, p) {
+  const { actions } = store;
+  if (aim.kind === 'point') {
+    const q = store.getState().doc.points[aim.index];
+    actions.select(aim.index);
+    return { index: aim.index, grab: { dx: q.x - p.x, dy: q.y - p.y } };
+  }
+  if (aim.kind === 'insert') {
+    actions.insertPoint(aim.near.segment + 1, aim.near.x, aim.near.y);
+    return { index: aim.near.segment + 1, grab: { dx: aim.near.x - p.x, dy: aim.near.y - p.y } };
+  }
+  actions.addPoint(p.x, p.y);
+  return { index: store.getState().doc.points.length - 1, grab: { dx: 0, dy: 0 } };
 }
