@@ -1,7 +1,6 @@
 import { carPose } from '../car/carPose.js';
 import { render } from '../render/render.js';
 import { toSvg } from '../render/toSvg.js';
-import { createDeriver } from '../state/derive.js';
 import { deserialize, makeDoc, serialize, validateDoc } from '../state/document.js';
 import { examplePoints } from '../state/examples.js';
 import { createRecent, RECENT_KEY } from '../state/recent.js';
@@ -15,6 +14,10 @@ import { createCanvasView } from './canvasView.js';
 import { describeCanvas } from './describeCanvas.js';
 import { attachPageInput } from './pageInput.js';
 import { createStatus } from './status.js';
+import { carReport } from './carReport.js';
+import { createFrameScheduler } from './frameScheduler.js';
+import { createGrainPreview } from './grainPreview.js';
+import { liveDerived } from './liveDerived.js';
 import { errorText } from './errorText.js';
 import { download, readJsonFile } from './files.js';
 import { MESSAGES, pickLanguage, translator } from './i18n.js';
@@ -73,35 +76,17 @@ export function startApp(doc, win) {
   const store = createStore({ doc: start.doc, view: start.view, car: start.car });
   const { actions } = store;
 
-  // Derived data, in one place: computed from the state when something needs it.
-  const deriver = createDeriver();
-  /** @type {import('../state/store.js').Change | null} */
-  let pending = null;
-  const derived = () => {
-    const result = deriver(store.getState(), pending ?? undefined);
-    pending = null;
-    return result;
-  };
-
-  let frameRequest = 0;
-  const requestFrame = () => {
-    if (!frameRequest) frameRequest = win.requestAnimationFrame(drawFrame);
-  };
-  /** Draws now what a frame was requested for: the car's step is shown in the frame it is taken in. */
-  const drawNow = () => {
-    if (!frameRequest) return;
-    win.cancelAnimationFrame(frameRequest);
-    drawFrame();
-  };
+  const derived = liveDerived(store);
+  const frames = createFrameScheduler(win, drawFrame);
+  const requestFrame = frames.request;
+  const grain = createGrainPreview(win, requestFrame);
   function drawFrame() {
-    frameRequest = 0;
     if (!view) return;
     const start = performance.now();
     const state = store.getState();
     const d = derived();
     view.prepare(ctx);
-    const grainPreview = performance.now() < grainPreviewUntil;
-    render(ctx, state, d, { width: view.width, height: view.height, t, carImage, grainPreview });
+    render(ctx, state, d, { width: view.width, height: view.height, t, carImage, grainPreview: grain.active() });
     matrix.update(state, d);
     panel.update(state, store.canUndo(), store.canRedo());
     carPanel.update(state.car, carPose(state.car, d.path), motion.actualSpeed());
@@ -111,14 +96,6 @@ export function startApp(doc, win) {
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
     performance.measure('cps:frame', { start, end: performance.now() });
   }
-
-  /** The grain slider's effect is the samples: they are shown until this time (performance.now(), ms). */
-  let grainPreviewUntil = 0;
-  const GRAIN_PREVIEW_MS = 1500;
-  const previewGrain = () => {
-    grainPreviewUntil = performance.now() + GRAIN_PREVIEW_MS;
-    win.setTimeout(requestFrame, GRAIN_PREVIEW_MS + 20);
-  };
 
   const autosave = startAutosave({
     store,
@@ -165,17 +142,11 @@ export function startApp(doc, win) {
   const carImage = new Image();
   carImage.addEventListener('load', () => requestFrame());
   carImage.src = new URL('../../assets/car.svg', import.meta.url).href;
-  const motion = createCarMotion({ store, derived, win, doc, afterStep: drawNow });
+  const motion = createCarMotion({ store, derived, win, doc, afterStep: frames.now });
 
   /** Whether the path has a length to drive: Play waits for one. */
   const drivable = () => derived().path.length > 0;
   store.subscribe((state, change) => {
-    if (change.kind === 'move' || change.kind === 'doc') {
-      pending =
-        pending === null || (pending.kind === 'move' && change.kind === 'move' && pending.index === change.index)
-          ? change
-          : { kind: 'doc' };
-    }
     // A car never plays on a path without length, nor drives off by itself when one appears.
     if (change.kind === 'doc' && state.car.playing && !drivable()) actions.pause();
     requestFrame();
@@ -227,7 +198,7 @@ export function startApp(doc, win) {
     },
     generate: () => requestFrame(),
     changing: (/** @type {string} */ key) => {
-      if (key === 'grain') previewGrain();
+      if (key === 'grain') grain.start();
     },
     loadExample: (/** @type {string} */ name) => guarded(() => loadExample(name)),
     exportJson: () => {
@@ -308,27 +279,7 @@ export function startApp(doc, win) {
     openRecent: (i) => work.openRecent(i, recentDate),
     shareLink: links.shareLink,
     canPlay: drivable,
-    extraState: () => {
-      const { car: c } = store.getState();
-      const pose = carPose(c, derived().path);
-      return {
-        car: {
-          distance: pose.distance,
-          length: pose.length,
-          x: pose.x,
-          y: pose.y,
-          angle: pose.angle,
-          playing: c.playing,
-          speed: c.speed,
-          loop: c.loop,
-          mode: c.mode,
-          size: c.size,
-          fraction: c.fraction,
-          direction: c.direction,
-          actualSpeed: motion.actualSpeed(),
-        },
-      };
-    },
+    extraState: () => ({ car: carReport(store.getState().car, derived().path, motion.actualSpeed()) }),
   });
   if (start.message) notify(start.message);
   links.start(start);
