@@ -80,13 +80,16 @@ export function createCarPanel(t, on) {
       if (play.textContent !== label) play.textContent = label;
       play.setAttribute('aria-pressed', String(car.playing));
       // A path without length has nowhere to drive: Play waits for one, and says so.
+      // Written only when they change: this runs every frame, and a DOM write costs a layout.
       const drivable = pose.length > 0;
-      play.disabled = !drivable;
-      emptyHint.hidden = drivable;
+      if (play.disabled === drivable) {
+        play.disabled = !drivable;
+        emptyHint.hidden = drivable;
+      }
       const lab = car.mode === 'lab';
       const speedText = t(lab ? 'car.speed.lab' : 'car.speed');
       if (speedLabel.textContent !== speedText) speedLabel.textContent = speedText;
-      modeHint.hidden = !lab;
+      if (modeHint.hidden === lab) modeHint.hidden = !lab;
       if (Number(speed.value) !== car.speed) speed.value = String(car.speed);
       if (Number(size.value) !== car.size) size.value = String(car.size);
       speedOut.textContent = lab ? String(labSamplesPerFrame(car.speed)) : String(car.speed);

@@ -136,6 +136,8 @@ function toggle(t, row, on, updaters) {
     // Below its minimum the setting does not act, and the box shows what the curve does.
     box.checked = !off && Boolean(/** @type {Record<string, unknown>} */ (source)[row.key]);
     if (!why) return;
+    // Written only when it changes: this runs every frame, and a DOM write costs a layout.
+    if (box.disabled === off) return;
     box.disabled = off;
     why.hidden = !off;
     why.textContent = off ? t(row.disabledHint ?? '', { n: row.minPoints ?? 0 }) : '';
