@@ -97,10 +97,11 @@ export function validateDoc(value) {
     return { x: coordinate(x, `points[${i}].x`), y: coordinate(y, `points[${i}].y`) };
   });
   const tension = number(v.tension ?? DEFAULTS.tension, 'tension', LIMITS.tension.min, LIMITS.tension.max);
-  const grain = number(v.grain ?? DEFAULTS.grain, 'grain', LIMITS.grain.min, LIMITS.grain.max);
-  if (!Number.isInteger(grain)) {
-    throw new UserError('grain.notWhole', { got: valueOf(grain) }, `grain must be a whole number, got ${show(grain)}`);
+  // Whole first: for 0.5 "a whole number" is the real problem, not the range.
+  if (typeof v.grain === 'number' && Number.isFinite(v.grain) && !Number.isInteger(v.grain)) {
+    throw new UserError('grain.notWhole', { got: valueOf(v.grain) }, `grain must be a whole number, got ${show(v.grain)}`);
   }
+  const grain = number(v.grain ?? DEFAULTS.grain, 'grain', LIMITS.grain.min, LIMITS.grain.max);
   const closed = v.closed ?? DEFAULTS.closed;
   if (typeof closed !== 'boolean') {
     throw new UserError('closed.notBoolean', { got: valueOf(closed) }, `closed must be true or false, got ${show(closed)}`);

@@ -11,7 +11,10 @@ export const STORAGE_KEY = 'cardinal-path-studio';
  */
 export const META_KEY = 'cardinal-path-studio:saved';
 
-/** @typedef {{ tab: string, revision: number, at: number }} SaveMeta at: ms since 1970 */
+/**
+ * @typedef {{ tab: string, revision: number, at: number, changedAt?: number }} SaveMeta
+ *   at: when it was saved, changedAt: when its last edit was made (ms since 1970)
+ */
 
 /** Where saved data that could not be read is kept, before anything saves over it. */
 export const UNREADABLE_KEY = 'cardinal-path-studio:unreadable';
@@ -70,7 +73,8 @@ export function createStorage(getStorage, { makeRoom = () => false } = {}) {
       try {
         const value = JSON.parse(storage()?.getItem(META_KEY) ?? 'null');
         if (value && typeof value.tab === 'string' && Number.isInteger(value.revision) && Number.isFinite(value.at)) {
-          return { tab: value.tab, revision: value.revision, at: value.at };
+          const changedAt = Number.isFinite(value.changedAt) ? value.changedAt : value.at;
+          return { tab: value.tab, revision: value.revision, at: value.at, changedAt };
         }
       } catch {
         // unreadable meta reads as "unknown", like a save from before it existed

@@ -217,6 +217,12 @@ export function startApp(doc, win) {
     switchLanguage: () => {
       lang = lang === 'zh' ? 'en' : 'zh';
       t = translator(lang);
+      // A ?lang= in the address would undo the choice on the next reload: it follows the choice.
+      const url = new URL(win.location.href);
+      if (url.searchParams.has('lang')) {
+        url.searchParams.set('lang', lang);
+        win.history.replaceState(win.history.state, '', url.href);
+      }
       rebuildChrome();
       autosave.markChanged();
       autosave.saveNow();
@@ -262,7 +268,8 @@ export function startApp(doc, win) {
     const toggle = /** @type {HTMLButtonElement} */ (doc.getElementById('panel-toggle'));
     toggle.textContent = t('panel.toggle');
     canvas.setAttribute('aria-label', t('app.title'));
-    hint.setText(t('canvas.firstHint'));
+    panelHost.setAttribute('aria-label', t('panel.toggle'));
+    hint.setText(t(win.matchMedia?.('(pointer: coarse)').matches ? 'canvas.firstHint.touch' : 'canvas.firstHint'));
   }
   rebuildChrome();
 
@@ -270,7 +277,7 @@ export function startApp(doc, win) {
 
   view = createCanvasView(canvas, requestFrame);
   const pointer = attachPointerTool(canvas, { store, derived, toCanvas: view.toCanvas, notify: refused });
-  attachKeyboard(canvas, store, refused, { dragging: pointer.dragging, derived });
+  attachKeyboard(canvas, store, refused, { dragging: pointer.dragging, cancelDrag: pointer.cancelDrag, derived });
 
   /** @type {any} */ (win).cardinal = createAutomation({
     store,

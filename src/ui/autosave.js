@@ -44,7 +44,7 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
 
   function write() {
     const { doc: d, view } = store.getState();
-    const meta = { tab, revision: Math.max(seen, storage.meta().revision) + 1, at: now() };
+    const meta = { tab, revision: Math.max(seen, storage.meta().revision) + 1, at: now(), changedAt };
     const result = storage.save(d, view, extra(), meta);
     if (!result.ok && !failing) onFailure(result.code);
     failing = !result.ok;
@@ -63,17 +63,30 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     // Another tab saved since this one last did, and both changed: nobody's work is dropped.
     const theirs = storage.load();
     const { doc: d, view } = store.getState();
-    if (stored.at > changedAt) {
-      // Theirs stays the current work; `seen` stays behind, so that this tab's next edit (newer
-      // than theirs by then) keeps theirs in Recent before it saves.
+    // Newer means edited later (a save comes up to SAVE_INTERVAL after its edit).
+    if ((stored.changedAt ?? stored.at) > changedAt && theirs.status === 'ok') {
+      // Theirs stays the current work, and this tab shows it (Undo goes back to this tab's,
+      // which is also in Recent): what a tab shows is what a reload restores.
       recent.push(d, view, 'otherTab');
+      seen = stored.revision;
+      show(theirs.doc, theirs.view);
       onConflict('mineKept');
-      return false;
+      return true;
     }
     if (theirs.status === 'ok') recent.push(theirs.doc, theirs.view, 'otherTab');
     const ok = write();
     if (ok) onConflict('theirsKept');
     return ok;
+  }
+
+  /** Shows another tab's work here without counting it as this tab's change. @param {import('../state/document.js').Doc} d @param {import('../state/document.js').View} view */
+  function show(d, view) {
+    adopting = true;
+    try {
+      adopt(d, view);
+    } finally {
+      adopting = false;
+    }
   }
 
   const markChanged = () => {
@@ -95,12 +108,7 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     const theirs = storage.load();
     if (stored.revision === seen || theirs.status !== 'ok') return;
     seen = stored.revision;
-    adopting = true;
-    try {
-      adopt(theirs.doc, theirs.view);
-    } finally {
-      adopting = false;
-    }
+    show(theirs.doc, theirs.view);
   });
   return { saveNow, markChanged, tab };
 }

@@ -21,7 +21,7 @@ export const SLIDERS = Object.freeze([
 export const CHOICES = Object.freeze([
   { key: 'ends', scope: 'doc', options: ['duplicate', 'reflect'], help: 'explain.ends' },
   { key: 'alpha', scope: 'doc', options: [0, 0.5, 1], help: 'explain.alpha' },
-  { key: 'drawMode', scope: 'view', options: ['exact', 'polyline'], help: 'explain.bezier' },
+  { key: 'drawMode', scope: 'view', options: ['exact', 'polyline'], help: 'explain.drawMode' },
 ]);
 
 /** @type {readonly ToggleRow[]} */

@@ -10,7 +10,7 @@ export function describeCanvas(t, doc) {
     tension: doc.tension.toFixed(2),
     grain: doc.grain,
     closed: doc.closed ? t('canvas.closedWord') : t('canvas.open'),
-    ends: doc.ends,
+    ends: t(`ends.${doc.ends}`),
     alpha: t(`alpha.${doc.alpha}`),
   });
 }

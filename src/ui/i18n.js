@@ -27,6 +27,8 @@ export const MESSAGES = Object.freeze({
       'How the knots are spaced. Uniform: every segment takes the same parameter time (the lab’s matrix M_C). Centripetal (α = 0.5): spacing by the square root of the chord length, which never makes cusps or loops inside a segment. Chordal (α = 1): spacing by the chord length.',
     'explain.bezier':
       'Every Cardinal segment is exactly a cubic Bézier curve: its handles are p_k + m_k / 3 and p_{k+1} − m_{k+1} / 3, with m the tangents. The canvas draws this exact form; the handles show it.',
+    'explain.drawMode':
+      'Exact curve: each segment drawn as the cubic Bézier it is, whatever the grain. Polyline: straight lines through the grain samples, as the lab drew it: with a low grain you see the corners.',
     'explain.phantoms':
       'The points p₋₁ and pₙ that an open curve invents at its ends so that the first and last segments have four points to use (see End condition).',
     'ends.label': 'End condition',
@@ -68,6 +70,7 @@ export const MESSAGES = Object.freeze({
     'legend.current': 'τ = {tension} (current)',
     'canvas.empty': 'Click to place control points',
     'canvas.firstHint': 'Click to add points · drag to move · Space to play',
+    'canvas.firstHint.touch': 'Tap to add points · drag to move · Play is in Controls',
     'canvas.alt.one':
       'Cardinal spline with 1 control point, τ = {tension}, grain {grain}, {closed}, ends {ends}, {alpha} parametrization.',
     'canvas.phantom': '(phantom)',
@@ -105,10 +108,11 @@ export const MESSAGES = Object.freeze({
     'car.progress': 'Position along the path',
     'car.readout': '{distance} / {length} px · {speed} px/s',
     'car.plot': 'actual speed against position',
-    'car.hint': 'Space: play / pause',
+    'car.hint': 'Space: play / pause (on the canvas, or when no control has the focus)',
     'status.conflict.theirsKept':
       'Another tab had saved changes too: its version is in Recent, and this tab’s is the current work.',
-    'status.conflict.mineKept': 'Another tab saved newer work, which stays the current work; this tab’s version is in Recent.',
+    'status.conflict.mineKept':
+      'Another tab saved a later edit: it stays the current work and is shown here; this tab’s version is in Recent (Undo brings it back).',
     'work.link': 'Opened a shared path',
     'work.link.kept': 'Opened a shared path — your previous work is in Recent',
     'work.example': 'Loaded the example',
@@ -142,7 +146,7 @@ export const MESSAGES = Object.freeze({
     'status.linkCopied': 'Share link copied',
     'status.linkReady': 'The clipboard is not available: copy the share link from the box in the File section.',
     'status.refused': 'Not done: {reason}. Your work is unchanged.',
-    'status.badLink': 'The link could not be read ({reason}); it was ignored.',
+    'status.badLink': 'The link could not be read: {reason}. It was ignored; your work is unchanged.',
     'value.nothing': 'nothing',
     'value.object': 'an object',
     'value.list': 'a list of {n}',
@@ -209,6 +213,8 @@ export const MESSAGES = Object.freeze({
       '节点的间距。均匀：每段占相同的参数区间（实验的矩阵 M_C）。向心（α = 0.5）：按弦长的平方根，段内不会出现尖点或自交。弦长（α = 1）：按弦长。',
     'explain.bezier':
       '每一段 Cardinal 曲线都恰好是一条三次贝塞尔曲线：控制柄为 p_k + m_k / 3 与 p_{k+1} − m_{k+1} / 3，m 为切向量。画布绘制的就是这个精确形式，控制柄显示了它。',
+    'explain.drawMode':
+      '精确曲线：每一段按它本来的三次贝塞尔曲线绘制，与 grain 无关。折线：用直线连接 grain 采样点，即实验的画法；grain 较小时可以看到折角。',
     'explain.phantoms': '开放曲线在两端虚构的点 p₋₁ 与 pₙ，使首末两段也有四个点可用（见“端点条件”）。',
     'ends.label': '端点条件',
     'ends.duplicate': '复制端点（p₋₁ = p₀）',
@@ -249,6 +255,7 @@ export const MESSAGES = Object.freeze({
     'legend.current': 'τ = {tension}（当前）',
     'canvas.empty': '单击画布放置控制点',
     'canvas.firstHint': '单击添加控制点 · 拖动移动 · 空格键播放',
+    'canvas.firstHint.touch': '轻点添加控制点 · 拖动移动 · 播放按钮在控制面板中',
     'canvas.alt.one': 'Cardinal 样条：1 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
     'canvas.phantom': '（隐含）',
     'canvas.alt': 'Cardinal 样条：{points} 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
@@ -284,9 +291,10 @@ export const MESSAGES = Object.freeze({
     'car.progress': '在路径上的位置',
     'car.readout': '{distance} / {length} 像素 · {speed} 像素/秒',
     'car.plot': '实际速度随位置变化',
-    'car.hint': '空格键：播放 / 暂停',
+    'car.hint': '空格键：播放 / 暂停（在画布上，或没有控件获得焦点时）',
     'status.conflict.theirsKept': '另一个标签页也保存了修改：它的版本已放入“最近的工作”，本页的版本是当前工作。',
-    'status.conflict.mineKept': '另一个标签页保存了更新的工作，它仍是当前工作；本页的版本已放入“最近的工作”。',
+    'status.conflict.mineKept':
+      '另一个标签页保存了更晚的修改：它仍是当前工作，并显示在本页；本页的版本已放入“最近的工作”（撤销可恢复）。',
     'work.link': '已打开分享的路径',
     'work.link.kept': '已打开分享的路径——之前的工作在“最近的工作”中',
     'work.example': '已载入示例',
@@ -319,7 +327,7 @@ export const MESSAGES = Object.freeze({
     'status.linkCopied': '分享链接已复制',
     'status.linkReady': '剪贴板不可用：请从“文件”部分的文本框中复制分享链接。',
     'status.refused': '未执行：{reason}。当前工作未改变。',
-    'status.badLink': '无法读取链接（{reason}），已忽略。',
+    'status.badLink': '无法读取链接：{reason}。已忽略，当前工作未改变。',
     'value.nothing': '空值',
     'value.object': '一个对象',
     'value.list': '一个含 {n} 项的列表',

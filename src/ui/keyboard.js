@@ -14,9 +14,9 @@ const APPEND_STEP = 60;
  * @param {HTMLCanvasElement} canvas
  * @param {import('../state/store.js').Store} store
  * @param {(error: unknown) => void} notify
- * @param {{ dragging: () => boolean, derived: () => import('../state/derive.js').Derived }} tools
+ * @param {{ dragging: () => boolean, cancelDrag: () => void, derived: () => import('../state/derive.js').Derived }} tools
  */
-export function attachKeyboard(canvas, store, notify, { dragging, derived }) {
+export function attachKeyboard(canvas, store, notify, { dragging, cancelDrag, derived }) {
   const { actions } = store;
 
   canvas.addEventListener('keydown', (e) => {
@@ -26,11 +26,13 @@ export function attachKeyboard(canvas, store, notify, { dragging, derived }) {
     const step = stepKey(e.key);
     if (step !== null) {
       e.preventDefault();
-      if (n > 0) actions.select(step === 'first' ? 0 : step === 'last' ? n - 1 : stepFrom(selected, step, n));
+      if (n > 0 && !dragging()) actions.select(step === 'first' ? 0 : step === 'last' ? n - 1 : stepFrom(selected, step, n));
       return;
     }
     if (e.key === 'Escape') {
-      actions.select(-1);
+      // During a drag, Escape cancels it (the point goes back); otherwise it deselects.
+      if (dragging()) cancelDrag();
+      else actions.select(-1);
       return;
     }
     const edits = e.key === 'Insert' || e.key === '+' || e.key === 'Delete' || e.key === 'Backspace' || arrow(e.key);
@@ -71,7 +73,10 @@ export function attachKeyboard(canvas, store, notify, { dragging, derived }) {
     const prev = n > 1 ? doc.points[n - 2] : { x: last.x - APPEND_STEP, y: last.y };
     const len = Math.hypot(last.x - prev.x, last.y - prev.y) || 1;
     const d = Math.min(len, APPEND_STEP * 2) / len;
-    actions.insertPoint(n, last.x + (last.x - prev.x) * d, last.y + (last.y - prev.y) * d);
+    // Kept on the canvas: there is no panning yet to reach a point beyond its edge.
+    const x = Math.min(Math.max(last.x + (last.x - prev.x) * d, 0), canvas.clientWidth);
+    const y = Math.min(Math.max(last.y + (last.y - prev.y) * d, 0), canvas.clientHeight);
+    actions.insertPoint(n, x, y);
   }
 
   document.addEventListener('keydown', (e) => {

@@ -15,7 +15,7 @@ const DOUBLE_CLICK_MS = 600;
  * @param {() => import('../state/derive.js').Derived} deps.derived
  * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
  * @param {(error: unknown) => void} deps.notify shows a refused edit (limits)
- * @returns {{ dragging: () => boolean }}
+ * @returns {{ dragging: () => boolean, cancelDrag: () => void }} cancelDrag: the drag's edit is undone
  */
 export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) {
   const { actions } = store;
@@ -63,8 +63,12 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
     const p = toCanvas(e);
     if (drag && e.pointerId === drag.id) {
       const start = performance.now();
+      // Kept on the canvas: a point dropped under the panel (pointer capture follows the pointer
+      // off the canvas) could not be seen or grabbed again, and there is no panning yet.
+      const x = Math.min(Math.max(p.x + drag.dx, 0), canvas.clientWidth);
+      const y = Math.min(Math.max(p.y + drag.dy, 0), canvas.clientHeight);
       try {
-        actions.movePoint(drag.index, p.x + drag.dx, p.y + drag.dy);
+        actions.movePoint(drag.index, x, y);
       } catch (err) {
         notify(err);
       }
@@ -107,7 +111,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
     (index, time) => index >= 0 && index === added.index && time - added.time < DOUBLE_CLICK_MS,
   );
 
-  return { dragging: () => drag !== null };
+  return { dragging: () => drag !== null, cancelDrag };
 }
 
 /**

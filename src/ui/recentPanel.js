@@ -21,6 +21,10 @@ export function createRecentPanel(t, open, lang) {
     element,
     /** @param {import('../state/recent.js').RecentEntry[]} entries newest first */
     update(entries) {
+      // The list is rebuilt: a focused entry hands the focus to the one now in its place.
+      const focused = Array.from(list.querySelectorAll('button')).indexOf(
+        /** @type {HTMLButtonElement} */ (document.activeElement),
+      );
       empty.hidden = entries.length > 0;
       list.replaceChildren(
         ...entries.map((entry, i) => {
@@ -49,6 +53,8 @@ export function createRecentPanel(t, open, lang) {
           return h('li', {}, [button]);
         }),
       );
+      if (focused >= 0)
+        /** @type {HTMLElement | undefined} */ (list.querySelectorAll('button')[Math.min(focused, entries.length - 1)])?.focus();
     },
   };
 }

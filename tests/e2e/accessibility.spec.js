@@ -17,7 +17,7 @@ test('the canvas names the number of points and the settings', async ({ page }) 
   await openApp(page);
   const id = await page.locator('#stage').getAttribute('aria-describedby');
   await expect(page.locator(`#${id}`)).toHaveText(
-    /^Cardinal spline with 7 control points, τ = 0\.50, grain 20, open, ends duplicate, uniform \(α = 0\) parametrization\.$/,
+    /^Cardinal spline with 7 control points, τ = 0\.50, grain 20, open, ends duplicate \(p₋₁ = p₀\), uniform \(α = 0\) parametrization\.$/,
   );
 });
 

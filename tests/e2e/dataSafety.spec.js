@@ -201,7 +201,7 @@ test.describe('never lose work', () => {
     );
   });
 
-  test('when both changed and the other tab’s is newer, it stays the current work and this tab’s goes to Recent', async ({
+  test('when both changed and the other tab’s edit is the later, it stays the current work, shown here, and this tab’s goes to Recent', async ({
     page,
   }) => {
     await openApp(page);
@@ -211,13 +211,12 @@ test.describe('never lose work', () => {
     expect(await saved(page)).toMatchObject({ points: THREE, tension: 0.9 });
     expect((await recent(page))[0]).toMatchObject({ tension: 0.1, reason: 'otherTab' });
     await expect(page.locator('#status')).toHaveText(
-      'Another tab saved newer work, which stays the current work; this tab’s version is in Recent.',
+      'Another tab saved a later edit: it stays the current work and is shown here; this tab’s version is in Recent (Undo brings it back).',
     );
-    // This tab's next edit is the newest work: it saves, keeping the other tab's in Recent.
-    await set(page, { grain: 9 });
-    await page.clock.runFor(1000);
-    expect(await saved(page)).toMatchObject({ tension: 0.1, grain: 9 });
-    expect((await recent(page))[0]).toMatchObject({ points: 3, tension: 0.9 });
+    // The tab shows what a reload would restore, and Undo brings this tab's version back.
+    expect(await state(page)).toMatchObject({ points: THREE, tension: 0.9 });
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.undo());
+    expect((await state(page)).tension).toBe(0.1);
   });
 
   test('a tab that changed nothing follows the other tab, so it is never stale', async ({ context }) => {
@@ -292,13 +291,27 @@ test.describe('never lose work', () => {
     await expect(page.locator('#status')).toContainText('Could not save (storage is full)');
   });
 
-  test('the language chosen is kept across a reload', async ({ page }) => {
+  test('the language chosen is kept across a reload, also when the address says ?lang=', async ({ page }) => {
     await openApp(page);
     await page.click('[data-action=lang]');
     await page.clock.runFor(500);
+    expect(new URL(page.url()).searchParams.get('lang')).toBe('zh');
+    await page.reload();
+    await page.waitForFunction(() => 'cardinal' in window);
+    await expect(page.locator('html')).toHaveAttribute('lang', 'zh-CN');
     await page.goto('/');
     await page.waitForFunction(() => 'cardinal' in window);
     await expect(page.locator('html')).toHaveAttribute('lang', 'zh-CN');
+  });
+
+  test('reopening Recent work from the keyboard keeps the focus in the list', async ({ page }) => {
+    await openApp(page);
+    await set(page, { points: THREE, tension: 0.2 });
+    await page.click('[data-action=clear]');
+    await page.locator('[data-recent] button').first().focus();
+    await page.keyboard.press('Enter');
+    expect((await state(page)).points).toEqual(THREE);
+    expect(await page.evaluate(() => document.activeElement?.closest('[data-recent]') !== null)).toBe(true);
   });
 
   test('reopening Recent work and undoing it leaves the entry in Recent', async ({ page }) => {

@@ -20,6 +20,31 @@ test.describe('the editor does what it shows', () => {
     expect(after[3]).toEqual(before[3]);
   });
 
+  test('during a drag ] changes no selection, Escape puts the point back, and a point cannot leave the canvas', async ({
+    page,
+  }) => {
+    await openApp(page);
+    const before = (await state(page)).points;
+    const at = await toPage(page, before[3]);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x + 20, at.y + 10);
+    await page.keyboard.press(']');
+    expect((await state(page)).selected).toBe(3);
+    await page.keyboard.press('Escape');
+    await page.mouse.move(at.x + 60, at.y + 30);
+    await page.mouse.up();
+    expect((await state(page)).points).toEqual(before);
+    expect((await state(page)).canUndo).toBe(false);
+    // Dragged onto the panel, the point stops at the canvas's edge.
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(1200, at.y, { steps: 4 });
+    await page.mouse.up();
+    const width = await page.locator('#stage').evaluate((c) => c.clientWidth);
+    expect((await state(page)).points[3].x).toBe(width);
+  });
+
   test('Ctrl+Z while dragging a just-added point shows no internal message and leaves one step', async ({ page }) => {
     await openApp(page);
     const n = (await state(page)).points.length;

@@ -31,7 +31,7 @@ test.describe('every refusal the UI shows is in Chinese with ?lang=zh', () => {
 
   test('a damaged link', async ({ page }) => {
     await openApp(page, '?lang=zh#path=@@@');
-    await saysInChinese(page, '无法读取链接（链接已损坏（数据无效））');
+    await saysInChinese(page, '无法读取链接：链接已损坏（数据无效）。已忽略，当前工作未改变。');
   });
 
   test('a limit', async ({ page }) => {

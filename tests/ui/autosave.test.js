@@ -112,7 +112,7 @@ describe('autosave', () => {
     a.store.actions.addPoint(5, 5);
     a.hide();
     const first = JSON.parse(mem.getItem(META_KEY));
-    expect(first).toEqual({ tab: a.autosave.tab, revision: 1, at: 1000 });
+    expect(first).toEqual({ tab: a.autosave.tab, revision: 1, at: 1000, changedAt: 1000 });
     a.store.actions.addPoint(6, 6);
     a.hide();
     expect(JSON.parse(mem.getItem(META_KEY)).revision).toBe(2);
@@ -131,7 +131,7 @@ describe('autosave', () => {
     expect(a.storage.save).not.toHaveBeenCalled();
   });
 
-  it('when both tabs changed, the newer is the current work and the other is kept in Recent', () => {
+  it('when both tabs changed, the later edit is the current work, the other is kept in Recent, and both tabs show the current one', () => {
     vi.useFakeTimers();
     const mem = memoryStorage();
     const clock = { now: 1000 };
@@ -147,7 +147,7 @@ describe('autosave', () => {
     expect(JSON.parse(mem.getItem('cardinal-path-studio')).tension).toBe(0.1);
     expect(a.recent.list().map((e) => e.doc.tension)).toEqual([0.9]);
     expect(a.events.conflicts).toEqual(['theirsKept']);
-    // b changed before a saved, but saves after: a's is newer, so b's goes to Recent and a's stays.
+    // b edited before a did, but saves after: a's edit is the later, so b's goes to Recent and a's stays.
     clock.now = 3500;
     b.store.actions.setOption('grain', 7);
     clock.now = 4000;
@@ -158,12 +158,13 @@ describe('autosave', () => {
     expect(stored).toMatchObject({ tension: 0.2, grain: 20 });
     expect(b.events.conflicts).toEqual(['mineKept']);
     expect(b.recent.list()[0].doc).toMatchObject({ tension: 0.9, grain: 7 });
-    // b's next edit is the newest work: it saves, keeping a's in Recent first.
+    // b now shows the current work (what a reload would restore), and its next edit builds on it.
+    expect(b.store.getState().doc).toMatchObject({ tension: 0.2, grain: 20 });
     clock.now = 5000;
     b.store.actions.setOption('grain', 8);
     b.hide();
-    expect(JSON.parse(mem.getItem('cardinal-path-studio'))).toMatchObject({ tension: 0.9, grain: 8 });
-    expect(b.recent.list()[0].doc).toMatchObject({ tension: 0.2, grain: 20 });
+    expect(JSON.parse(mem.getItem('cardinal-path-studio'))).toMatchObject({ tension: 0.2, grain: 8 });
+    expect(b.events.conflicts).toEqual(['mineKept']);
   });
 
   it('reports a failing save once, and saveNow says the work is not saved', () => {
