@@ -276,7 +276,7 @@ export function startApp(doc, win) {
   attachPageInput({ doc, canvas, importFile: (file) => void importFile(file), togglePlay });
 
   view = createCanvasView(canvas, requestFrame);
-  const pointer = attachPointerTool(canvas, { store, derived, toCanvas: view.toCanvas, notify: refused });
+  const pointer = attachPointerTool(canvas, { store, derived, toCanvas: view.toCanvas, bounds: size, notify: refused });
   attachKeyboard(canvas, store, refused, { dragging: pointer.dragging, cancelDrag: pointer.cancelDrag, derived });
 
   /** @type {any} */ (win).cardinal = createAutomation({

@@ -14,10 +14,11 @@ const DOUBLE_CLICK_MS = 600;
  * @param {import('../state/store.js').Store} deps.store
  * @param {() => import('../state/derive.js').Derived} deps.derived
  * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
+ * @param {() => { width: number, height: number }} deps.bounds the canvas's size, CSS px
  * @param {(error: unknown) => void} deps.notify shows a refused edit (limits)
  * @returns {{ dragging: () => boolean, cancelDrag: () => void }} cancelDrag: the drag's edit is undone
  */
-export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) {
+export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, notify }) {
   const { actions } = store;
   /** @type {{ id: number, index: number, dx: number, dy: number } | null} */
   let drag = null;
@@ -65,8 +66,10 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, notify }) 
       const start = performance.now();
       // Kept on the canvas: a point dropped under the panel (pointer capture follows the pointer
       // off the canvas) could not be seen or grabbed again, and there is no panning yet.
-      const x = Math.min(Math.max(p.x + drag.dx, 0), canvas.clientWidth);
-      const y = Math.min(Math.max(p.y + drag.dy, 0), canvas.clientHeight);
+      // The size is the view's, measured on resize: reading clientWidth here would force a layout.
+      const { width, height } = bounds();
+      const x = Math.min(Math.max(p.x + drag.dx, 0), width);
+      const y = Math.min(Math.max(p.y + drag.dy, 0), height);
       try {
         actions.movePoint(drag.index, x, y);
       } catch (err) {
