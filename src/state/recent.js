@@ -1,4 +1,5 @@
 import { deserialize, serialize } from './document.js';
+import { safeStorage } from './safeStorage.js';
 import { UserError, valueOf } from './userError.js';
 
 /** The localStorage key of the Recent list, beside the autosave's. */
@@ -24,14 +25,7 @@ export const RECENT_MAX = 10;
  * @param {() => number} [now] the clock, ms
  */
 export function createRecent(getStorage, now = () => Date.now()) {
-  /** @returns {Storage | null} */
-  function storage() {
-    try {
-      return getStorage();
-    } catch {
-      return null;
-    }
-  }
+  const storage = safeStorage(getStorage);
 
   /** @returns {{ savedAt: number, reason: string, doc: unknown }[]} the stored entries, unchecked */
   function readRaw() {

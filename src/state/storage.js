@@ -1,4 +1,5 @@
 import { deserialize, serialize } from './document.js';
+import { safeStorage } from './safeStorage.js';
 import { UserError } from './userError.js';
 
 /** The localStorage key; the version inside the value is checked on load. */
@@ -27,14 +28,7 @@ export const UNREADABLE_KEY = 'cardinal-path-studio:unreadable';
  *   oldest Recent entry) when the storage is full; false when there is nothing left to drop
  */
 export function createStorage(getStorage, { makeRoom = () => false } = {}) {
-  /** @returns {Storage | null} */
-  function storage() {
-    try {
-      return getStorage();
-    } catch {
-      return null;
-    }
-  }
+  const storage = safeStorage(getStorage);
 
   return {
     /**

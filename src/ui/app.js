@@ -24,6 +24,7 @@ import { MESSAGES, pickLanguage, translator } from './i18n.js';
 import { attachKeyboard } from './keyboard.js';
 import { buildChrome } from './chrome.js';
 import { createFirstHint } from './firstHint.js';
+import { recentDateFormat } from './recentPanel.js';
 import { createPrefs } from './prefs.js';
 import { createSpeedPlot } from './speedPlot.js';
 import { createLinks } from './links.js';
@@ -121,8 +122,7 @@ export function startApp(doc, win) {
   const work = createWork({ store, recent, t: (key, vars) => t(key, vars), notify, onRecentChange: () => updateRecent() });
   const updateRecent = () => recentPanel?.update(recent.list());
   /** A Recent entry's date, in the page's language. @param {number} ms */
-  const recentDate = (ms) =>
-    new Intl.DateTimeFormat(lang === 'zh' ? 'zh-CN' : 'en', { dateStyle: 'medium', timeStyle: 'short' }).format(ms);
+  const recentDate = (ms) => recentDateFormat(lang).format(ms);
   const links = createLinks({
     win,
     store,

@@ -42,9 +42,10 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
   let adopting = false;
   let changedAt = 0;
 
-  function write() {
+  /** @param {number} stored the revision in storage now */
+  function write(stored) {
     const { doc: d, view } = store.getState();
-    const meta = { tab, revision: Math.max(seen, storage.meta().revision) + 1, at: now(), changedAt };
+    const meta = { tab, revision: Math.max(seen, stored) + 1, at: now(), changedAt };
     const result = storage.save(d, view, extra(), meta);
     if (!result.ok && !failing) onFailure(result.code);
     failing = !result.ok;
@@ -59,7 +60,7 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     if (!dirty) return !failing;
     dirty = false;
     const stored = storage.meta();
-    if (stored.revision === seen || stored.tab === tab) return write();
+    if (stored.revision === seen || stored.tab === tab) return write(stored.revision);
     // Another tab saved since this one last did, and both changed: nobody's work is dropped.
     const theirs = storage.load();
     const { doc: d, view } = store.getState();
@@ -74,7 +75,7 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
       return true;
     }
     if (theirs.status === 'ok') recent.push(theirs.doc, theirs.view, 'otherTab');
-    const ok = write();
+    const ok = write(stored.revision);
     if (ok) onConflict('theirsKept');
     return ok;
   }
@@ -105,8 +106,9 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
   win.addEventListener('storage', (e) => {
     if (e.key !== META_KEY || e.newValue === null || dirty) return;
     const stored = storage.meta();
+    if (stored.revision === seen) return;
     const theirs = storage.load();
-    if (stored.revision === seen || theirs.status !== 'ok') return;
+    if (theirs.status !== 'ok') return;
     seen = stored.revision;
     show(theirs.doc, theirs.view);
   });

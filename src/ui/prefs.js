@@ -1,3 +1,5 @@
+import { safeStorage } from '../state/safeStorage.js';
+
 /** The localStorage key of the interface's own preferences (open sections, the first-time hint). */
 export const PREFS_KEY = 'cardinal-path-studio:ui';
 
@@ -7,10 +9,11 @@ export const PREFS_KEY = 'cardinal-path-studio:ui';
  * @param {() => Storage | null} getStorage may throw
  */
 export function createPrefs(getStorage) {
+  const storage = safeStorage(getStorage);
   /** @returns {Record<string, unknown>} */
   function read() {
     try {
-      const value = JSON.parse(getStorage()?.getItem(PREFS_KEY) ?? '{}');
+      const value = JSON.parse(storage()?.getItem(PREFS_KEY) ?? '{}');
       return value && typeof value === 'object' && !Array.isArray(value) ? value : {};
     } catch {
       return {};
@@ -22,7 +25,7 @@ export function createPrefs(getStorage) {
     /** @param {string} key @param {unknown} value */
     set(key, value) {
       try {
-        getStorage()?.setItem(PREFS_KEY, JSON.stringify({ ...read(), [key]: value }));
+        storage()?.setItem(PREFS_KEY, JSON.stringify({ ...read(), [key]: value }));
       } catch {
         // a preference that cannot be kept is only a preference
       }

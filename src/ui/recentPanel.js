@@ -15,7 +15,7 @@ export function createRecentPanel(t, open, lang) {
   const list = h('ul', { class: 'recent', 'data-recent': '' });
   const empty = h('p', { class: 'hint', text: t('recent.empty') });
   const element = h('section', { class: 'recent-panel' }, [h('h2', { text: t('section.recent') }), empty, list]);
-  const format = new Intl.DateTimeFormat(lang === 'zh' ? 'zh-CN' : 'en', { dateStyle: 'medium', timeStyle: 'short' });
+  const format = recentDateFormat(lang);
 
   return {
     element,
@@ -57,4 +57,13 @@ export function createRecentPanel(t, open, lang) {
         /** @type {HTMLElement | undefined} */ (list.querySelectorAll('button')[Math.min(focused, entries.length - 1)])?.focus();
     },
   };
+}
+
+/**
+ * How Recent says when a work was replaced, in the page's language (the list and the message
+ * that reopening one shows use the same words).
+ * @param {string} lang 'en' | 'zh'
+ */
+export function recentDateFormat(lang) {
+  return new Intl.DateTimeFormat(lang === 'zh' ? 'zh-CN' : 'en', { dateStyle: 'medium', timeStyle: 'short' });
 }

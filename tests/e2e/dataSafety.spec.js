@@ -20,6 +20,13 @@ const otherTabSaves = (page, doc, dt) =>
     { doc, dt },
   );
 
+/** Two tabs of one browser (one localStorage), each opened on the app. @param {import('@playwright/test').BrowserContext} context */
+async function twoTabs(context) {
+  const tabs = [await context.newPage(), await context.newPage()];
+  for (const tab of tabs) await openApp(tab);
+  return tabs;
+}
+
 /** @param {import('@playwright/test').Page} page */
 const recent = (page) => page.evaluate(() => /** @type {any} */ (window).cardinal.recent());
 
@@ -172,10 +179,7 @@ test.describe('never lose work', () => {
   });
 
   test('a stale tab does not save over newer work when it is hidden or closed', async ({ context }) => {
-    const a = await context.newPage();
-    const b = await context.newPage();
-    await openApp(a);
-    await openApp(b);
+    const [a, b] = await twoTabs(context);
     await set(b, { points: THREE, tension: 0.9 });
     await b.clock.runFor(1000);
     expect((await saved(b)).tension).toBe(0.9);
@@ -220,10 +224,7 @@ test.describe('never lose work', () => {
   });
 
   test('a tab that changed nothing follows the other tab, so it is never stale', async ({ context }) => {
-    const a = await context.newPage();
-    const b = await context.newPage();
-    await openApp(a);
-    await openApp(b);
+    const [a, b] = await twoTabs(context);
     await set(b, { points: THREE, tension: 0.9 });
     await b.clock.runFor(1000);
     await expect(a.locator('#status')).toContainText('Another tab saved newer work');

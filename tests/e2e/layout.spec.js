@@ -67,6 +67,12 @@ test('on a phone the panel is a bottom sheet: the curve stays in view and the Co
 }) => {
   await page.setViewportSize({ width: 390, height: 844 });
   await openApp(page);
+  // The first-time hint sits below the Controls button, whole.
+  const hint = await page.locator('#first-hint').boundingBox();
+  const button = await page.locator('#panel-toggle').boundingBox();
+  if (!hint || !button) throw new Error('missing boxes');
+  expect(hint.y).toBeGreaterThanOrEqual(button.y + button.height);
+  expect(await page.locator('#first-hint').evaluate((e) => e.scrollWidth <= e.clientWidth)).toBe(true);
   await page.click('#panel-toggle');
   await expect(page.locator('#ctl-tension')).toBeVisible();
   await page.waitForTimeout(300); // the sheet's slide-in transition runs on real time
