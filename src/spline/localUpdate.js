@@ -12,6 +12,7 @@ import { finishSamples, writeSamples } from './sampleSpline.js';
  * @returns {number[]} distinct segment indices, ascending, at most 4
  */
 export function affectedSegments(index, segments, closed) {
+  /** @type {number[]} */
   const out = [];
   for (let k = index - 2; k <= index + 1; k++) {
     const j = closed ? ((k % segments) + segments) % segments : k;
