@@ -1,19 +1,30 @@
+import { orList } from '../spline/resolveOptions.js';
 import { show, UserError, valueOf } from '../state/userError.js';
 /**
- * The car's settings and their defaults, in one place (the UI reads its sliders from here).
- * Speed in CSS px per second of screen time; size is the car's length in CSS px.
+ * Every car setting, one row each: the one table that CAR_DEFAULTS, validateCarSettings and the
+ * car panel read. Speed in CSS px per second of screen time; size is the car's length in CSS px.
+ * `label` is the i18n key of the control's label, `step` the slider's step.
+ * @typedef {{ key: string, type: 'number' | 'enum', default: number | string, min?: number, max?: number,
+ *   step?: number, values?: readonly string[], label: string }} CarSettingRow
+ * @type {readonly CarSettingRow[]}
  */
-export const CAR_DEFAULTS = Object.freeze({
-  speed: 200,
-  loop: /** @type {'once' | 'loop' | 'pingpong'} */ ('loop'),
-  mode: /** @type {'arc' | 'lab'} */ ('arc'),
-  size: 48,
-});
+export const CAR_SETTINGS = Object.freeze([
+  Object.freeze({ key: 'speed', type: 'number', default: 200, min: 10, max: 1000, step: 10, label: 'car.speed' }),
+  // What happens at the end of the path.
+  Object.freeze({ key: 'loop', type: 'enum', default: 'loop', values: ['once', 'loop', 'pingpong'], label: 'car.loop' }),
+  // By arc length, or the lab's N samples per frame.
+  Object.freeze({ key: 'mode', type: 'enum', default: 'arc', values: ['arc', 'lab'], label: 'car.mode' }),
+  Object.freeze({ key: 'size', type: 'number', default: 48, min: 16, max: 160, step: 2, label: 'car.size' }),
+]);
 
-export const CAR_LIMITS = Object.freeze({
-  speed: Object.freeze({ min: 10, max: 1000 }),
-  size: Object.freeze({ min: 16, max: 160 }),
-});
+/** The rows by key. @type {Readonly<Record<string, CarSettingRow>>} */
+export const CAR_SETTING = Object.freeze(Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, r])));
+
+export const CAR_DEFAULTS = Object.freeze(
+  /** @type {{ speed: number, loop: 'once' | 'loop' | 'pingpong', mode: 'arc' | 'lab', size: number }} */ (
+    Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, r.default]))
+  ),
+);
 
 /** Longest step the car takes, in s: a hidden tab or a debugger pause must not make it jump. */
 export const MAX_DT = 0.1;
@@ -50,35 +61,32 @@ export function createCar(settings = {}) {
  * @throws {Error} naming the setting and the value
  */
 export function validateCarSettings(value) {
-  /** @type {Partial<Car>} */
+  /** @type {Record<string, unknown>} */
   const out = {};
-  if (value.speed !== undefined) out.speed = inRange(value.speed, 'speed', CAR_LIMITS.speed);
-  if (value.size !== undefined) out.size = inRange(value.size, 'size', CAR_LIMITS.size);
-  if (value.loop !== undefined) {
-    if (value.loop !== 'once' && value.loop !== 'loop' && value.loop !== 'pingpong') {
+  for (const row of CAR_SETTINGS) {
+    const v = value[row.key];
+    if (v === undefined) continue;
+    if (row.type === 'number') out[row.key] = inRange(v, row);
+    else if (!(row.values ?? []).includes(/** @type {string} */ (v))) {
+      const list = (row.values ?? []).map((x) => show(x));
       throw new UserError(
-        'car.loop',
-        { got: valueOf(value.loop) },
-        `loop must be "once", "loop" or "pingpong", got ${show(value.loop)}`,
+        'option.notOneOf',
+        { name: row.key, label: row.label, values: (row.values ?? []).join('|'), got: valueOf(v) },
+        `${row.key} must be ${orList(list)}, got ${show(v)}`,
       );
-    }
-    out.loop = value.loop;
+    } else out[row.key] = v;
   }
-  if (value.mode !== undefined) {
-    if (value.mode !== 'arc' && value.mode !== 'lab')
-      throw new UserError('car.mode', { got: valueOf(value.mode) }, `mode must be "arc" or "lab", got ${show(value.mode)}`);
-    out.mode = value.mode;
-  }
-  return out;
+  return /** @type {Partial<Car>} */ (out);
 }
 
-/** @param {unknown} v @param {string} name @param {{min: number, max: number}} range */
-function inRange(v, name, range) {
-  if (typeof v !== 'number' || !Number.isFinite(v) || v < range.min || v > range.max) {
+/** @param {unknown} v @param {CarSettingRow} row */
+function inRange(v, row) {
+  const { key: name, min = -Infinity, max = Infinity } = row;
+  if (typeof v !== 'number' || !Number.isFinite(v) || v < min || v > max) {
     throw new UserError(
       'number.outOfRange',
-      { name, min: range.min, max: range.max, value: valueOf(v) },
-      `${name} must be a number in [${range.min}, ${range.max}], got ${show(v)}`,
+      { name, label: row.label, min, max, value: valueOf(v) },
+      `${name} must be a number in [${min}, ${max}], got ${show(v)}`,
     );
   }
   return v;

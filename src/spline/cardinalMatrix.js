@@ -11,20 +11,44 @@
  * The tangents it encodes are P′(0) = s·(p_{k+1} − p_{k−1}) and P′(1) = s·(p_{k+2} − p_k).
  * (The lab's code fed the slider value in as s directly; that inverts the meaning of τ.)
  *
- * @param {number} tension τ, finite; [0, 1] is the meaningful range
+ * With per-knot tension a segment has a τ at each end, s₀ at p_k and s₁ at p_{k+1}; the tangents
+ * become s₀·(p_{k+1} − p_{k−1}) and s₁·(p_{k+2} − p_k), and the matrix
+ * [−s₀, 2−s₁, s₀−2, s₁,  2s₀, s₁−3, 3−2s₀, −s₁,  −s₀, 0, s₀, 0,  0, 1, 0, 0], which is M_C when s₀ = s₁.
+ *
+ * @param {number} tension τ at the segment's start (and end, by default), finite; [0, 1] is the meaningful range
+ * @param {number} [tensionEnd] τ at the segment's end, finite
+ * @param {number[]} [out] receives the 16 numbers (a new array by default)
  * @returns {number[]} [−s, 2−s, s−2, s,  2s, s−3, 3−2s, −s,  −s, 0, s, 0,  0, 1, 0, 0]
- * @throws {TypeError} when tension is not a finite number
+ * @throws {TypeError} when a tension is not a finite number
  */
-export function cardinalMatrix(tension) {
+export function cardinalMatrix(tension, tensionEnd = tension, out = new Array(16)) {
   if (typeof tension !== 'number' || !Number.isFinite(tension)) {
     throw new TypeError(`tension must be a finite number, got ${tension}`);
   }
+  if (typeof tensionEnd !== 'number' || !Number.isFinite(tensionEnd)) {
+    throw new TypeError(`tensionEnd must be a finite number, got ${tensionEnd}`);
+  }
   const s = (1 - tension) / 2;
-  // prettier-ignore
-  return [
-    -s, 2 - s, s - 2, s,
-    2 * s, s - 3, 3 - 2 * s, -s,
-    -s, 0, s, 0,
-    0, 1, 0, 0,
-  ];
+  const e = (1 - tensionEnd) / 2;
+  // Written in place, row by row: the per-knot case fills one matrix per segment.
+  out[0] = -s;
+  out[1] = 2 - e;
+  out[2] = s - 2;
+  out[3] = e;
+
+  out[4] = 2 * s;
+  out[5] = e - 3;
+  out[6] = 3 - 2 * s;
+  out[7] = -e;
+
+  out[8] = -s;
+  out[9] = 0;
+  out[10] = s;
+  out[11] = 0;
+
+  out[12] = 0;
+  out[13] = 1;
+  out[14] = 0;
+  out[15] = 0;
+  return out;
 }

@@ -1,7 +1,11 @@
 // The public API of the spline core: pure functions, plain numbers in, typed arrays out, no DOM.
 export { DEFAULTS, END_CONDITIONS, PARAMETRIZATIONS } from './defaults.js';
 export { resolveOptions } from './resolveOptions.js';
-export { readPoints } from './readPoints.js';
+export { readPoints, readKnots, NO_KNOTS } from './readPoints.js';
+export { CURVE_OPTIONS, CURVE_OPTION, KNOT_OPTIONS } from './curveOptions.js';
+export { CURVE_FAMILIES, curveFamily } from './curveFamilies.js';
+export { cardinalCoefficients } from './cardinalCoefficients.js';
+export { valueOf, formatValue, showValue } from './showValue.js';
 export { cardinalMatrix } from './cardinalMatrix.js';
 export { computeCoefficients, STRIDE } from './coefficients.js';
 export { segmentGeometry } from './geometry.js';
@@ -13,4 +17,4 @@ export { splineToBezier, coefficientsToBezier } from './splineToBezier.js';
 export { splineToSvgPath } from './splineToSvgPath.js';
 export { createPath, createPathFromSpline, updatePath } from './createPath.js';
 export { headingAt } from './heading.js';
-export { affectedSegments, moveSplinePoint, updateSamples } from './localUpdate.js';
+export { affectedSegments, moveSplinePoint, setKnotValue, updateSamples } from './localUpdate.js';

@@ -1,9 +1,19 @@
-import { describe } from './resolveOptions.js';
+import { KNOT_OPTIONS } from './curveOptions.js';
+import { showValue } from './showValue.js';
 
 /**
  * @typedef {{x: number, y: number} | [number, number] | ArrayLike<number>} PointLike
- * A control point: `{x, y}` or an `[x, y]` pair, in any unit (the app uses CSS px).
+ * A control point: `{x, y}` or an `[x, y]` pair, in any unit (the app uses CSS px). An object
+ * may carry per-knot values too, such as `{x, y, tension}` (see KNOT_OPTIONS).
  */
+
+/**
+ * @typedef {{ tension: Float64Array | null }} Knots per-knot values, one number per point, NaN
+ *   where the point has none (it uses the option); null when no point has one
+ */
+
+/** No point carries a per-knot value. @type {Readonly<Knots>} */
+export const NO_KNOTS = Object.freeze({ tension: null });
 
 /**
  * Validates control points and copies their coordinates into a flat array [x0, y0, x1, y1, …].
@@ -15,7 +25,7 @@ import { describe } from './resolveOptions.js';
  */
 export function readPoints(points, scratch) {
   if (points === null || typeof points !== 'object' || typeof points.length !== 'number') {
-    throw new TypeError(`points must be an array of {x, y} or [x, y], got ${describe(points)}`);
+    throw new TypeError(`points must be an array of {x, y} or [x, y], got ${showValue(points)}`);
   }
   const n = points.length;
   // The scratch itself when it fits exactly (the per-frame case: the same points again), a view
@@ -40,7 +50,7 @@ export function readPoints(points, scratch) {
       xName = '.x';
       yName = '.y';
     } else {
-      throw new TypeError(`points[${i}] must be {x, y} or [x, y], got ${describe(p)}`);
+      throw new TypeError(`points[${i}] must be {x, y} or [x, y], got ${showValue(p)}`);
     }
     if (typeof x !== 'number' || !Number.isFinite(x)) {
       throw new TypeError(`points[${i}]${xName} ${badNumber(x)}`);
@@ -56,5 +66,36 @@ export function readPoints(points, scratch) {
 
 /** @param {unknown} v */
 function badNumber(v) {
-  return typeof v === 'number' ? `is ${v}` : `must be a finite number, got ${describe(v)}`;
+  return typeof v === 'number' ? `is ${v}` : `must be a finite number, got ${showValue(v)}`;
+}
+
+/**
+ * Validates and copies the points' own per-knot values (KNOT_OPTIONS: today `tension`) into
+ * typed arrays, NaN where a point has none. A key no point uses stays null, so the common case
+ * allocates nothing and the coefficient code takes its fast path.
+ * @param {ArrayLike<PointLike>} points already checked by readPoints
+ * @returns {Knots} NO_KNOTS when no point has a value
+ * @throws {TypeError | RangeError} naming the point and field, e.g. `points[3].tension must be a number in [0, 1], got 2`
+ */
+export function readKnots(points) {
+  /** @type {Record<string, Float64Array | null> | null} */
+  let out = null;
+  for (const row of KNOT_OPTIONS) {
+    const { key } = row;
+    const { min, max } = /** @type {{min: number, max: number}} */ (row.limit);
+    /** @type {Float64Array | null} */
+    let values = null;
+    for (let i = 0; i < points.length; i++) {
+      const v = /** @type {Record<string, unknown>} */ (points[i])[key];
+      if (v === undefined) continue;
+      if (typeof v !== 'number' || !(v >= min && v <= max)) {
+        const Err = typeof v === 'number' && Number.isFinite(v) ? RangeError : TypeError;
+        throw new Err(`points[${i}].${key} must be a number in [${min}, ${max}], got ${showValue(v)}`);
+      }
+      if (values === null) values = new Float64Array(points.length).fill(NaN);
+      values[i] = v;
+    }
+    if (values !== null) (out ??= { ...NO_KNOTS })[key] = values;
+  }
+  return out === null ? NO_KNOTS : /** @type {Knots} */ (/** @type {unknown} */ (out));
 }

@@ -1,7 +1,10 @@
+import { CURVE_OPTIONS } from './curveOptions.js';
 import { DEFAULTS } from './defaults.js';
+import { showValue } from './showValue.js';
 
 /**
  * @typedef {object} SplineOptions
+ * @property {'cardinal'} [curve] the family (see curveFamilies.js)
  * @property {number} [tension] τ, any finite number; [0, 1] is the meaningful range.
  * @property {number} [grain] samples per segment, an integer ≥ 1.
  * @property {boolean} [closed]
@@ -11,12 +14,15 @@ import { DEFAULTS } from './defaults.js';
 
 /**
  * @typedef {object} ResolvedOptions
+ * @property {'cardinal'} curve
  * @property {number} tension
  * @property {number} grain
  * @property {boolean} closed
  * @property {'duplicate' | 'reflect'} ends
  * @property {number} alpha
  */
+
+const KEYS = CURVE_OPTIONS.map((r) => r.key);
 
 /**
  * Merges `options` over DEFAULTS and validates every value once, so the numeric code below
@@ -28,83 +34,76 @@ import { DEFAULTS } from './defaults.js';
 export function resolveOptions(options) {
   if (options === undefined || options === null) return DEFAULTS;
   // Sampling every frame passes equal options again and again: reuse the last result.
-  if (
-    last !== null &&
-    typeof options === 'object' &&
-    options.tension === last.input.tension &&
-    options.grain === last.input.grain &&
-    options.closed === last.input.closed &&
-    options.ends === last.input.ends &&
-    options.alpha === last.input.alpha
-  ) {
-    return last.resolved;
-  }
+  if (last !== null && typeof options === 'object' && sameInput(options, last.input)) return last.resolved;
   const resolved = validate(options);
-  last = {
-    input: { tension: options.tension, grain: options.grain, closed: options.closed, ends: options.ends, alpha: options.alpha },
-    resolved,
-  };
+  /** @type {Record<string, unknown>} */
+  const input = {};
+  for (const key of KEYS) input[key] = /** @type {Record<string, unknown>} */ (options)[key];
+  last = { input, resolved };
   return resolved;
 }
 
-/** @type {{ input: SplineOptions, resolved: ResolvedOptions } | null} */
+/** @type {{ input: Record<string, unknown>, resolved: ResolvedOptions } | null} */
 let last = null;
+
+/** @param {object} options @param {Record<string, unknown>} input */
+function sameInput(options, input) {
+  const o = /** @type {Record<string, unknown>} */ (options);
+  for (let i = 0; i < KEYS.length; i++) if (o[KEYS[i]] !== input[KEYS[i]]) return false;
+  return true;
+}
 
 /** @param {SplineOptions} options @returns {ResolvedOptions} */
 function validate(options) {
   if (typeof options !== 'object') {
-    throw new TypeError(`options must be an object, got ${describe(options)}`);
+    throw new TypeError(`options must be an object, got ${showValue(options)}`);
   }
-  const tension = pick(options, 'tension');
-  const grain = pick(options, 'grain');
-  const closed = pick(options, 'closed');
-  const ends = pick(options, 'ends');
-  const alpha = pick(options, 'alpha');
-
-  if (typeof tension !== 'number' || !Number.isFinite(tension)) {
-    throw new TypeError(`tension must be a finite number, got ${describe(tension)}`);
+  /** @type {Record<string, unknown>} */
+  const out = {};
+  let allDefault = true;
+  for (const row of CURVE_OPTIONS) {
+    const given = /** @type {Record<string, unknown>} */ (options)[row.key];
+    const value = given === undefined ? row.default : given;
+    checkCore(row, value);
+    out[row.key] = value;
+    if (value !== row.default) allDefault = false;
   }
-  if (typeof grain !== 'number' || !Number.isInteger(grain) || grain < 1) {
-    throw new RangeError(`grain must be an integer >= 1, got ${describe(grain)}`);
-  }
-  if (typeof closed !== 'boolean') {
-    throw new TypeError(`closed must be a boolean, got ${describe(closed)}`);
-  }
-  if (ends !== 'duplicate' && ends !== 'reflect') {
-    throw new RangeError(`ends must be 'duplicate' or 'reflect', got ${describe(ends)}`);
-  }
-  if (typeof alpha !== 'number' || !(alpha >= 0 && alpha <= 1)) {
-    throw new RangeError(`alpha must be a number in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), got ${describe(alpha)}`);
-  }
-  if (
-    tension === DEFAULTS.tension &&
-    grain === DEFAULTS.grain &&
-    closed === DEFAULTS.closed &&
-    ends === DEFAULTS.ends &&
-    alpha === DEFAULTS.alpha
-  ) {
-    return DEFAULTS;
-  }
-  return Object.freeze({ tension, grain, closed, ends, alpha });
+  return allDefault ? DEFAULTS : /** @type {ResolvedOptions} */ (Object.freeze(out));
 }
 
 /**
- * @param {object} options
- * @param {keyof typeof DEFAULTS} key
+ * Throws the core's English message when `value` is not what `row` accepts.
+ * @param {import('./curveOptions.js').CurveOptionRow} row @param {unknown} value
+ * @throws {TypeError | RangeError}
  */
-function pick(options, key) {
-  const value = /** @type {Record<string, unknown>} */ (options)[key];
-  return value === undefined ? DEFAULTS[key] : value;
+export function checkCore(row, value) {
+  const { key, core } = row;
+  const got = `got ${showValue(value)}`;
+  if (row.type === 'boolean') {
+    if (typeof value !== 'boolean') throw new TypeError(`${key} must be a boolean, ${got}`);
+  } else if (row.type === 'enum') {
+    if (!(/** @type {readonly unknown[]} */ (row.values).includes(value))) {
+      throw new RangeError(`${key} must be ${orList((row.values ?? []).map((v) => showValue(v)))}, ${got}`);
+    }
+  } else if (row.type === 'integer') {
+    const min = core?.min ?? -Infinity;
+    if (typeof value !== 'number' || !Number.isInteger(value) || value < min) {
+      throw new RangeError(`${key} must be an integer >= ${min}, ${got}`);
+    }
+  } else if (core && Number.isFinite(core.min)) {
+    if (typeof value !== 'number' || !(value >= core.min && value <= core.max)) {
+      const note = row.coreNote ? ` (${row.coreNote})` : '';
+      throw new RangeError(`${key} must be a number in [${core.min}, ${core.max}]${note}, ${got}`);
+    }
+  } else if (typeof value !== 'number' || !Number.isFinite(value)) {
+    throw new TypeError(`${key} must be a finite number, ${got}`);
+  }
 }
 
 /**
- * A short, readable rendering of a bad value for error messages.
- * @param {unknown} value
- * @returns {string}
+ * 'a', 'a or b', 'a, b or c'.
+ * @param {string[]} items
  */
-export function describe(value) {
-  if (typeof value === 'string') return `'${value.length > 40 ? value.slice(0, 40) + '…' : value}'`;
-  if (typeof value === 'number' || typeof value === 'boolean' || value == null) return String(value);
-  if (Array.isArray(value)) return `an array of length ${value.length}`;
-  return `a ${typeof value}`;
+export function orList(items) {
+  return items.length <= 1 ? items.join('') : `${items.slice(0, -1).join(', ')} or ${items[items.length - 1]}`;
 }

@@ -1,5 +1,5 @@
 import { computeCoefficients, STRIDE } from './coefficients.js';
-import { readPoints } from './readPoints.js';
+import { readKnots, readPoints } from './readPoints.js';
 import { resolveOptions } from './resolveOptions.js';
 import { isClosed, segmentCount } from './segmentCount.js';
 
@@ -27,7 +27,8 @@ export function sampleCount(n, options) {
  * segment, then adds the final point: the last control point of an open curve (which the lab's
  * loop left out), or the first point again on a closed one.
  *
- * @param {ArrayLike<import('./readPoints.js').PointLike>} points control points, never mutated
+ * @param {ArrayLike<import('./readPoints.js').PointLike>} points control points, never mutated;
+ *   `{x, y, tension}` gives that knot its own τ
  * @param {import('./resolveOptions.js').SplineOptions} [options] see DEFAULTS
  * @param {Float64Array} [out] filled and returned as a subarray view when large enough
  * @returns {Float64Array} [x0, y0, x1, y1, …], sampleCount(n, options) points
@@ -49,20 +50,20 @@ export function sampleSpline(points, options, out) {
     target[1] = xy[1];
     return target;
   }
-  sampleInBlocks(xy, opts, target, segmentCount(n, opts.closed));
+  sampleInBlocks(xy, opts, target, segmentCount(n, opts.closed), readKnots(points));
   finishSamples(xy, opts.closed, target);
   return target;
 }
 
 /**
  * @param {Float64Array} xy @param {import('./resolveOptions.js').ResolvedOptions} opts
- * @param {Float64Array} target @param {number} segments
+ * @param {Float64Array} target @param {number} segments @param {import('./readPoints.js').Knots} knots
  */
-function sampleInBlocks(xy, opts, target, segments) {
+function sampleInBlocks(xy, opts, target, segments, knots) {
   const grain = opts.grain;
   for (let first = 0; first < segments; first += BLOCK) {
     const last = Math.min(segments, first + BLOCK) - 1;
-    computeCoefficients(xy, opts, block, first, last, first);
+    computeCoefficients(xy, opts, block, first, last, first, knots);
     writeSamples(block, grain, target, first, last, first);
   }
 }

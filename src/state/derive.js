@@ -1,5 +1,8 @@
 import {
   buildSpline,
+  CURVE_OPTIONS,
+  KNOT_OPTIONS,
+  setKnotValue,
   coefficientsToBezier,
   createPathFromSpline,
   moveSplinePoint,
@@ -24,8 +27,8 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
  */
 
 /**
- * Keeps the derived data in step with the state. A move of one point updates only the
- * segments it influences; anything else rebuilds. There is no "needs update" flag to forget:
+ * Keeps the derived data in step with the state. A move of one point, or a change of one
+ * point's own τ, updates only the segments it influences; anything else rebuilds. There is no "needs update" flag to forget:
  * the result is always computed from the state it is given.
  * @returns {(state: import('./store.js').State, change?: import('./store.js').Change) => Derived}
  */
@@ -37,13 +40,12 @@ export function createDeriver() {
   return function derive(state, change) {
     const { doc, view } = state;
     if (last && last.doc === doc && lastCompare === view.compare) return last;
-    if (last && change?.kind === 'move' && onlyMoved(last.doc, doc, change.index) && lastCompare === view.compare) {
-      const p = doc.points[change.index];
-      const changed = moveSplinePoint(last.spline, change.index, p.x, p.y);
-      updateSamples(last.samples, last.spline, changed);
-      coefficientsToBezier(last.spline, last.bezier, changed);
-      updatePath(last.path, changed);
-      last = { ...last, doc, changed, ghosts: view.compare ? ghosts(doc) : null };
+    const local = last && lastCompare === view.compare && change ? localChange(last, doc, change) : null;
+    if (last && local) {
+      updateSamples(last.samples, last.spline, local);
+      coefficientsToBezier(last.spline, last.bezier, local);
+      updatePath(last.path, local);
+      last = { ...last, doc, changed: local, ghosts: view.compare ? ghosts(doc) : null };
       return last;
     }
     const spline = buildSpline(doc.points, doc);
@@ -62,23 +64,38 @@ export function createDeriver() {
 }
 
 /**
- * True when `next` differs from `prev` in the position of point `index` alone (the derived
- * data may have skipped states, so this is checked, not assumed; points are shared frozen
- * objects, so comparing references is enough and cheap).
- * @param {import('./document.js').Doc} prev @param {import('./document.js').Doc} next
- * @param {number} index
+ * The segments to update in place when `next` differs from the derived data's document only in
+ * what `change` says (one point's position, or one point's own value), else null for a
+ * rebuild. The derived data may have skipped states, so this is checked, not assumed; points
+ * are shared frozen objects, so comparing references is enough and cheap.
+ * @param {Derived} last @param {import('./document.js').Doc} next @param {import('./store.js').Change} change
+ * @returns {number[] | null}
  */
-function onlyMoved(prev, next, index) {
-  if (prev.points.length !== next.points.length) return false;
-  for (let i = 0; i < next.points.length; i++) if (i !== index && prev.points[i] !== next.points[i]) return false;
-  return (
-    prev.tension === next.tension &&
-    prev.grain === next.grain &&
-    prev.closed === next.closed &&
-    prev.ends === next.ends &&
-    prev.alpha === next.alpha
+function localChange(last, next, change) {
+  if (change.kind !== 'move' && change.kind !== 'knot') return null;
+  const prev = last.doc;
+  const { index } = change;
+  if (prev.points.length !== next.points.length || index >= next.points.length) return null;
+  for (let i = 0; i < next.points.length; i++) if (i !== index && prev.points[i] !== next.points[i]) return null;
+  for (const { key } of CURVE_OPTIONS) if (field(prev, key) !== field(next, key)) return null;
+  const p = prev.points[index];
+  const q = next.points[index];
+  if (change.kind === 'move') {
+    for (const { key } of KNOT_OPTIONS) if (field(p, key) !== field(q, key)) return null;
+    return moveSplinePoint(last.spline, index, q.x, q.y);
+  }
+  if (p.x !== q.x || p.y !== q.y) return null;
+  for (const { key } of KNOT_OPTIONS) if (key !== change.key && field(p, key) !== field(q, key)) return null;
+  return setKnotValue(
+    last.spline,
+    index,
+    /** @type {'tension'} */ (change.key),
+    /** @type {number | undefined} */ (field(q, change.key)),
   );
 }
+
+/** @param {object} o @param {string} key */
+const field = (o, key) => /** @type {Record<string, unknown>} */ (o)[key];
 
 /** @param {import('./document.js').Doc} doc */
 function ghosts(doc) {

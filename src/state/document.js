@@ -1,20 +1,27 @@
-import { DEFAULTS, PARAMETRIZATIONS } from '../spline/index.js';
+import { CURVE_OPTIONS, DEFAULTS, KNOT_OPTIONS } from '../spline/index.js';
+import { orList } from '../spline/resolveOptions.js';
 import { LIMITS } from './limits.js';
 import { show, UserError, valueOf } from './userError.js';
+import { VIEW_OPTIONS } from './viewOptions.js';
 
 /**
  * Format tag and version of saved and exported work; bump the version on any schema change,
  * and keep reading the older ones. 2: the view gained showNumbers (version 1 files open with
- * its default).
+ * its default). 3: the curve family (`curve`) and points' own values (`{x, y, tension}`);
+ * older files have neither, and open as the Cardinal curve with the global τ everywhere.
  */
 export const FORMAT = 'cardinal-path-studio';
-export const VERSION = 2;
+export const VERSION = 3;
 /** Versions this app reads. */
-export const READS_VERSIONS = Object.freeze([1, 2]);
+export const READS_VERSIONS = Object.freeze([1, 2, 3]);
 
 /**
+ * @typedef {{x: number, y: number, tension?: number}} DocPoint a control point in CSS px of the
+ *   canvas, with its own τ ∈ [0, 1] when it has one (see KNOT_OPTIONS)
+ *
  * @typedef {object} Doc the undoable part of the state: the curve and its settings
- * @property {ReadonlyArray<Readonly<{x: number, y: number}>>} points CSS px of the canvas
+ * @property {ReadonlyArray<Readonly<DocPoint>>} points
+ * @property {'cardinal'} curve the family (since version 3)
  * @property {number} tension τ ∈ [0, 1]
  * @property {number} grain integer ∈ [1, 100]
  * @property {boolean} closed
@@ -36,34 +43,31 @@ export const READS_VERSIONS = Object.freeze([1, 2]);
  */
 
 /** @type {Readonly<View>} */
-export const DEFAULT_VIEW = Object.freeze({
-  showSamples: false,
-  showPolygon: true,
-  showTangents: false,
-  showHandles: false,
-  showPhantoms: false,
-  drawMode: 'exact',
-  compare: false,
-  showCar: true,
-  showNumbers: false,
-});
+export const DEFAULT_VIEW = Object.freeze(/** @type {View} */ (Object.fromEntries(VIEW_OPTIONS.map((r) => [r.key, r.default]))));
 
-/** @param {ReadonlyArray<{x: number, y: number}>} points @returns {Doc} */
+/** @param {ReadonlyArray<DocPoint>} points @param {Partial<Doc>} [settings] @returns {Doc} */
 export function makeDoc(points, settings = {}) {
-  return freezeDoc({
-    points,
-    tension: DEFAULTS.tension,
-    grain: DEFAULTS.grain,
-    closed: DEFAULTS.closed,
-    ends: DEFAULTS.ends,
-    alpha: DEFAULTS.alpha,
-    ...settings,
-  });
+  return freezeDoc(/** @type {Doc} */ ({ points, ...DEFAULTS, ...settings }));
 }
 
 /** @param {Doc} doc @returns {Doc} */
 function freezeDoc(doc) {
-  return Object.freeze({ ...doc, points: Object.freeze(doc.points.map((p) => Object.freeze({ x: p.x, y: p.y }))) });
+  return Object.freeze({ ...doc, points: Object.freeze(doc.points.map(docPoint)) });
+}
+
+/**
+ * A frozen copy of a point: x, y and its own values, nothing else.
+ * @param {Readonly<DocPoint>} p
+ * @returns {Readonly<DocPoint>}
+ */
+export function docPoint(p) {
+  /** @type {DocPoint} */
+  const out = { x: p.x, y: p.y };
+  for (const { key } of KNOT_OPTIONS) {
+    const v = /** @type {Record<string, unknown>} */ (p)[key];
+    if (v !== undefined) /** @type {Record<string, unknown>} */ (out)[key] = v;
+  }
+  return Object.freeze(out);
 }
 
 /**
@@ -94,31 +98,20 @@ export function validateDoc(value) {
     if (Array.isArray(p) && p.length === 2) [x, y] = p;
     else if (isPlainObject(p)) ({ x, y } = /** @type {{x: unknown, y: unknown}} */ (p));
     else throw new UserError('point.notPoint', { index: i, got: valueOf(p) }, `points[${i}] must be {x, y}, got ${show(p)}`);
-    return { x: coordinate(x, `points[${i}].x`), y: coordinate(y, `points[${i}].y`) };
+    /** @type {DocPoint} */
+    const point = { x: coordinate(x, `points[${i}].x`), y: coordinate(y, `points[${i}].y`) };
+    for (const row of KNOT_OPTIONS) {
+      const own = Array.isArray(p) ? undefined : /** @type {Record<string, unknown>} */ (p)[row.key];
+      if (own !== undefined)
+        /** @type {Record<string, unknown>} */ (point)[row.key] = option(row, own, `points[${i}].${row.key}`);
+    }
+    return point;
   });
-  const tension = number(v.tension ?? DEFAULTS.tension, 'tension', LIMITS.tension.min, LIMITS.tension.max);
-  // Whole first: for 0.5 "a whole number" is the real problem, not the range.
-  if (typeof v.grain === 'number' && Number.isFinite(v.grain) && !Number.isInteger(v.grain)) {
-    throw new UserError('grain.notWhole', { got: valueOf(v.grain) }, `grain must be a whole number, got ${show(v.grain)}`);
-  }
-  const grain = number(v.grain ?? DEFAULTS.grain, 'grain', LIMITS.grain.min, LIMITS.grain.max);
-  const closed = v.closed ?? DEFAULTS.closed;
-  if (typeof closed !== 'boolean') {
-    throw new UserError('closed.notBoolean', { got: valueOf(closed) }, `closed must be true or false, got ${show(closed)}`);
-  }
-  const ends = v.ends ?? DEFAULTS.ends;
-  if (ends !== 'duplicate' && ends !== 'reflect') {
-    throw new UserError('ends.invalid', { got: valueOf(ends) }, `ends must be "duplicate" or "reflect", got ${show(ends)}`);
-  }
-  const alpha = v.alpha ?? DEFAULTS.alpha;
-  if (!(/** @type {number[]} */ (Object.values(PARAMETRIZATIONS)).includes(/** @type {number} */ (alpha)))) {
-    throw new UserError(
-      'alpha.invalid',
-      { got: valueOf(alpha) },
-      `alpha must be 0 (uniform), 0.5 (centripetal) or 1 (chordal), got ${show(alpha)}`,
-    );
-  }
-  const segments = closed && clean.length >= 3 ? clean.length : Math.max(0, clean.length - 1);
+  /** @type {Record<string, unknown>} */
+  const settings = {};
+  for (const row of CURVE_OPTIONS) settings[row.key] = option(row, v[row.key] ?? row.default, row.key);
+  const grain = /** @type {number} */ (settings.grain);
+  const segments = settings.closed && clean.length >= 3 ? clean.length : Math.max(0, clean.length - 1);
   const samples = segments * grain + 1;
   if (samples > LIMITS.maxSamples) {
     throw new UserError(
@@ -127,7 +120,46 @@ export function validateDoc(value) {
       `${clean.length} points at grain ${grain} make ${samples} samples, the limit is ${LIMITS.maxSamples}`,
     );
   }
-  return freezeDoc({ points: clean, tension, grain, closed, ends, alpha: /** @type {number} */ (alpha) });
+  return freezeDoc(/** @type {Doc} */ (/** @type {unknown} */ ({ points: clean, ...settings })));
+}
+
+/**
+ * Checks one option's value against its row (the editor's limits, not the core's wider ones).
+ * @param {import('../spline/curveOptions.js').CurveOptionRow} row
+ * @param {unknown} v @param {string} name where it is, for the message: 'grain', 'points[3].tension'
+ */
+function option(row, v, name) {
+  if (row.type === 'boolean') {
+    if (typeof v !== 'boolean') {
+      throw new UserError(
+        'option.notBoolean',
+        { name, label: row.label, got: valueOf(v) },
+        `${name} must be true or false, got ${show(v)}`,
+      );
+    }
+    return v;
+  }
+  if (row.type === 'integer' && typeof v === 'number' && Number.isFinite(v) && !Number.isInteger(v)) {
+    // Whole first: for 0.5 "a whole number" is the real problem, not the range.
+    throw new UserError(
+      'option.notWhole',
+      { name, label: row.label, got: valueOf(v) },
+      `${name} must be a whole number, got ${show(v)}`,
+    );
+  }
+  if (row.values) {
+    if (!row.values.includes(/** @type {string | number} */ (v))) {
+      const list = row.values.map((x) => (row.valueNotes ? `${x} (${row.valueNotes[x]})` : show(x)));
+      throw new UserError(
+        'option.notOneOf',
+        { name, label: row.label, values: row.values.join('|'), got: valueOf(v) },
+        `${name} must be ${orList(list)}, got ${show(v)}`,
+      );
+    }
+    return v;
+  }
+  const { min, max } = /** @type {{min: number, max: number}} */ (row.limit);
+  return number(v, name, min, max, row.label);
 }
 
 /**
@@ -137,10 +169,23 @@ export function validateDoc(value) {
 export function sameDoc(a, b) {
   if (a === b) return true;
   if (a.points.length !== b.points.length) return false;
-  for (const key of /** @type {(keyof Doc)[]} */ (['tension', 'grain', 'closed', 'ends', 'alpha'])) {
-    if (a[key] !== b[key]) return false;
+  for (const { key } of CURVE_OPTIONS) {
+    if (/** @type {Record<string, unknown>} */ (a)[key] !== /** @type {Record<string, unknown>} */ (b)[key]) return false;
   }
-  return a.points.every((p, i) => p.x === b.points[i].x && p.y === b.points[i].y);
+  return a.points.every((p, i) => samePoint(p, b.points[i]));
+}
+
+/**
+ * The same position and the same own values.
+ * @param {Readonly<DocPoint>} p @param {Readonly<DocPoint>} q
+ */
+export function samePoint(p, q) {
+  if (p === q) return true;
+  if (p.x !== q.x || p.y !== q.y) return false;
+  for (const { key } of KNOT_OPTIONS) {
+    if (/** @type {Record<string, unknown>} */ (p)[key] !== /** @type {Record<string, unknown>} */ (q)[key]) return false;
+  }
+  return true;
 }
 
 /**
@@ -151,13 +196,10 @@ export function validateView(value) {
   const out = { ...DEFAULT_VIEW };
   if (!isPlainObject(value)) return out;
   const v = /** @type {Record<string, unknown>} */ (value);
-  for (const key of /** @type {(keyof View)[]} */ (Object.keys(DEFAULT_VIEW))) {
-    const given = v[key];
-    if (key === 'drawMode') {
-      if (given === 'exact' || given === 'polyline') out.drawMode = given;
-    } else if (typeof given === 'boolean') {
-      /** @type {Record<string, unknown>} */ (out)[key] = given;
-    }
+  for (const row of VIEW_OPTIONS) {
+    const given = v[row.key];
+    const ok = row.type === 'boolean' ? typeof given === 'boolean' : (row.values ?? []).includes(/** @type {string} */ (given));
+    if (ok) /** @type {Record<string, unknown>} */ (out)[row.key] = given;
   }
   return Object.freeze(out);
 }
@@ -170,12 +212,8 @@ export function serialize(doc, view) {
   return {
     format: FORMAT,
     version: VERSION,
-    points: doc.points.map((p) => ({ x: p.x, y: p.y })),
-    tension: doc.tension,
-    grain: doc.grain,
-    closed: doc.closed,
-    ends: doc.ends,
-    alpha: doc.alpha,
+    points: doc.points.map((p) => ({ ...docPoint(p) })),
+    ...Object.fromEntries(CURVE_OPTIONS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (doc)[r.key]])),
     view: { ...view },
   };
 }
@@ -208,7 +246,7 @@ export function deserialize(value) {
     throw new UserError(
       newer ? 'file.newerVersion' : 'file.badVersion',
       { version: valueOf(v.version), reads },
-      `${newer ? 'made by a newer version of the app: ' : ''}unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.join(' and ')}`,
+      `${newer ? 'made by a newer version of the app: ' : ''}unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.slice(0, -1).join(', ')} and ${READS_VERSIONS[READS_VERSIONS.length - 1]}`,
     );
   }
   return { doc: validateDoc(v), view: validateView(v.view) };
@@ -229,13 +267,20 @@ function coordinate(v, where) {
   return v;
 }
 
-/** @param {unknown} v @param {string} name @param {number} min @param {number} max */
-function number(v, name, min, max) {
+/**
+ * @param {unknown} v @param {string} name @param {number} min @param {number} max
+ * @param {string} label i18n key of the option's label, for the translated message
+ */
+function number(v, name, min, max, label) {
   if (typeof v !== 'number' || !Number.isFinite(v)) {
-    throw new UserError('number.notNumber', { name, got: valueOf(v) }, `${name} must be a number, got ${show(v)}`);
+    throw new UserError('number.notNumber', { name, label, got: valueOf(v) }, `${name} must be a number, got ${show(v)}`);
   }
   if (v < min || v > max) {
-    throw new UserError('number.outOfRange', { name, min, max, value: v }, `${name} must be in [${min}, ${max}], got ${v}`);
+    throw new UserError(
+      'number.outOfRange',
+      { name, label, min, max, value: v },
+      `${name} must be in [${min}, ${max}], got ${v}`,
+    );
   }
   return v;
 }

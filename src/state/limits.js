@@ -10,4 +10,6 @@ export const LIMITS = Object.freeze({
   grain: Object.freeze({ min: 1, max: 100 }),
   tension: Object.freeze({ min: 0, max: 1 }),
   maxImportBytes: 5 * 1024 * 1024,
+  // Longest share-link data read, in characters: far above the 20 000-point limit's ~400 kB.
+  maxLinkChars: 4 * 1024 * 1024,
 });

@@ -1,27 +1,38 @@
-import { UserError } from './userError.js';
+import { CURVE_OPTIONS, KNOT_OPTIONS } from '../spline/index.js';
 import { validateDoc } from './document.js';
-
-/** Longest share-link data read, in characters: far above the 20 000-point limit's ~400 kB. */
-const MAX_LINK_CHARS = 4 * 1024 * 1024;
+import { LIMITS } from './limits.js';
+import { UserError } from './userError.js';
 
 /** The URL hash prefix of a share link: #path=<base64url of a compact JSON>. */
 export const SHARE_PREFIX = '#path=';
 
 /**
+ * The compact form's version. 1: points and the five Cardinal options. 2: the curve family
+ * (`f`) and the points' own values (`k` + the option's share key: `kt` = [index, τ, index, τ, …]).
+ * Both are read; a link from a newer app is refused as such.
+ */
+const LINK_VERSION = 2;
+
+/**
  * The document as a URL hash. Coordinates are rounded to 0.01 px, far below what the eye sees.
+ * Every option of the table (curveOptions.js) travels under its short `share` key.
  * @param {import('./document.js').Doc} doc
  * @returns {string} '#path=…'
  */
 export function encodeShare(doc) {
-  const compact = {
-    v: 1,
-    p: doc.points.flatMap((q) => [round(q.x), round(q.y)]),
-    t: doc.tension,
-    g: doc.grain,
-    c: doc.closed ? 1 : 0,
-    e: doc.ends === 'reflect' ? 'r' : 'd',
-    a: doc.alpha,
-  };
+  /** @type {Record<string, unknown>} */
+  const compact = { v: LINK_VERSION, p: doc.points.flatMap((q) => [round(q.x), round(q.y)]) };
+  for (const row of CURVE_OPTIONS) {
+    const value = /** @type {Record<string, unknown>} */ (doc)[row.key];
+    compact[row.share] = row.type === 'boolean' ? (value ? 1 : 0) : (row.shareCodes?.[String(value)] ?? value);
+  }
+  for (const row of KNOT_OPTIONS) {
+    const own = doc.points.flatMap((q, i) => {
+      const v = /** @type {Record<string, unknown>} */ (q)[row.key];
+      return v === undefined ? [] : [i, v];
+    });
+    if (own.length > 0) compact[`k${row.share}`] = own;
+  }
   return SHARE_PREFIX + base64url(JSON.stringify(compact));
 }
 
@@ -34,28 +45,47 @@ export function encodeShare(doc) {
 export function decodeShare(hash) {
   if (!hash.startsWith(SHARE_PREFIX)) return null;
   const data = hash.slice(SHARE_PREFIX.length);
-  if (data.length > MAX_LINK_CHARS) throw new UserError('link.tooLong', {}, 'the link is too long');
+  if (data.length > LIMITS.maxLinkChars) throw new UserError('link.tooLong', {}, 'the link is too long');
   let value;
   try {
     value = JSON.parse(fromBase64url(data));
   } catch {
     throw new UserError('link.damaged', {}, 'the link is damaged (not valid data)');
   }
-  if (!value || typeof value !== 'object' || value.v !== 1) {
+  if (value && typeof value === 'object' && typeof value.v === 'number' && value.v > LINK_VERSION) {
+    throw new UserError('link.newerVersion', {}, 'the link was made by a newer version of the app');
+  }
+  if (!value || typeof value !== 'object' || (value.v !== 1 && value.v !== 2)) {
     throw new UserError('link.otherVersion', {}, 'the link is from another version');
   }
   if (!Array.isArray(value.p) || value.p.length % 2 !== 0)
     throw new UserError('link.badPoints', {}, "the link's points are damaged");
+  /** @type {Record<string, unknown>[]} */
   const points = [];
   for (let i = 0; i < value.p.length; i += 2) points.push({ x: value.p[i], y: value.p[i + 1] });
-  return validateDoc({
-    points,
-    tension: value.t,
-    grain: value.g,
-    closed: value.c === 1,
-    ends: value.e === 'r' ? 'reflect' : value.e === 'd' ? 'duplicate' : value.e,
-    alpha: value.a,
-  });
+  for (const row of KNOT_OPTIONS) readOwn(value[`k${row.share}`], row.key, points);
+  /** @type {Record<string, unknown>} */
+  const doc = { points };
+  for (const row of CURVE_OPTIONS) {
+    const v = value[row.share];
+    const code = row.shareCodes && Object.entries(row.shareCodes).find(([, c]) => c === v);
+    doc[row.key] = row.type === 'boolean' ? v === 1 : code ? code[0] : v;
+  }
+  return validateDoc(doc);
+}
+
+/**
+ * Puts a link's [index, value, …] list onto its points; validateDoc then checks the values.
+ * @param {unknown} list @param {string} key @param {Record<string, unknown>[]} points
+ */
+function readOwn(list, key, points) {
+  if (list === undefined) return;
+  if (!Array.isArray(list) || list.length % 2 !== 0) throw new UserError('link.badPoints', {}, "the link's points are damaged");
+  for (let j = 0; j < list.length; j += 2) {
+    const point = Number.isInteger(list[j]) ? points[list[j]] : undefined;
+    if (!point) throw new UserError('link.badPoints', {}, "the link's points are damaged");
+    point[key] = list[j + 1];
+  }
 }
 
 /** @param {number} v */

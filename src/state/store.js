@@ -1,4 +1,5 @@
 import { createCar, validateCarSettings } from '../car/carState.js';
+import { CURVE_OPTION } from '../spline/index.js';
 import { DEFAULT_VIEW, validateDoc } from './document.js';
 import { LIMITS } from './limits.js';
 import { UserError, valueOf } from './userError.js';
@@ -14,9 +15,10 @@ import { UserError, valueOf } from './userError.js';
  * @property {number} hoverSegment segment under the pointer, −1 for none
  * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
- * @typedef {{ kind: 'move', index: number } | { kind: 'doc', via?: 'undo' | 'redo' } | { kind: 'view' } | { kind: 'ui' }
- *   | { kind: 'car' } | { kind: 'carSettings' }} Change
- *   what an action changed: 'move' lets derived data update locally, 'doc' needs a rebuild,
+ * @typedef {{ kind: 'move', index: number } | { kind: 'knot', index: number, key: string }
+ *   | { kind: 'doc', via?: 'undo' | 'redo' } | { kind: 'view' } | { kind: 'ui' } | { kind: 'car' } | { kind: 'carSettings' }} Change
+ *   what an action changed: 'move' and 'knot' (one point's own value) let derived data update
+ *   locally, 'doc' needs a rebuild,
  *   'car' is the car moving, 'carSettings' its speed, size, loop or mode
  */
 
@@ -141,8 +143,31 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       const old = state.doc.points[index];
       if (old.x === x && old.y === y) return;
       const points = [...state.doc.points];
-      points[index] = point(x, y);
+      // The point keeps its own values (its τ) where it goes.
+      points[index] = Object.freeze({ ...old, ...point(x, y) });
       edit(withDoc({ points }), { kind: 'move', index }, mergeKey);
+    },
+
+    /**
+     * Gives one point its own value of a per-knot option (its τ), or takes it away so that it
+     * uses the curve's again. Validated as an import would be; a slider drag merges into one step.
+     * @param {number} index @param {string} key a per-knot option (see KNOT_OPTIONS)
+     * @param {unknown} value in the option's range, or undefined for "use the curve's"
+     */
+    setPointOption(index, key, value) {
+      checkIndex(index);
+      if (!CURVE_OPTION[key]?.perKnot) {
+        throw new UserError('option.unknown', { key: valueOf(key) }, `unknown per-point setting ${key}`);
+      }
+      const old = /** @type {Record<string, unknown>} */ (state.doc.points[index]);
+      if (old[key] === value) return;
+      const { [key]: _previous, ...rest } = old;
+      const candidate = value === undefined ? rest : { ...rest, [key]: value };
+      const points = [...state.doc.points];
+      points[index] = /** @type {import('./document.js').DocPoint} */ (candidate);
+      // Checked in place, so that a refusal names the real point (points[7].tension …).
+      points[index] = validateDoc({ ...state.doc, points }).points[index];
+      edit(withDoc({ points }), { kind: 'knot', index, key }, `knot:${key}:${index}`);
     },
 
     /** @param {number} index */
@@ -160,14 +185,15 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
 
     /**
      * Sets one curve setting, validated as an import would be. Slider drags merge into one step.
-     * @param {'tension' | 'grain' | 'closed' | 'ends' | 'alpha'} key @param {unknown} value
+     * @param {string} key a row of CURVE_OPTIONS @param {unknown} value
      */
     setOption(key, value) {
-      if (!['tension', 'grain', 'closed', 'ends', 'alpha'].includes(key)) {
+      if (!CURVE_OPTION[key]) {
         throw new UserError('option.unknown', { key: valueOf(key) }, `unknown setting ${key}`);
       }
-      const next = validateDoc({ ...state.doc, [key]: value });
-      if (next[key] === state.doc[key]) return;
+      const next = /** @type {Record<string, unknown>} */ (validateDoc({ ...state.doc, [key]: value }));
+      const doc = /** @type {Record<string, unknown>} */ (state.doc);
+      if (next[key] === doc[key]) return;
       edit(Object.freeze({ ...state.doc, [key]: next[key] }), { kind: 'doc' }, `option:${key}`);
     },
 

@@ -1,4 +1,4 @@
-import { CAR_LIMITS } from '../car/carState.js';
+import { CAR_SETTING } from '../car/carState.js';
 import { labSamplesPerFrame } from '../car/labStepping.js';
 import { h } from './dom.js';
 
@@ -22,27 +22,29 @@ export function createCarPanel(t, on) {
   const reset = h('button', { type: 'button', 'data-action': 'reset', text: t('car.reset') });
   reset.addEventListener('click', on.reset);
 
-  /** @param {'loop' | 'mode'} key @param {string[]} options */
-  const choice = (key, options) => {
+  // Ranges, steps and choices come from the settings table (carState.js).
+  /** @param {'loop' | 'mode'} key */
+  const choice = (key) => {
     const select = h(
       'select',
       { id: `car-${key}` },
-      options.map((o) => h('option', { value: o, text: t(`car.${key}.${o}`) })),
+      (CAR_SETTING[key].values ?? []).map((o) => h('option', { value: o, text: t(`car.${key}.${o}`) })),
     );
     select.addEventListener('change', () => on.setCar({ [key]: select.value }));
     return select;
   };
-  const loop = choice('loop', ['once', 'loop', 'pingpong']);
-  const mode = choice('mode', ['arc', 'lab']);
+  const loop = choice('loop');
+  const mode = choice('mode');
 
-  /** @param {'speed' | 'size'} key @param {number} step */
-  const slider = (key, step) => {
-    const input = h('input', { id: `car-${key}`, type: 'range', min: CAR_LIMITS[key].min, max: CAR_LIMITS[key].max, step });
+  /** @param {'speed' | 'size'} key */
+  const slider = (key) => {
+    const { min, max, step } = CAR_SETTING[key];
+    const input = h('input', { id: `car-${key}`, type: 'range', min, max, step });
     input.addEventListener('input', () => on.setCar({ [key]: Number(input.value) }));
     return input;
   };
-  const speed = slider('speed', 10);
-  const size = slider('size', 2);
+  const speed = slider('speed');
+  const size = slider('size');
   const speedOut = h('output', { for: 'car-speed', class: 'readout' });
   // The slider's meaning depends on the mode: px/s by arc length, N samples per frame in the lab's.
   const speedLabel = h('span', { 'data-speed-label': '' });
@@ -61,9 +63,9 @@ export function createCarPanel(t, on) {
     h('p', { class: 'hint', text: t('car.hint') }),
     h('div', { class: 'field' }, [h('label', { for: 'car-speed' }, [speedLabel, ' ', speedOut]), speed, modeHint]),
     h('div', { class: 'field' }, [h('label', { for: 'car-progress', text: t('car.progress') }), progress, readout]),
-    h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t('car.loop') }), loop]),
-    h('div', { class: 'field' }, [h('label', { for: 'car-mode', text: t('car.mode') }), mode]),
-    h('div', { class: 'field' }, [h('label', { for: 'car-size' }, [t('car.size'), ' ', sizeOut]), size]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t(CAR_SETTING.loop.label) }), loop]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-mode', text: t(CAR_SETTING.mode.label) }), mode]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-size' }, [t(CAR_SETTING.size.label), ' ', sizeOut]), size]),
     h('div', { class: 'field' }, [plot]),
   ]);
 

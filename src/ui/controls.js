@@ -1,39 +1,85 @@
-import { LIMITS } from '../state/limits.js';
+import { CURVE_OPTIONS, KNOT_OPTIONS } from '../spline/index.js';
+import { VIEW_OPTIONS } from '../state/viewOptions.js';
 
 /**
- * The control panel as data: one row per control. Adding a control is adding a row.
- * `scope` says which part of the state it edits: 'doc' (undoable curve settings) or 'view';
- * `help` names a short explanation (a "?" beside the label) for a term a student meets here.
- * @typedef {{ key: string, scope: 'doc' | 'view', min: number, max: number, step: number, digits: number,
- *   hint?: string, help?: string }} SliderRow
- * @typedef {{ key: string, scope: 'doc' | 'view', options: readonly (string | number)[], help?: string }} ChoiceRow
- * @typedef {{ key: string, scope: 'doc' | 'view', label: string, help?: string, minPoints?: number,
- *   disabledHint?: string }} ToggleRow
+ * The panel's controls as data, read from the option tables (src/spline/curveOptions.js,
+ * src/state/viewOptions.js): one row per control, each with its section and its order there.
+ * The panel groups rows by section and sorts them by order; it never places them by index.
+ * Adding an option to a table adds its control here by itself.
+ *
+ * `scope` says what a row edits: 'doc' (an undoable curve setting), 'view' (a display setting)
+ * or 'knot' (the selected point's own value of a per-knot option).
+ * @typedef {object} ControlRow
+ * @property {string} key
+ * @property {'doc' | 'view' | 'knot'} scope
+ * @property {'slider' | 'select' | 'checkbox' | 'knot'} kind
+ * @property {string} section 'curve', 'show', …
+ * @property {number} order
+ * @property {string} label i18n key
+ * @property {string} [hint] i18n key
+ * @property {string} [help] i18n key of a "?" explanation
+ * @property {number} [min] @property {number} [max] @property {number} [step] @property {number} [digits]
+ * @property {readonly (string | number)[]} [values] a select's values; their names are `<key>.<value>`
+ * @property {number} [minPoints] below this many points the control does not act, and says why
+ * @property {string} [disabledHint] i18n key of that reason
  */
 
-/** @type {readonly SliderRow[]} */
-export const SLIDERS = Object.freeze([
-  { key: 'tension', scope: 'doc', min: LIMITS.tension.min, max: LIMITS.tension.max, step: 0.01, digits: 2, hint: 'tension.hint' },
-  { key: 'grain', scope: 'doc', min: LIMITS.grain.min, max: LIMITS.grain.max, step: 1, digits: 0, help: 'explain.grain' },
+/** @type {readonly ControlRow[]} */
+export const CONTROLS = Object.freeze([
+  ...CURVE_OPTIONS.map((r) =>
+    Object.freeze({
+      key: r.key,
+      scope: /** @type {const} */ ('doc'),
+      kind: r.control.kind,
+      section: r.control.section,
+      order: r.control.order,
+      label: r.label,
+      hint: r.hint,
+      help: r.help,
+      min: r.limit?.min,
+      max: r.limit?.max,
+      step: r.control.step,
+      digits: r.control.digits,
+      values: r.values,
+      minPoints: r.control.minPoints,
+      disabledHint: r.control.disabledHint,
+    }),
+  ),
+  // Right after the option it overrides: the selected point's own value.
+  ...KNOT_OPTIONS.map((r) =>
+    Object.freeze({
+      key: r.key,
+      scope: /** @type {const} */ ('knot'),
+      kind: /** @type {const} */ ('knot'),
+      section: r.control.section,
+      order: r.control.order + 5,
+      label: `knot.${r.key}.label`,
+      hint: `knot.${r.key}.hint`,
+      min: r.limit?.min,
+      max: r.limit?.max,
+      step: r.control.step,
+      digits: r.control.digits,
+    }),
+  ),
+  ...VIEW_OPTIONS.map((r) =>
+    Object.freeze({
+      key: r.key,
+      scope: /** @type {const} */ ('view'),
+      kind: r.control.kind,
+      section: r.control.section,
+      order: r.control.order,
+      label: r.label,
+      help: r.help,
+      values: r.values,
+    }),
+  ),
 ]);
 
-/** @type {readonly ChoiceRow[]} */
-export const CHOICES = Object.freeze([
-  { key: 'ends', scope: 'doc', options: ['duplicate', 'reflect'], help: 'explain.ends' },
-  { key: 'alpha', scope: 'doc', options: [0, 0.5, 1], help: 'explain.alpha' },
-  { key: 'drawMode', scope: 'view', options: ['exact', 'polyline'], help: 'explain.drawMode' },
-]);
-
-/** @type {readonly ToggleRow[]} */
-export const TOGGLES = Object.freeze([
-  // A closed curve needs three points: below that the curve stays open, and the box says why.
-  { key: 'closed', scope: 'doc', label: 'closed.label', minPoints: 3, disabledHint: 'closed.needs' },
-  { key: 'showSamples', scope: 'view', label: 'show.samples' },
-  { key: 'showPolygon', scope: 'view', label: 'show.polygon' },
-  { key: 'showTangents', scope: 'view', label: 'show.tangents' },
-  { key: 'showHandles', scope: 'view', label: 'show.handles', help: 'explain.bezier' },
-  { key: 'showPhantoms', scope: 'view', label: 'show.phantoms', help: 'explain.phantoms' },
-  { key: 'compare', scope: 'view', label: 'show.compare' },
-  { key: 'showCar', scope: 'view', label: 'show.car' },
-  { key: 'showNumbers', scope: 'view', label: 'show.numbers' },
-]);
+/**
+ * The rows of one section, in their order.
+ * @param {string} section
+ * @returns {ControlRow[]}
+ */
+export function controlsOf(section) {
+  return CONTROLS.filter((r) => r.section === section).sort((a, b) => a.order - b.order);
+}

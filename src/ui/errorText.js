@@ -1,10 +1,13 @@
 import { formatValue, isValueDescription } from '../state/userError.js';
 
+/** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
+
 /**
  * What went wrong, in the page's language: a UserError's code and parameters translated
- * (`error.<code>`), its values in the language's words. Anything else — a bug, not a refusal —
- * is said as unexpected, with its English detail.
- * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * (`error.<code>`), its values in the language's words, an option's name by its label and its
+ * allowed values by their names in the panel. Anything else — a bug, not a refusal — is said
+ * as unexpected, with its English detail.
+ * @param {T} t
  * @param {unknown} err
  * @returns {string}
  */
@@ -21,9 +24,39 @@ export function errorText(t, err) {
     for (const [name, v] of Object.entries(e.params ?? {})) {
       vars[name] = isValueDescription(v) ? formatValue(v, words) : /** @type {string | number} */ (v);
     }
+    const params = e.params ?? {};
+    if (typeof params.name === 'string') vars.name = optionName(t, params.name, params.label);
+    if (typeof params.values === 'string' && typeof params.name === 'string') {
+      vars.values = valueNames(t, params.name, params.values.split('|'));
+    }
     const key = `error.${e.code}`;
     const text = t(key, vars);
     if (text !== key) return text;
   }
   return t('error.unexpected', { detail: String(e.message ?? err) });
+}
+
+/**
+ * An option by its label ('tension' → "Tension τ"), a point's own value as that point's
+ * ('points[3].tension' → "the Tension τ of point 3"); without a label, the name as it is.
+ * @param {T} t @param {string} name @param {unknown} label the row's i18n key, when the error has one
+ */
+function optionName(t, name, label) {
+  const text = typeof label === 'string' ? t(label) : name;
+  const own = /^points\[(\d+)\]\./.exec(name);
+  return own ? t('error.pointField', { index: Number(own[1]), field: text }) : text;
+}
+
+/**
+ * The allowed values by their names in the panel ("uniform (α = 0)"), as a list with "or".
+ * @param {T} t @param {string} name @param {string[]} values
+ */
+function valueNames(t, name, values) {
+  const key = name.replace(/^points\[\d+\]\./, '');
+  const names = values.map((v) => {
+    const text = t(`${key}.${v}`);
+    return text === `${key}.${v}` ? JSON.stringify(v) : text;
+  });
+  if (names.length <= 1) return names.join('');
+  return t('list.or', { rest: names.slice(0, -1).join(t('list.separator')), last: names[names.length - 1] });
 }

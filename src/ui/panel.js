@@ -1,5 +1,6 @@
+import { subscript } from '../render/drawGuides.js';
 import { EXAMPLES } from '../state/examples.js';
-import { CHOICES, SLIDERS, TOGGLES } from './controls.js';
+import { controlsOf } from './controls.js';
 import { h } from './dom.js';
 import { explain } from './explain.js';
 import { fileSection } from './fileSection.js';
@@ -7,27 +8,30 @@ import { fileSection } from './fileSection.js';
 /**
  * @typedef {object} PanelHandlers
  * @property {(key: string, value: unknown) => void} setOption a curve setting (undoable)
+ * @property {(index: number, key: string, value: number | undefined) => void} setPointOption
+ *   a point's own value (undoable); undefined: the point uses the curve's again
  * @property {(patch: Record<string, unknown>) => void} setView a display setting
  * @property {() => void} undo
  * @property {() => void} redo
  * @property {() => void} clear
- * @property {() => void} generate
  * @property {(name: string) => void} loadExample
- * @property {() => void} exportJson
- * @property {() => void} exportSvg
- * @property {() => void} exportPng
- * @property {(file: File) => void} importFile
- * @property {() => void} share
+ * @property {(key: string) => void} exportAs runs an export row of src/export/formats.js
+ * @property {(file: File, key?: string) => void} importFile reads a file with an import row
  * @property {(key: string) => void} [changing] a control is being changed (grain: show the samples)
  */
 
 /** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
 /** @typedef {(state: import('../state/store.js').State) => void} Updater */
+/** @typedef {import('./controls.js').ControlRow} Row */
+
+/** The sections built from control rows, in the panel's order. */
+const ROW_SECTIONS = Object.freeze(['curve', 'show']);
 
 /**
- * Builds the control panel's sections from the tables in controls.js. Inputs only call
- * handlers; `update` writes the state back into every control after every change, accepted
- * or refused (so undo moves the sliders, and a refused value springs back).
+ * Builds the control panel's sections: "curve" and "show" from the control rows (controls.js),
+ * grouped by their section and sorted by their order; "edit" and "file" around them. Inputs
+ * only call handlers; `update` writes the state back into every control after every change,
+ * accepted or refused (so undo moves the sliders, and a refused value springs back).
  * @param {T} t
  * @param {PanelHandlers} on
  * @param {(n: number) => string} number formats a count in the page's language (20,000)
@@ -35,9 +39,6 @@ import { fileSection } from './fileSection.js';
 export function createPanel(t, on, number) {
   /** @type {Updater[]} */
   const updaters = [];
-  const sliders = SLIDERS.map((row) => slider(t, row, on, updaters));
-  const choices = Object.fromEntries(CHOICES.map((row) => [row.key, choice(t, row, on, updaters)]));
-  const toggles = Object.fromEntries(TOGGLES.map((row) => [row.key, toggle(t, row, on, updaters)]));
   const button = (/** @type {string} */ key, /** @type {() => void} */ handler, attrs = {}) => {
     const b = h('button', { type: 'button', 'data-action': key, text: t(key), ...attrs });
     b.addEventListener('click', handler);
@@ -46,21 +47,14 @@ export function createPanel(t, on, number) {
   const undo = button('undo', on.undo, { title: 'Ctrl+Z' });
   const redo = button('redo', on.redo, { title: 'Ctrl+Shift+Z' });
   const file = fileSection(t, on, button, number);
-  const byScope = (/** @type {string} */ scope) => CHOICES.filter((r) => r.scope === scope).map((r) => choices[r.key]);
-  const togglesOf = (/** @type {string} */ scope) => TOGGLES.filter((r) => r.scope === scope).map((r) => toggles[r.key]);
-
-  const sections = {
-    curve: h('section', {}, [
-      h('h2', { text: t('section.curve') }),
-      ...sliders,
-      ...togglesOf('doc'),
-      ...byScope('doc'),
-      button('generate', on.generate),
-    ]),
-    show: h('section', {}, [h('h2', { text: t('section.show') }), ...byScope('view'), ...togglesOf('view')]),
-    edit: editSection(t, on, button, [undo, redo]),
-    file: file.element,
-  };
+  /** @type {Record<string, HTMLElement>} */
+  const sections = {};
+  for (const section of ROW_SECTIONS) {
+    const rows = controlsOf(section).map((row) => BUILDERS[row.kind](t, row, on, updaters));
+    sections[section] = h('section', {}, [h('h2', { text: t(`section.${section}`) }), ...rows]);
+  }
+  sections.edit = editSection(t, on, button, [undo, redo]);
+  sections.file = file.element;
   return {
     sections,
     showShareLink: file.showShareLink,
@@ -73,6 +67,21 @@ export function createPanel(t, on, number) {
   };
 }
 
+/**
+ * The value a row shows: from the document or the view.
+ * @param {import('../state/store.js').State} state @param {Row} row
+ */
+const valueOf = (state, row) => /** @type {Record<string, unknown>} */ (row.scope === 'view' ? state.view : state.doc)[row.key];
+
+/**
+ * Writes a row's new value through its handler.
+ * @param {PanelHandlers} on @param {Row} row @param {unknown} value
+ */
+function write(on, row, value) {
+  if (row.scope === 'doc') on.setOption(row.key, value);
+  else on.setView({ [row.key]: value });
+}
+
 /** A row's label, with its "?" explanation when it has one. @param {T} t @param {{ help?: string }} row */
 function labelled(t, row, /** @type {HTMLElement} */ label) {
   if (!row.help) return { head: label, text: null };
@@ -80,61 +89,54 @@ function labelled(t, row, /** @type {HTMLElement} */ label) {
   return { head: h('div', { class: 'label-row' }, [label, button]), text };
 }
 
-/** @param {T} t @param {(typeof SLIDERS)[number]} row @param {PanelHandlers} on @param {Updater[]} updaters */
+/** @param {T} t @param {Row} row @param {PanelHandlers} on @param {Updater[]} updaters */
 function slider(t, row, on, updaters) {
   const id = `ctl-${row.key}`;
   const input = h('input', { id, type: 'range', min: row.min, max: row.max, step: row.step, 'data-key': row.key });
   const readout = h('output', { for: id, class: 'readout', 'data-readout': row.key });
   input.addEventListener('input', () => {
     on.changing?.(row.key);
-    on.setOption(row.key, Number(input.value));
+    write(on, row, Number(input.value));
   });
   updaters.push((state) => {
-    const value = /** @type {number} */ (/** @type {Record<string, unknown>} */ (state.doc)[row.key]);
+    const value = /** @type {number} */ (valueOf(state, row));
     if (Number(input.value) !== value) input.value = String(value);
     readout.textContent = value.toFixed(row.digits);
   });
-  const { head, text } = labelled(t, row, h('label', { for: id }, [t(`${row.key}.label`), ' ', readout]));
+  const { head, text } = labelled(t, row, h('label', { for: id }, [t(row.label), ' ', readout]));
   return h('div', { class: 'field' }, [head, text, input, row.hint ? h('div', { class: 'hint', text: t(row.hint) }) : null]);
 }
 
-/** @param {T} t @param {(typeof CHOICES)[number]} row @param {PanelHandlers} on @param {Updater[]} updaters */
+/** @param {T} t @param {Row} row @param {PanelHandlers} on @param {Updater[]} updaters */
 function choice(t, row, on, updaters) {
   const id = `ctl-${row.key}`;
-  const options = /** @type {readonly (string | number)[]} */ (row.options);
+  const options = /** @type {readonly (string | number)[]} */ (row.values);
   const select = h(
     'select',
     { id, 'data-key': row.key },
     options.map((value) => h('option', { value: String(value), text: t(`${row.key}.${value}`) })),
   );
   select.addEventListener('change', () => {
-    const value = typeof options[0] === 'number' ? Number(select.value) : select.value;
-    if (row.scope === 'doc') on.setOption(row.key, value);
-    else on.setView({ [row.key]: value });
+    write(on, row, typeof options[0] === 'number' ? Number(select.value) : select.value);
   });
   updaters.push((state) => {
-    const source = row.scope === 'doc' ? state.doc : state.view;
-    const value = String(/** @type {Record<string, unknown>} */ (source)[row.key]);
+    const value = String(valueOf(state, row));
     if (select.value !== value) select.value = value;
   });
-  const { head, text } = labelled(t, row, h('label', { for: id, text: t(`${row.key}.label`) }));
+  const { head, text } = labelled(t, row, h('label', { for: id, text: t(row.label) }));
   return h('div', { class: 'field' }, [head, text, select]);
 }
 
-/** @param {T} t @param {(typeof TOGGLES)[number]} row @param {PanelHandlers} on @param {Updater[]} updaters */
+/** @param {T} t @param {Row} row @param {PanelHandlers} on @param {Updater[]} updaters */
 function toggle(t, row, on, updaters) {
   const id = `ctl-${row.key}`;
   const box = h('input', { id, type: 'checkbox', 'data-key': row.key });
   const why = row.disabledHint ? h('div', { class: 'hint', id: `${id}-why`, hidden: true }) : null;
-  box.addEventListener('change', () => {
-    if (row.scope === 'doc') on.setOption(row.key, box.checked);
-    else on.setView({ [row.key]: box.checked });
-  });
+  box.addEventListener('change', () => write(on, row, box.checked));
   updaters.push((state) => {
-    const source = row.scope === 'doc' ? state.doc : state.view;
     const off = row.minPoints !== undefined && state.doc.points.length < row.minPoints;
     // Below its minimum the setting does not act, and the box shows what the curve does.
-    box.checked = !off && Boolean(/** @type {Record<string, unknown>} */ (source)[row.key]);
+    box.checked = !off && Boolean(valueOf(state, row));
     if (!why) return;
     // Written only when it changes: this runs every frame, and a DOM write costs a layout.
     if (box.disabled === off) return;
@@ -148,6 +150,51 @@ function toggle(t, row, on, updaters) {
   const { head, text } = labelled(t, row, h('span', { class: 'toggle' }, [box, label]));
   return h('div', { class: 'toggle-row' }, [head, text, why]);
 }
+
+/**
+ * The selected point's own value of a per-knot option (its τ): a slider and a number, and a
+ * button that gives the point back to the curve's value. Hidden while no point is selected.
+ * @param {T} t @param {Row} row @param {PanelHandlers} on @param {Updater[]} updaters
+ */
+function knotField(t, row, on, updaters) {
+  const id = `ctl-knot-${row.key}`;
+  const range = { min: row.min, max: row.max, step: row.step };
+  const input = h('input', { id, type: 'range', ...range, 'data-knot': row.key });
+  const exact = h('input', { id: `${id}-number`, type: 'number', ...range, class: 'number', 'data-knot-number': row.key });
+  const readout = h('output', { for: id, class: 'readout', 'data-readout': `knot.${row.key}` });
+  const name = h('span', {});
+  const reset = h('button', { type: 'button', 'data-action': `knot.${row.key}.reset`, text: t(`knot.${row.key}.reset`) });
+  let index = -1;
+  input.addEventListener('input', () => on.setPointOption(index, row.key, Number(input.value)));
+  exact.addEventListener('change', () => on.setPointOption(index, row.key, exact.value === '' ? undefined : Number(exact.value)));
+  reset.addEventListener('click', () => on.setPointOption(index, row.key, undefined));
+  const field = h('div', { class: 'field knot-field', 'data-knot-field': row.key, hidden: true }, [
+    h('label', { for: id }, [name, ' ', readout]),
+    h('div', { class: 'row' }, [input, exact]),
+    reset,
+    h('div', { class: 'hint', text: t(/** @type {string} */ (row.hint)) }),
+  ]);
+  exact.setAttribute('aria-label', t('knot.number', { name: t(row.label, { point: '' }) }));
+  updaters.push((state) => {
+    index = state.selected;
+    if (field.hidden !== index < 0) field.hidden = index < 0;
+    if (index < 0) return;
+    const own = /** @type {number | undefined} */ (/** @type {Record<string, unknown>} */ (state.doc.points[index])[row.key]);
+    const value = own ?? /** @type {number} */ (/** @type {Record<string, unknown>} */ (state.doc)[row.key]);
+    if (Number(input.value) !== value) input.value = String(value);
+    if (exact.ownerDocument.activeElement !== exact && Number(exact.value) !== value) exact.value = String(value);
+    const text = t(row.label, { point: `p${subscript(index)}` });
+    if (name.textContent !== text) name.textContent = text;
+    readout.textContent = t(own === undefined ? `knot.${row.key}.global` : `knot.${row.key}.own`, {
+      value: value.toFixed(row.digits),
+    });
+    reset.disabled = own === undefined;
+  });
+  return field;
+}
+
+/** @type {Record<Row['kind'], (t: T, row: Row, on: PanelHandlers, updaters: Updater[]) => HTMLElement>} */
+const BUILDERS = { slider, select: choice, checkbox: toggle, knot: knotField };
 
 /**
  * @param {T} t @param {PanelHandlers} on

@@ -34,9 +34,9 @@ describe('readPoints', () => {
         [0, 0],
         [1, '2'],
       ],
-      "points[1][1] must be a finite number, got '2'",
+      'points[1][1] must be a finite number, got "2"',
     ],
-    [[{ x: 1 }], 'points[0].y must be a finite number, got undefined'],
+    [[{ x: 1 }], 'points[0].y must be a finite number, got nothing'],
     [[null], 'points[0] must be {x, y} or [x, y], got null'],
     [[5], 'points[0] must be {x, y} or [x, y], got 5'],
   ])('names the offending place: %j', (pts, message) => {

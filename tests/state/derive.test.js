@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildSpline, createPath, sampleSpline } from '../../src/spline/index.js';
+import { buildSpline, createPath, sampleSpline, splineToBezier } from '../../src/spline/index.js';
 import { createDeriver } from '../../src/state/derive.js';
 import { makeDoc } from '../../src/state/document.js';
 import { createStore } from '../../src/state/store.js';
@@ -32,6 +32,38 @@ describe('derive', () => {
     check();
     store.actions.undo();
     check();
+  });
+
+  it('updates locally when one point gets or loses its own τ, and moves keep it', () => {
+    const store = createStore({ doc: makeDoc(points) });
+    const derive = createDeriver();
+    let change;
+    store.subscribe((_, c) => (change = c));
+    const check = () => {
+      const d = derive(store.getState(), change);
+      const { doc } = store.getState();
+      expect(d.samples).toEqual(sampleSpline(doc.points, doc));
+      expect(d.spline.coeffs).toEqual(buildSpline(doc.points, doc).coeffs);
+      expect(d.bezier).toEqual(splineToBezier(doc.points, doc));
+      expect(d.path.length).toBeCloseTo(createPath(doc.points, doc).length, 6);
+      return d;
+    };
+    check();
+    store.actions.setPointOption(4, 'tension', 0.9);
+    expect(change).toEqual({ kind: 'knot', index: 4, key: 'tension' });
+    expect(check().changed).toEqual([3, 4]);
+    store.actions.movePoint(4, 260, 10);
+    expect(store.getState().doc.points[4]).toEqual({ x: 260, y: 10, tension: 0.9 });
+    expect(check().changed).toEqual([2, 3, 4, 5]);
+    store.actions.setOption('closed', true);
+    check();
+    store.actions.setPointOption(0, 'tension', 1);
+    expect(check().changed).toEqual([0, 8]);
+    store.actions.setPointOption(4, 'tension', undefined);
+    expect(store.getState().doc.points[4]).toEqual({ x: 260, y: 10 });
+    expect(check().changed).toEqual([3, 4]);
+    store.actions.undo();
+    expect(check().spline.knots.tension?.[4]).toBe(0.9);
   });
 
   it('rebuilds when states were skipped between two moves', () => {

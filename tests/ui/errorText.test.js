@@ -30,6 +30,19 @@ describe('errorText', () => {
     expect(errorText(translator('zh'), list)).toContain('一个含 3 项的列表');
   });
 
+  it('names an option by its label and its allowed values by their names in the panel', () => {
+    const alpha = caught(() => validateDoc({ points: [], alpha: 0.3 }));
+    expect(errorText(translator('en'), alpha)).toBe(
+      'Parametrization must be uniform (α = 0), centripetal (α = 0.5) or chordal (α = 1), got 0.3',
+    );
+    expect(errorText(translator('zh'), alpha)).toMatch(/^参数化 必须是 .+、.+或.+，得到的是 0\.3$/);
+    const own = caught(() => validateDoc({ points: [{ x: 0, y: 0 }, { x: 1, y: 1, tension: 3 }] }));
+    expect(errorText(translator('en'), own)).toBe('the Tension τ of point 1 must be in [0, 1], got 3');
+    expect(errorText(translator('zh'), own)).toBe('第 1 个控制点的张量 τ 必须在 [0, 1] 内，得到的是 3');
+    const grain = caught(() => validateDoc({ points: [], grain: 2.5 }));
+    expect(errorText(translator('zh'), grain)).toContain('插值密度');
+  });
+
   it('a damaged link, in Chinese', () => {
     expect(
       errorText(

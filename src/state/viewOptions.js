@@ -1,0 +1,96 @@
+/**
+ * Every display setting, one row each: the one table that DEFAULT_VIEW, validateView and the
+ * panel's "Show" controls read. Display settings are saved with the work but are not edits
+ * (no undo step). Adding one is a row here, its label in src/ui/i18n.js in both languages, and
+ * whatever draws it (an overlay: a file in src/render/ and a line in render.js).
+ *
+ * @typedef {object} ViewOptionRow
+ * @property {string} key
+ * @property {'boolean' | 'enum'} type
+ * @property {boolean | string} default
+ * @property {readonly string[]} [values] for 'enum'
+ * @property {string} label i18n key
+ * @property {string} [help] i18n key of a "?" explanation
+ * @property {number} [since] the document version that added it (older files get the default)
+ * @property {{ kind: 'select' | 'checkbox', section: string, order: number }} control
+ */
+
+/** @param {ViewOptionRow} row */
+const row = (row) => Object.freeze(row);
+
+/** @type {readonly ViewOptionRow[]} */
+export const VIEW_OPTIONS = Object.freeze([
+  // The interpolated sample points: the lab's "show points".
+  row({
+    key: 'showSamples',
+    type: 'boolean',
+    default: false,
+    label: 'show.samples',
+    control: { kind: 'checkbox', section: 'show', order: 10 },
+  }),
+  row({
+    key: 'showPolygon',
+    type: 'boolean',
+    default: true,
+    label: 'show.polygon',
+    control: { kind: 'checkbox', section: 'show', order: 20 },
+  }),
+  // Tangent vectors at the control points.
+  row({
+    key: 'showTangents',
+    type: 'boolean',
+    default: false,
+    label: 'show.tangents',
+    control: { kind: 'checkbox', section: 'show', order: 30 },
+  }),
+  row({
+    key: 'showHandles',
+    type: 'boolean',
+    default: false,
+    label: 'show.handles',
+    help: 'explain.bezier',
+    control: { kind: 'checkbox', section: 'show', order: 40 },
+  }),
+  row({
+    key: 'showPhantoms',
+    type: 'boolean',
+    default: false,
+    label: 'show.phantoms',
+    help: 'explain.phantoms',
+    control: { kind: 'checkbox', section: 'show', order: 50 },
+  }),
+  // The exact Bézier form, or the polyline through the samples as the lab drew it.
+  row({
+    key: 'drawMode',
+    type: 'enum',
+    default: 'exact',
+    values: ['exact', 'polyline'],
+    label: 'drawMode.label',
+    help: 'explain.drawMode',
+    control: { kind: 'select', section: 'show', order: 0 },
+  }),
+  // Ghost curves for τ = 0, 0.25, 0.5, 0.75, 1.
+  row({
+    key: 'compare',
+    type: 'boolean',
+    default: false,
+    label: 'show.compare',
+    control: { kind: 'checkbox', section: 'show', order: 60 },
+  }),
+  row({
+    key: 'showCar',
+    type: 'boolean',
+    default: true,
+    label: 'show.car',
+    control: { kind: 'checkbox', section: 'show', order: 70 },
+  }),
+  // The control points' names p₀ … pₙ₋₁.
+  row({
+    key: 'showNumbers',
+    type: 'boolean',
+    default: false,
+    label: 'show.numbers',
+    since: 2,
+    control: { kind: 'checkbox', section: 'show', order: 80 },
+  }),
+]);
