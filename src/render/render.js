@@ -1,6 +1,7 @@
 import { drawControlPoints, drawSamples } from './drawPoints.js';
 import { drawCurve, drawGhostLegend, drawGhosts, drawSegmentHighlight, strokeSamples } from './drawCurve.js';
 import { drawPointNumbers } from './drawPointNumbers.js';
+import { drawOwnTension } from './drawOwnTension.js';
 import { drawHandles, drawPhantomLabels, drawPhantoms, drawPolygon, drawTangents } from './drawGuides.js';
 import { THEME } from './theme.js';
 import { drawCar } from './drawCar.js';
@@ -50,6 +51,7 @@ export function render(ctx, state, derived, frame) {
   // Words last: nothing drawn may hide a label.
   if (view.showPhantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'));
   if (view.showNumbers) drawPointNumbers(ctx, doc.points);
+  if (derived.spline.knots.tension) drawOwnTension(ctx, doc.points);
   if (derived.ghosts) {
     const label = (/** @type {number} */ tension) => frame.t('legend.tension', { tension: tension.toFixed(2) });
     const tensions = derived.ghosts.map((g) => g.tension);

@@ -14,6 +14,25 @@ export const THEME = Object.freeze({
   handle: '#db2777',
   phantom: '#6b7280',
   ghosts: ['#ef4444', '#f97316', '#22c55e', '#0ea5e9', '#8b5cf6'],
+  ghostWidth: 1.5,
   label: '#374151',
   font: '12px system-ui, "Noto Sans CJK SC", sans-serif',
+  /** The head of a tangent arrow: its length back along the tangent and half its base. */
+  arrowhead: Object.freeze({ length: 7, halfWidth: 3.5 }),
+  /**
+   * The compare legend, in the top right corner: a plate `margin` from the canvas's top and right
+   * edges; in it one row per curve, `rowHeight` apart, each a swatch line `swatchLength` long, then
+   * `swatchGap`, then the text. pad* is the plate's padding around the rows. Its font is `font`.
+   */
+  legend: Object.freeze({ margin: 8, padLeft: 8, padRight: 16, padY: 3, rowHeight: 18, swatchLength: 24, swatchGap: 6 }),
+  /** The car panel's speed plot (a canvas of its own). */
+  speedPlot: Object.freeze({
+    background: '#fff',
+    setSpeed: '#9ca3af',
+    trace: '#0f766e',
+    text: '#374151',
+    font: '11px system-ui, "Noto Sans CJK SC", sans-serif',
+  }),
+  /** Points with their own τ: a ring `ringGap` outside the point, and the value beside it. */
+  ownValue: Object.freeze({ colour: '#b45309', ringGap: 7, ringWidth: 1.5, dash: Object.freeze([3, 2]) }),
 });

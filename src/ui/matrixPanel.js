@@ -9,7 +9,8 @@ const MINUS = '\u2212';
 
 /**
  * The lab's correspondence between the matrix form and the program, live: M_C with the current
- * s filled in, and for one segment its geometry G, the coefficients M_C · G and the Horner
+ * s filled in, and for one segment the τ it used at each end (a point's own τ makes the matrix
+ * cardinalMatrix(τ_k, τ_{k+1})), its geometry G, the coefficients M_C · G and the Horner
  * expression the code evaluates.
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
  */
@@ -36,13 +37,16 @@ export function createMatrixPanel(t) {
       const { tension } = state.doc;
       const { spline } = derived;
       const k = segmentShown(state, spline.segments);
+      const [t0, t1] = k >= 0 ? segmentTensions(state.doc, spline, k) : [tension, tension];
       const coeffKey = k >= 0 ? Array.from(spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8)).join(',') : '';
-      const key = `${tension}|${state.doc.alpha}|${k}|${coeffKey}`;
+      const key = `${t0}|${t1}|${state.doc.alpha}|${k}|${coeffKey}`;
       if (key === lastKey) return;
       lastKey = key;
 
-      sLine.replaceChildren(...richText(t('matrix.s', { s: fmt((1 - tension) / 2) })));
-      const m = cardinalMatrix(tension);
+      const s =
+        t0 === t1 ? t('matrix.s', { s: fmt((1 - t0) / 2) }) : t('matrix.sOwn', { s0: fmt((1 - t0) / 2), s1: fmt((1 - t1) / 2) });
+      sLine.replaceChildren(...richText(s));
+      const m = cardinalMatrix(t0, t1);
       matrix.replaceChildren(
         ...[0, 1, 2, 3].map((r) =>
           h(
@@ -56,6 +60,18 @@ export function createMatrixPanel(t) {
       else segment.replaceChildren(...segmentDetails(t, state, spline, k));
     },
   };
+}
+
+/**
+ * The τ the segment's matrix uses at its two ends: each point's own, or the global one.
+ * @param {import('../state/document.js').Doc} doc
+ * @param {import('../spline/buildSpline.js').Spline} spline
+ * @param {number} k a valid segment index
+ * @returns {[number, number]}
+ */
+function segmentTensions(doc, spline, k) {
+  const end = spline.closed ? (k + 1) % spline.n : k + 1;
+  return [doc.points[k]?.tension ?? doc.tension, doc.points[end]?.tension ?? doc.tension];
 }
 
 /**
@@ -87,6 +103,7 @@ function segmentDetails(t, state, spline, k) {
     h('h3', {
       text: t('matrix.segment', { k, from: `p${subscript(k)}`, to: `p${subscript(spline.closed ? (k + 1) % n : k + 1)}` }),
     }),
+    knotLine(t, state.doc, spline, k),
     h('p', { class: 'mono' }, richText(t('matrix.geometry'))),
     h('table', { class: 'geometry' }, geometryRows(t, spline, k)),
     h('p', { class: 'mono' }, richText(t('matrix.coefficients'))),
@@ -98,6 +115,33 @@ function segmentDetails(t, state, spline, k) {
     h('p', { class: 'hint', text: t('matrix.source') }),
   ];
   return children.filter((e) => e !== null);
+}
+
+/**
+ * Which τ the segment used at each end, and whose it is: the point's own, or the global one.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * @param {import('../state/document.js').Doc} doc
+ * @param {import('../spline/buildSpline.js').Spline} spline
+ * @param {number} k
+ */
+function knotLine(t, doc, spline, k) {
+  const end = spline.closed ? (k + 1) % spline.n : k + 1;
+  const [t0, t1] = segmentTensions(doc, spline, k);
+  const whose = (/** @type {number} */ i) => t(doc.points[i]?.tension === undefined ? 'matrix.tauGlobal' : 'matrix.tauOwn');
+  return h(
+    'p',
+    { class: 'mono', 'data-matrix': 'knots' },
+    richText(
+      t('matrix.knots', {
+        from: `p${subscript(k)}`,
+        to: `p${subscript(end)}`,
+        t0: fmt(t0),
+        t1: fmt(t1),
+        w0: whose(k),
+        w1: whose(end),
+      }),
+    ),
+  );
 }
 
 /**

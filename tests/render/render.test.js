@@ -111,6 +111,22 @@ describe('render', () => {
     expect(named(ctx.calls, 'fillText')[0][1]).toBe('canvas.empty');
   });
 
+  it('marks the points with their own τ, and only those, with a ring and the value', () => {
+    const state = {
+      doc: makeDoc(points.map((p, i) => (i === 1 ? { ...p, tension: 0.8 } : p))),
+      view: DEFAULT_VIEW,
+      selected: -1,
+      hoverSegment: -1,
+    };
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
+    const ringRadius = 6 + 7;
+    const rings = named(ctx.calls, 'arc').filter((c) => c[3] === ringRadius);
+    expect(rings.map((c) => [c[1], c[2]])).toEqual([[100, 80]]);
+    expect(named(ctx.calls, 'fillText').map((c) => c[1])).toEqual(['τ 0.80']);
+    expect(named(draw().calls, 'fillText')).toEqual([]);
+  });
+
   it('never draws NaN, even for coincident points', () => {
     const state = {
       doc: makeDoc(

@@ -1,7 +1,7 @@
 // @vitest-environment jsdom
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { STRIDE } from '../../src/spline/index.js';
+import { cardinalMatrix, STRIDE } from '../../src/spline/index.js';
 import { createDeriver } from '../../src/state/derive.js';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
 import { translator } from '../../src/ui/i18n.js';
@@ -116,6 +116,23 @@ function panelFor(state, lang = 'en') {
 }
 
 describe('createMatrixPanel', () => {
+  it('shows the τ each end of the segment used, and the matrix built from them', () => {
+    const own = points.map((p, i) => (i === 2 ? { ...p, tension: 0.8 } : p));
+    const { q, derived } = panelFor({ doc: makeDoc(own, { tension: 0.2 }), selected: 1 });
+    expect(q('[data-matrix=knots]').textContent).toBe('τ at p₁ = 0.2 (the global τ), at p₂ = 0.8 (its own)');
+    const shown = Array.from(q('[data-matrix=mc]').querySelectorAll('td'), (td) => td.textContent);
+    expect(shown).toEqual(cardinalMatrix(0.2, 0.8).map(fmt));
+    expect(q('[data-matrix=s]').textContent).toContain('0.4');
+    expect(q('[data-matrix=s]').textContent).toContain('0.1');
+    // The matrix shown is the one the coefficients came from: M · G is the segment.
+    const c = derived.spline.coeffs.subarray(STRIDE, STRIDE + 8);
+    const m = cardinalMatrix(0.2, 0.8);
+    const g = [own[0], own[1], own[2], own[3]];
+    expect(c[0]).toBeCloseTo(m[0] * g[0].x + m[1] * g[1].x + m[2] * g[2].x + m[3] * g[3].x, 9);
+    const plain = panelFor({ doc: makeDoc(points, { tension: 0.2 }), selected: 3 });
+    expect(plain.q('[data-matrix=s]').textContent).toBe('s = (1 − τ) / 2 = 0.4');
+  });
+
   it('sets the header formula with real <sub> elements', () => {
     const { q } = panelFor({});
     const formula = q('[data-matrix=formula]');
