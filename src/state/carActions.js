@@ -1,0 +1,62 @@
+import { validateCarSettings } from '../car/carState.js';
+import { UserError, valueOf } from './userError.js';
+
+/**
+ * The car's actions. Its motion is not an edit of the work: none of these enter the undo history.
+ * @param {() => import('./store.js').State} getState
+ * @param {(patch: Partial<import('./store.js').State>, change: import('./store.js').Change) => void} set
+ */
+export function createCarActions(getState, set) {
+  const actions = {
+    /** Starts the car; at the end of a 'once' drive it starts again from the beginning. */
+    play() {
+      const { car: c } = getState();
+      if (c.playing) return;
+      const atEnd = c.loop === 'once' && (c.direction > 0 ? c.fraction >= 1 : c.fraction <= 0);
+      set(
+        { car: Object.freeze({ ...c, playing: true, ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1 } : {}) }) },
+        { kind: 'car' },
+      );
+    },
+
+    pause() {
+      if (getState().car.playing) set({ car: Object.freeze({ ...getState().car, playing: false }) }, { kind: 'car' });
+    },
+
+    togglePlay() {
+      if (getState().car.playing) actions.pause();
+      else actions.play();
+    },
+
+    /** Back to the start, facing forward; keeps playing if it was. */
+    resetCar() {
+      set({ car: Object.freeze({ ...getState().car, fraction: 0, direction: 1 }) }, { kind: 'car' });
+    },
+
+    /** @param {number} fraction ∈ [0, 1] of the path's length */
+    scrubCar(fraction) {
+      if (typeof fraction !== 'number' || !Number.isFinite(fraction))
+        throw new UserError(
+          'number.notNumber',
+          { name: 'fraction', got: valueOf(fraction) },
+          `fraction must be a finite number, got ${fraction}`,
+        );
+      set({ car: Object.freeze({ ...getState().car, fraction: Math.min(1, Math.max(0, fraction)) }) }, { kind: 'car' });
+    },
+
+    /** @param {Record<string, unknown>} settings speed, size, loop, mode; validated */
+    setCar(settings) {
+      const checked = validateCarSettings(settings);
+      set({ car: Object.freeze({ ...getState().car, ...checked }) }, { kind: 'carSettings' });
+    },
+
+    /**
+     * The car after a step of the motion loop (see car/advance.js).
+     * @param {import('../car/carState.js').Car} car
+     */
+    stepCar(car) {
+      if (car !== getState().car) set({ car }, { kind: 'car' });
+    },
+  };
+  return actions;
+}

@@ -1,0 +1,169 @@
+import { CURVE_OPTION } from '../spline/index.js';
+import { validateDoc } from './document.js';
+import { LIMITS } from './limits.js';
+import { UserError, valueOf } from './userError.js';
+
+/**
+ * @typedef {import('./document.js').Doc} Doc
+ * @typedef {object} EditContext what the document actions need from the store
+ * @property {() => import('./store.js').State} getState
+ * @property {(next: Doc, change: import('./store.js').Change, mergeKey?: string,
+ *   extra?: Partial<import('./store.js').State>) => void} edit applies a new document as an edit
+ */
+
+/** @param {Partial<Doc>} patch @param {Doc} doc */
+const withDoc = (doc, patch) =>
+  Object.freeze({ ...doc, ...patch, ...(patch.points ? { points: Object.freeze(patch.points) } : {}) });
+
+/**
+ * The edits of points: add, insert, move, delete, and a point's own values. Each validates
+ * its input first, so a refused one changes nothing.
+ * @param {EditContext} ctx
+ */
+export function createPointActions({ getState, edit }) {
+  return {
+    /** Appends a point at the end of the path and selects it. @param {number} x @param {number} y CSS px */
+    addPoint(x, y) {
+      roomForOneMore(getState().doc);
+      const points = [...getState().doc.points, point(x, y)];
+      edit(withDoc(getState().doc, { points }), { kind: 'doc' }, undefined, { selected: points.length - 1 });
+    },
+
+    /** Inserts a point before `index` (into segment index − 1) and selects it. */
+    insertPoint(/** @type {number} */ index, /** @type {number} */ x, /** @type {number} */ y) {
+      roomForOneMore(getState().doc);
+      checkIndex(index, getState().doc.points.length + 1);
+      const points = [...getState().doc.points];
+      points.splice(index, 0, point(x, y));
+      edit(withDoc(getState().doc, { points }), { kind: 'doc' }, undefined, { selected: index });
+    },
+
+    /**
+     * Moves one point. Inside a gesture (a drag) it changes the document without history;
+     * otherwise it is one step, merged with other moves of the same point within a burst.
+     * @param {number} index @param {number} x @param {number} y
+     * @param {string} [mergeKey] defaults to 'move:' + index
+     */
+    movePoint(index, x, y, mergeKey = `move:${index}`) {
+      checkIndex(index, getState().doc.points.length);
+      const old = getState().doc.points[index];
+      if (old.x === x && old.y === y) return;
+      const points = [...getState().doc.points];
+      // The point keeps its own values (its τ) where it goes.
+      points[index] = Object.freeze({ ...old, ...point(x, y) });
+      edit(withDoc(getState().doc, { points }), { kind: 'move', index }, mergeKey);
+    },
+
+    /**
+     * Gives one point its own value of a per-knot option (its τ), or takes it away so that it
+     * uses the curve's again. Validated as an import would be; a slider drag merges into one step.
+     * @param {number} index @param {string} key a per-knot option (see KNOT_OPTIONS)
+     * @param {unknown} value in the option's range, or undefined for "use the curve's"
+     */
+    setPointOption(index, key, value) {
+      checkIndex(index, getState().doc.points.length);
+      if (!CURVE_OPTION[key]?.perKnot) {
+        throw new UserError('option.unknown', { key: valueOf(key) }, `unknown per-point setting ${key}`);
+      }
+      const old = /** @type {Record<string, unknown>} */ (getState().doc.points[index]);
+      if (old[key] === value) return;
+      const { [key]: _previous, ...rest } = old;
+      const candidate = value === undefined ? rest : { ...rest, [key]: value };
+      const points = [...getState().doc.points];
+      points[index] = /** @type {import('./document.js').DocPoint} */ (candidate);
+      // Checked in place, so that a refusal names the real point (points[7].tension …).
+      points[index] = validateDoc({ ...getState().doc, points }).points[index];
+      edit(withDoc(getState().doc, { points }), { kind: 'knot', index, key }, `knot:${key}:${index}`);
+    },
+
+    /** @param {number} index */
+    deletePoint(index) {
+      checkIndex(index, getState().doc.points.length);
+      const points = getState().doc.points.filter((_, i) => i !== index);
+      const selected =
+        getState().selected === index
+          ? Math.min(index, points.length - 1)
+          : getState().selected > index
+            ? getState().selected - 1
+            : getState().selected;
+      edit(withDoc(getState().doc, { points }), { kind: 'doc' }, undefined, {
+        selected: getState().selected === -1 ? -1 : selected,
+      });
+    },
+  };
+}
+
+/**
+ * The edits of the whole curve: one option, clearing, replacing the document.
+ * @param {EditContext} ctx
+ */
+export function createDocActions({ getState, edit }) {
+  return {
+    /**
+     * Sets one curve setting, validated as an import would be. Slider drags merge into one step.
+     * @param {string} key a row of CURVE_OPTIONS @param {unknown} value
+     */
+    setOption(key, value) {
+      if (!CURVE_OPTION[key]) {
+        throw new UserError('option.unknown', { key: valueOf(key) }, `unknown setting ${key}`);
+      }
+      const next = /** @type {Record<string, unknown>} */ (validateDoc({ ...getState().doc, [key]: value }));
+      const doc = /** @type {Record<string, unknown>} */ (getState().doc);
+      if (next[key] === doc[key]) return;
+      edit(Object.freeze({ ...getState().doc, [key]: next[key] }), { kind: 'doc' }, `option:${key}`);
+    },
+
+    /** Removes every point, as one undoable step. */
+    clear() {
+      if (getState().doc.points.length === 0) return;
+      edit(withDoc(getState().doc, { points: Object.freeze([]) }), { kind: 'doc' }, undefined, { selected: -1 });
+    },
+
+    /**
+     * Replaces the document (an example, an import, setState) as one undoable step.
+     * @param {unknown} candidate validated first: a bad one throws and changes nothing
+     */
+    loadDoc(candidate) {
+      const next = validateDoc(candidate);
+      edit(next, { kind: 'doc' }, undefined, { selected: -1 });
+    },
+  };
+}
+
+/** @param {number} index @param {number} length the number of valid indices */
+function checkIndex(index, length) {
+  if (!Number.isInteger(index) || index < 0 || index >= length) {
+    throw new UserError(
+      'point.badIndex',
+      { max: length - 1, index: valueOf(index) },
+      `point index must be an integer in [0, ${length - 1}], got ${index}`,
+    );
+  }
+}
+
+/** @param {number} x @param {number} y */
+function point(x, y) {
+  for (const [name, v] of [
+    ['x', x],
+    ['y', y],
+  ]) {
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      throw new UserError('coord.notFinite', { where: name, got: valueOf(v) }, `${name} must be a finite number, got ${v}`);
+    }
+    if (Math.abs(v) > LIMITS.maxCoordinate) {
+      throw new UserError(
+        'coord.outOfRange',
+        { where: name, value: v, limit: LIMITS.maxCoordinate },
+        `${name} is ${v}, outside ±${LIMITS.maxCoordinate}`,
+      );
+    }
+  }
+  return Object.freeze({ x, y });
+}
+
+/** @param {import('./document.js').Doc} doc */
+function roomForOneMore(doc) {
+  if (doc.points.length >= LIMITS.maxPoints) {
+    throw new UserError('points.limitReached', { limit: LIMITS.maxPoints }, `the limit of ${LIMITS.maxPoints} points is reached`);
+  }
+}
