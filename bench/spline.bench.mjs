@@ -1,9 +1,18 @@
 // npm run bench: sampling throughput of the spline core against other implementations,
 // measured in one run and printed as ratios to the Horner ceiling of that same run.
 // Every figure is the median of several timed repetitions after a warm-up.
+// npm run bench -- --compare <git-ref>: the same core at another commit against this one instead
+// (bench/compare.mjs), as ratios.
 import os from 'node:os';
+
 import { buildSpline, createPath, sampleSpline } from '../src/spline/index.js';
+import { time } from './time.mjs';
 import { cardinalSplineJs, d3Flattened, hornerCeiling, labPort, threeGetPoints, toVectors } from './competitors.mjs';
+
+if (process.argv.includes('--compare')) {
+  await import('./compare.mjs');
+  process.exit(0);
+}
 
 const TENSION = 0.5;
 const SIZES = (process.env.BENCH_SIZES || '10,1000,100000').split(',').map(Number);
@@ -14,38 +23,6 @@ function makePoints(n) {
   let seed = 12345;
   const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
   return Array.from({ length: n }, (_, i) => ({ x: (i / n) * 1000 + rnd() * 5, y: rnd() * 1000 }));
-}
-
-/**
- * Median seconds per call of fn. Warm-up: calls for ≥ 0.1 s so the JIT has settled; then
- * calls are batched so that one timed run lasts ≥ 5 ms (the clock's resolution and the call
- * overhead then do not matter), and runs repeat until ≥ 0.5 s in all: at least 5 and at most
- * 25 (at least 3 for calls over a second).
- * @param {() => unknown} fn
- */
-function time(fn) {
-  const start = performance.now();
-  let calls = 0;
-  while (performance.now() - start < 100 || calls < 2) {
-    fn();
-    calls++;
-  }
-  const perCall = (performance.now() - start) / calls;
-  const batch = Math.max(1, Math.ceil(5 / perCall));
-  const runs = [];
-  let total = 0;
-  for (;;) {
-    const t = performance.now();
-    for (let i = 0; i < batch; i++) fn();
-    const dt = (performance.now() - t) / 1000;
-    runs.push(dt / batch);
-    total += dt;
-    const min = runs[0] > 1 ? 3 : 5;
-    if (runs.length >= 25 || (runs.length >= min && total >= 0.5)) break;
-  }
-  runs.sort((a, b) => a - b);
-  if (process.env.BENCH_DEBUG) console.log(batch, runs.map((r) => (r * 1e9).toFixed(0)).join(' '));
-  return runs[runs.length >> 1];
 }
 
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
