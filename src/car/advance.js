@@ -24,11 +24,11 @@ export function advance(car, dt, path, options) {
     const { grain } = options;
     const last = path.spline.segments * grain;
     const index = sampleIndexAt(path, grain, car.fraction) + direction * labSamplesPerFrame(car.speed);
-    const end = ends(index, last, direction, car.loop);
+    const end = atLoopEnd(index, last, direction, car.loop);
     fraction = fractionOfSample(path, grain, end.s);
     ({ direction, playing } = end);
   } else {
-    const end = ends(car.fraction * length + direction * car.speed * step, length, direction, car.loop);
+    const end = atLoopEnd(car.fraction * length + direction * car.speed * step, length, direction, car.loop);
     fraction = end.s / length;
     ({ direction, playing } = end);
   }
@@ -37,13 +37,14 @@ export function advance(car, dt, path, options) {
 }
 
 /**
- * What happens past an end of [0, max]: stop (once), start over (loop; seamless on a closed
- * curve), or turn around (ping-pong, reflecting the overshoot so no distance is lost).
+ * The car at a position on [0, max] after the loop setting has acted at the path's ends: inside,
+ * nothing changes; past an end it stops (once), starts over (loop; seamless on a closed curve),
+ * or turns around (ping-pong, reflecting the overshoot so no distance is lost).
  * @param {number} s position @param {number} max @param {1 | -1} direction
  * @param {'once' | 'loop' | 'pingpong'} loop
  * @returns {{ s: number, direction: 1 | -1, playing: boolean }}
  */
-export function ends(s, max, direction, loop) {
+export function atLoopEnd(s, max, direction, loop) {
   if (s >= 0 && s <= max) return { s, direction, playing: true };
   if (loop === 'once') return { s: s > max ? max : 0, direction, playing: false };
   if (loop === 'loop') {

@@ -17,11 +17,11 @@
  *
  * @param {number} tension τ at the segment's start (and end, by default), finite; [0, 1] is the meaningful range
  * @param {number} [tensionEnd] τ at the segment's end, finite
- * @param {number[]} [out] receives the 16 numbers (a new array by default)
+ * @param {number[]} [out] receives the 16 numbers (a new array when absent)
  * @returns {number[]} [−s, 2−s, s−2, s,  2s, s−3, 3−2s, −s,  −s, 0, s, 0,  0, 1, 0, 0]
  * @throws {TypeError} when a tension is not a finite number
  */
-export function cardinalMatrix(tension, tensionEnd = tension, out = new Array(16)) {
+export function cardinalMatrix(tension, tensionEnd = tension, out) {
   if (typeof tension !== 'number' || !Number.isFinite(tension)) {
     throw new TypeError(`tension must be a finite number, got ${tension}`);
   }
@@ -30,25 +30,15 @@ export function cardinalMatrix(tension, tensionEnd = tension, out = new Array(16
   }
   const s = (1 - tension) / 2;
   const e = (1 - tensionEnd) / 2;
-  // Written in place, row by row: the per-knot case fills one matrix per segment.
-  out[0] = -s;
-  out[1] = 2 - e;
-  out[2] = s - 2;
-  out[3] = e;
-
-  out[4] = 2 * s;
-  out[5] = e - 3;
-  out[6] = 3 - 2 * s;
-  out[7] = -e;
-
-  out[8] = -s;
-  out[9] = 0;
-  out[10] = s;
-  out[11] = 0;
-
-  out[12] = 0;
-  out[13] = 1;
-  out[14] = 0;
-  out[15] = 0;
+  // e is the end's s: the same s unless p_{k+1} has its own τ.
+  // prettier-ignore
+  const m = [
+    -s, 2 - e, s - 2, e,
+    2 * s, e - 3, 3 - 2 * s, -e,
+    -s, 0, s, 0,
+    0, 1, 0, 0,
+  ];
+  if (out === undefined) return m;
+  for (let i = 0; i < 16; i++) out[i] = m[i];
   return out;
 }

@@ -6,22 +6,14 @@ import { serialize, validateView } from '../state/document.js';
  * Reads are plain copies; writes go through the same validated, undoable actions as the UI.
  * @param {object} deps
  * @param {import('../state/store.js').Store} deps.store
- * @param {(name: string) => void} deps.loadExample
- * @param {() => object[]} deps.recent the Recent list, newest first
- * @param {(index: number) => void} deps.openRecent
- * @param {() => string} deps.shareLink
- * @param {() => Record<string, unknown>} [deps.extraState] more state to report (the car)
- * @param {() => boolean} [deps.canPlay] whether the path has a length to drive
+ * @param {{ loadExample: (name: string) => void, list: () => object[], openRecent: (index: number) => void }} deps.work
+ *   replacing the work: an example, a Recent entry (list: the Recent list, newest first)
+ * @param {{ shareLink: () => string }} deps.links
+ * @param {{ drivable: () => boolean, report: () => Record<string, unknown> }} deps.car whether the
+ *   path has a length to drive, and the car as getState() reports it
  */
-export function createAutomation({
-  store,
-  loadExample,
-  recent,
-  openRecent,
-  shareLink,
-  extraState = () => ({}),
-  canPlay = () => true,
-}) {
+export function createAutomation({ store, work, links, car }) {
+  const canPlay = car.drivable;
   return Object.freeze({
     /** @returns {Record<string, unknown>} a plain, detached copy of the state */
     getState() {
@@ -33,7 +25,7 @@ export function createAutomation({
         hoverSegment,
         canUndo: store.canUndo(),
         canRedo: store.canRedo(),
-        ...extraState(),
+        car: car.report(),
       });
     },
     /**
@@ -59,16 +51,16 @@ export function createAutomation({
     },
     /** @param {string} name road | loop | racetrack | zigzag */
     loadExample(name) {
-      loadExample(name);
+      work.loadExample(name);
     },
     /** @returns {object[]} the Recent list, newest first: { savedAt (ms since 1970), points (count), reason, tension, closed } */
-    recent: () => structuredClone(recent()),
+    recent: () => structuredClone(work.list()),
     /** Reopens Recent entry `index` (0 = newest) as one undoable edit. @param {number} index */
     openRecent(index) {
-      openRecent(index);
+      work.openRecent(index);
     },
     /** @returns {string} the share link of the current work (the address bar is left alone) */
-    shareLink: () => shareLink(),
+    shareLink: () => links.shareLink(),
     play: () => {
       if (canPlay()) store.actions.play();
     },

@@ -22,7 +22,7 @@ export const SAVE_INTERVAL = 300;
  * @param {ReturnType<typeof import('../state/storage.js').createStorage>} deps.storage
  * @param {{ push: (doc: import('../state/document.js').Doc, view: import('../state/document.js').View, reason: string) => boolean }} deps.recent
  * @param {Window} deps.win
- * @param {Document} deps.doc
+ * @param {Document} deps.page the DOM document (its visibility)
  * @param {() => Record<string, unknown>} deps.extra other settings to save (language, car)
  * @param {(code: string) => void} deps.onFailure called once when saving starts failing, with the
  *   storage's code ('storage.full', 'storage.unavailable', 'storage.refused')
@@ -33,7 +33,7 @@ export const SAVE_INTERVAL = 300;
  * @returns {{ saveNow: () => boolean, markChanged: () => void, tab: string }} saveNow: whether
  *   the work in this tab is now the saved work (false: storage failed)
  */
-export function startAutosave({ store, storage, recent, win, doc, extra, onFailure, adopt, onConflict, now = Date.now }) {
+export function startAutosave({ store, storage, recent, win, page, extra, onFailure, adopt, onConflict, now = Date.now }) {
   const tab = Math.random().toString(36).slice(2, 10) + now().toString(36);
   let seen = storage.meta().revision;
   let timer = 0;
@@ -44,9 +44,9 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
 
   /** @param {number} stored the revision in storage now */
   function write(stored) {
-    const { doc: d, view } = store.getState();
+    const { doc, view } = store.getState();
     const meta = { tab, revision: Math.max(seen, stored) + 1, at: now(), changedAt };
-    const result = storage.save(d, view, extra(), meta);
+    const result = storage.save(doc, view, extra(), meta);
     if (!result.ok && !failing) onFailure(result.code);
     failing = !result.ok;
     if (result.ok) seen = meta.revision;
@@ -63,12 +63,12 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     if (stored.revision === seen || stored.tab === tab) return write(stored.revision);
     // Another tab saved since this one last did, and both changed: nobody's work is dropped.
     const theirs = storage.load();
-    const { doc: d, view } = store.getState();
+    const { doc, view } = store.getState();
     // Newer means edited later (a save comes up to SAVE_INTERVAL after its edit).
     if ((stored.changedAt ?? stored.at) > changedAt && theirs.status === 'ok') {
       // Theirs stays the current work, and this tab shows it (Undo goes back to this tab's,
       // which is also in Recent): what a tab shows is what a reload restores.
-      recent.push(d, view, 'otherTab');
+      recent.push(doc, view, 'otherTab');
       seen = stored.revision;
       show(theirs.doc, theirs.view);
       onConflict('mineKept');
@@ -80,11 +80,11 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     return ok;
   }
 
-  /** Shows another tab's work here without counting it as this tab's change. @param {import('../state/document.js').Doc} d @param {import('../state/document.js').View} view */
-  function show(d, view) {
+  /** Shows another tab's work here without counting it as this tab's change. @param {import('../state/document.js').Doc} doc @param {import('../state/document.js').View} view */
+  function show(doc, view) {
     adopting = true;
     try {
-      adopt(d, view);
+      adopt(doc, view);
     } finally {
       adopting = false;
     }
@@ -100,8 +100,8 @@ export function startAutosave({ store, storage, recent, win, doc, extra, onFailu
     if (!adopting && change.kind !== 'ui' && change.kind !== 'car') markChanged();
   });
   win.addEventListener('pagehide', saveNow);
-  doc.addEventListener('visibilitychange', () => {
-    if (doc.visibilityState === 'hidden') saveNow();
+  page.addEventListener('visibilitychange', () => {
+    if (page.visibilityState === 'hidden') saveNow();
   });
   win.addEventListener('storage', (e) => {
     if (e.key !== META_KEY || e.newValue === null || dirty) return;

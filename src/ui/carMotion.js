@@ -9,10 +9,10 @@ import { createSpeedTrace } from '../car/speedTrace.js';
  * @param {import('../state/store.js').Store} deps.store
  * @param {() => import('../state/derive.js').Derived} deps.derived
  * @param {Window} deps.win
- * @param {Document} deps.doc
+ * @param {Document} deps.page the DOM document (its visibility)
  * @param {() => void} deps.afterStep called after every step, to draw it in the same frame
  */
-export function createCarMotion({ store, derived, win, doc, afterStep }) {
+export function createCarMotion({ store, derived, win, page, afterStep }) {
   const trace = createSpeedTrace(600);
   let actualSpeed = 0;
   let lastMode = store.getState().car.mode;
@@ -42,12 +42,12 @@ export function createCarMotion({ store, derived, win, doc, afterStep }) {
 
   store.subscribe((state, change) => {
     if (change.kind !== 'car' && change.kind !== 'carSettings') return;
-    if (state.car.playing && doc.visibilityState !== 'hidden') loop.start();
+    if (state.car.playing && page.visibilityState !== 'hidden') loop.start();
     else if (!state.car.playing) loop.stop();
     if (change.kind === 'carSettings' || !state.car.playing) actualSpeed = 0;
   });
-  doc.addEventListener('visibilitychange', () => {
-    if (doc.visibilityState === 'hidden') loop.stop();
+  page.addEventListener('visibilitychange', () => {
+    if (page.visibilityState === 'hidden') loop.stop();
     else if (store.getState().car.playing) loop.start();
   });
 

@@ -1,3 +1,4 @@
+import { EXPORT_FORMATS } from '../export/formats.js';
 import { LIMITS } from '../state/limits.js';
 import { h } from './dom.js';
 
@@ -5,31 +6,20 @@ import { h } from './dom.js';
 /** @typedef {import('./panel.js').PanelHandlers} PanelHandlers */
 
 /**
- * @param {T} t @param {PanelHandlers} on
+ * The File section, one control per row of EXPORT_FORMATS in the table's order: a button for an
+ * export, a file picker for an import; then the field that shows a share link to copy by hand,
+ * and the limits.
+ * @param {T} t @param {Pick<PanelHandlers, 'exportAs' | 'importFile'>} on what the rows call (src/ui/fileActions.js does it)
  * @param {(key: string, handler: () => void, attrs?: object) => HTMLButtonElement} button
  * @param {(n: number) => string} number
  */
 export function fileSection(t, on, button, number) {
-  // The label is the one Tab stop of the import; the input itself is out of the Tab order.
-  const fileInput = h('input', {
-    type: 'file',
-    accept: 'application/json,.json',
-    id: 'import-file',
-    class: 'visually-hidden',
-    tabindex: -1,
-  });
-  fileInput.addEventListener('change', () => {
-    const file = fileInput.files?.[0];
-    if (file) on.importFile(file);
-    fileInput.value = '';
-  });
-  const importLabel = h('label', { for: 'import-file', class: 'button', role: 'button', tabindex: 0, text: t('import.json') });
-  importLabel.addEventListener('keydown', (e) => {
-    if (e.key === 'Enter' || e.key === ' ') {
-      e.preventDefault();
-      fileInput.click();
-    }
-  });
+  const { exportAs, importFile } = on;
+  const controls = EXPORT_FORMATS.flatMap((row) =>
+    row.kind === 'import'
+      ? filePicker(t, row, (file) => importFile(file, row.key))
+      : [button(row.key, () => exportAs(row.key), { text: t(row.label) })],
+  );
   // Shown when the clipboard refuses the link: selectable, for copying by hand.
   const shareField = h('input', { id: 'share-link', type: 'text', readonly: true });
   const shareRow = h('div', { class: 'field', hidden: true }, [
@@ -39,14 +29,7 @@ export function fileSection(t, on, button, number) {
   const limits = { points: number(LIMITS.maxPoints), samples: number(LIMITS.maxSamples), coord: number(LIMITS.maxCoordinate) };
   const element = h('section', {}, [
     h('h2', { text: t('section.file') }),
-    h('div', { class: 'row wrap' }, [
-      button('export.json', on.exportJson),
-      button('export.svg', on.exportSvg),
-      button('export.png', on.exportPng),
-      importLabel,
-      fileInput,
-      button('share', on.share),
-    ]),
+    h('div', { class: 'row wrap' }, controls),
     shareRow,
     h('p', { class: 'hint', 'data-limits': '', text: t('limits', limits) }),
   ]);
@@ -62,4 +45,27 @@ export function fileSection(t, on, button, number) {
       }
     },
   };
+}
+
+/**
+ * An import's control: a label styled as a button, which is its one Tab stop, and the hidden
+ * file input it opens (out of the Tab order).
+ * @param {T} t @param {import('../export/formats.js').ImportRow} row @param {(file: File) => void} open
+ * @returns {HTMLElement[]}
+ */
+function filePicker(t, row, open) {
+  const input = h('input', { type: 'file', accept: row.accept, id: row.inputId, class: 'visually-hidden', tabindex: -1 });
+  input.addEventListener('change', () => {
+    const file = input.files?.[0];
+    if (file) open(file);
+    input.value = '';
+  });
+  const label = h('label', { for: row.inputId, class: 'button', role: 'button', tabindex: 0, text: t(row.label) });
+  label.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' || e.key === ' ') {
+      e.preventDefault();
+      input.click();
+    }
+  });
+  return [label, input];
 }

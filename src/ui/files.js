@@ -1,48 +1,15 @@
-import { LIMITS } from '../state/limits.js';
-import { UserError } from '../state/userError.js';
-
 /**
- * Offers a Blob as a download.
- * @param {string} name file name @param {Blob} blob
+ * Offers an export's file as a download.
+ * @param {Document} page
+ * @param {import('../export/formats.js').ExportFile} file
  */
-export function download(name, blob) {
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
+export function download(page, file) {
+  const url = URL.createObjectURL(file.bytes ?? new Blob([file.text ?? ''], { type: file.mime }));
+  const a = page.createElement('a');
   a.href = url;
-  a.download = name;
-  document.body.append(a);
+  a.download = file.filename ?? '';
+  page.body.append(a);
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
-}
-
-/**
- * Reads a user's file as JSON, refusing what cannot be ours before parsing it.
- * @param {Blob & { name?: string }} file
- * @returns {Promise<unknown>} the parsed value
- * @throws {Error} with a message for the user: too large, an image, not JSON
- */
-export async function readJsonFile(file) {
-  if (file.size > LIMITS.maxImportBytes) {
-    const size = (file.size / 1048576).toFixed(1);
-    const limit = LIMITS.maxImportBytes / 1048576;
-    throw new UserError('file.tooLarge', { size, limit }, `the file is ${size} MB, the limit is ${limit} MB`);
-  }
-  const bytes = new Uint8Array(await file.slice(0, 8).arrayBuffer());
-  if (bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47) {
-    throw new UserError('file.isPng', {}, 'this is a PNG image, not a JSON file');
-  }
-  const text = await file.text();
-  try {
-    return JSON.parse(text);
-  } catch (e) {
-    // The parser's own words are English; where it names a position, that is said in any language.
-    const detail = /** @type {Error} */ (e).message;
-    const position = /position (\d+)/.exec(detail)?.[1];
-    const error = position
-      ? new UserError('file.notJsonAt', { position: Number(position) }, `the file is not valid JSON (${detail})`)
-      : new UserError('file.notJson', {}, `the file is not valid JSON (${detail})`);
-    error.cause = e;
-    throw error;
-  }
 }

@@ -3,99 +3,136 @@ import { pointOnSegment } from '../spline/index.js';
 /** How far a point added after the last one lands, in CSS px, when there is no chord to follow. */
 const APPEND_STEP = 60;
 
+/** Elements where Space already means something: it does not play there. */
+const SPACE_TAKEN = Object.freeze(['BUTTON', 'INPUT', 'SELECT', 'TEXTAREA', 'LABEL', 'SUMMARY']);
+
+/**
+ * @typedef {object} Keys what the keys act on
+ * @property {HTMLCanvasElement} canvas
+ * @property {import('../state/store.js').Store} store
+ * @property {(error: unknown) => void} notify says why an edit was refused
+ * @property {() => boolean} dragging whether a pointer is dragging a point
+ * @property {() => void} cancelDrag
+ * @property {() => import('../state/derive.js').Derived} derived
+ * @property {() => void} togglePlay plays or pauses the car
+ */
+
 /**
  * Keyboard editing. On the canvas: `]` / `[` or Page Down / Page Up step through the points
  * (Home / End: first / last), arrows nudge 1 px (Shift: 10 px) as one undo step per burst,
  * Insert or `+` adds a point after the selected one (at its segment's midpoint), Delete /
  * Backspace remove, Escape deselects. Tab is left to the browser: one Tab leaves the canvas,
- * however many points there are. Anywhere: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z or Ctrl+Y redo.
- * While a pointer drags a point, keys that change the points wait for its release: they never
- * act on a point the drag is about to move.
+ * however many points there are. Anywhere: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z or Ctrl+Y redo,
+ * and Space plays and pauses the car (except where Space already means something: a button, a
+ * field, a label). While a pointer drags a point, keys that change the points wait for its
+ * release: they never act on a point the drag is about to move.
  * @param {HTMLCanvasElement} canvas
  * @param {import('../state/store.js').Store} store
  * @param {(error: unknown) => void} notify
- * @param {{ dragging: () => boolean, cancelDrag: () => void, derived: () => import('../state/derive.js').Derived }} tools
+ * @param {Pick<Keys, 'dragging' | 'cancelDrag' | 'derived' | 'togglePlay'>} tools
  */
-export function attachKeyboard(canvas, store, notify, { dragging, cancelDrag, derived }) {
+export function attachKeyboard(canvas, store, notify, tools) {
+  /** @type {Keys} */
+  const keys = { canvas, store, notify, ...tools };
+  canvas.addEventListener('keydown', (e) => canvasKey(e, keys));
+  canvas.ownerDocument.addEventListener('keydown', (e) => {
+    if (e.key === ' ') playKey(e, keys);
+    else undoKey(e, keys);
+  });
+}
+
+/** The keys that select and edit points, on the canvas. @param {KeyboardEvent} e @param {Keys} keys */
+function canvasKey(e, keys) {
+  if (e.ctrlKey || e.metaKey || e.altKey) return;
+  const { store, notify, dragging, cancelDrag } = keys;
   const { actions } = store;
-
-  canvas.addEventListener('keydown', (e) => {
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
-    const { doc, selected } = store.getState();
-    const n = doc.points.length;
-    const step = stepKey(e.key);
-    if (step !== null) {
-      e.preventDefault();
-      if (n > 0 && !dragging()) actions.select(step === 'first' ? 0 : step === 'last' ? n - 1 : stepFrom(selected, step, n));
-      return;
-    }
-    if (e.key === 'Escape') {
-      // During a drag, Escape cancels it (the point goes back); otherwise it deselects.
-      if (dragging()) cancelDrag();
-      else actions.select(-1);
-      return;
-    }
-    const edits = e.key === 'Insert' || e.key === '+' || e.key === 'Delete' || e.key === 'Backspace' || arrow(e.key);
-    if (!edits) return;
+  const { doc, selected } = store.getState();
+  const n = doc.points.length;
+  const step = stepKey(e.key);
+  if (step !== null) {
     e.preventDefault();
-    if (dragging()) return;
-    try {
-      if (e.key === 'Insert' || e.key === '+') addAfter(selected);
-      else if (selected < 0) return;
-      else if (e.key === 'Delete' || e.key === 'Backspace') actions.deletePoint(selected);
-      else {
-        const [dx, dy] = /** @type {[number, number]} */ (arrow(e.key)).map((v) => v * (e.shiftKey ? 10 : 1));
-        const p = doc.points[selected];
-        actions.movePoint(selected, p.x + dx, p.y + dy, `nudge:${selected}`);
-      }
-    } catch (err) {
-      notify(err);
-    }
-  });
-
-  /** Adds a point after `selected` (the last point when none is): mid-segment, or past the end. @param {number} selected */
-  function addAfter(selected) {
-    const { doc } = store.getState();
-    const n = doc.points.length;
-    if (n === 0) {
-      actions.addPoint(canvas.clientWidth / 2, canvas.clientHeight / 2);
-      return;
-    }
-    const k = selected >= 0 ? selected : n - 1;
-    const { spline } = derived();
-    if (k < spline.segments) {
-      const p = pointOnSegment(spline.coeffs, k, 0.5);
-      actions.insertPoint(k + 1, p.x, p.y);
-      return;
-    }
-    // After the last point of an open path: continue along the last chord.
-    const last = doc.points[n - 1];
-    const prev = n > 1 ? doc.points[n - 2] : { x: last.x - APPEND_STEP, y: last.y };
-    const len = Math.hypot(last.x - prev.x, last.y - prev.y) || 1;
-    const d = Math.min(len, APPEND_STEP * 2) / len;
-    // Kept on the canvas: there is no panning yet to reach a point beyond its edge.
-    const x = Math.min(Math.max(last.x + (last.x - prev.x) * d, 0), canvas.clientWidth);
-    const y = Math.min(Math.max(last.y + (last.y - prev.y) * d, 0), canvas.clientHeight);
-    actions.insertPoint(n, x, y);
+    if (n > 0 && !dragging()) actions.select(step === 'first' ? 0 : step === 'last' ? n - 1 : stepFrom(selected, step, n));
+    return;
   }
+  if (e.key === 'Escape') {
+    // During a drag, Escape cancels it (the point goes back); otherwise it deselects.
+    if (dragging()) cancelDrag();
+    else actions.select(-1);
+    return;
+  }
+  const edits = e.key === 'Insert' || e.key === '+' || e.key === 'Delete' || e.key === 'Backspace' || arrow(e.key);
+  if (!edits) return;
+  e.preventDefault();
+  if (dragging()) return;
+  try {
+    if (e.key === 'Insert' || e.key === '+') addAfter(selected, keys);
+    else if (selected < 0) return;
+    else if (e.key === 'Delete' || e.key === 'Backspace') actions.deletePoint(selected);
+    else {
+      const [dx, dy] = /** @type {[number, number]} */ (arrow(e.key)).map((v) => v * (e.shiftKey ? 10 : 1));
+      const p = doc.points[selected];
+      actions.movePoint(selected, p.x + dx, p.y + dy, `nudge:${selected}`);
+    }
+  } catch (err) {
+    notify(err);
+  }
+}
 
-  document.addEventListener('keydown', (e) => {
-    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
-    const target = /** @type {HTMLElement | null} */ (e.target);
-    if (
-      target &&
-      (target.tagName === 'TEXTAREA' || (target.tagName === 'INPUT' && /** @type {HTMLInputElement} */ (target).type === 'text'))
-    )
-      return;
-    const key = e.key.toLowerCase();
-    const undo = key === 'z' && !e.shiftKey;
-    const redo = (key === 'z' && e.shiftKey) || (key === 'y' && e.ctrlKey);
-    if (!undo && !redo) return;
-    e.preventDefault();
-    if (dragging()) return;
-    if (undo) actions.undo();
-    else actions.redo();
-  });
+/**
+ * Adds a point after `selected` (the last point when none is): mid-segment, or past the end.
+ * @param {number} selected @param {Pick<Keys, 'canvas' | 'store' | 'derived'>} keys
+ */
+function addAfter(selected, { canvas, store, derived }) {
+  const { actions } = store;
+  const { doc } = store.getState();
+  const n = doc.points.length;
+  if (n === 0) {
+    actions.addPoint(canvas.clientWidth / 2, canvas.clientHeight / 2);
+    return;
+  }
+  const k = selected >= 0 ? selected : n - 1;
+  const { spline } = derived();
+  if (k < spline.segments) {
+    const p = pointOnSegment(spline.coeffs, k, 0.5);
+    actions.insertPoint(k + 1, p.x, p.y);
+    return;
+  }
+  // After the last point of an open path: continue along the last chord.
+  const last = doc.points[n - 1];
+  const prev = n > 1 ? doc.points[n - 2] : { x: last.x - APPEND_STEP, y: last.y };
+  const len = Math.hypot(last.x - prev.x, last.y - prev.y) || 1;
+  const d = Math.min(len, APPEND_STEP * 2) / len;
+  // Kept on the canvas: there is no panning yet to reach a point beyond its edge.
+  const x = Math.min(Math.max(last.x + (last.x - prev.x) * d, 0), canvas.clientWidth);
+  const y = Math.min(Math.max(last.y + (last.y - prev.y) * d, 0), canvas.clientHeight);
+  actions.insertPoint(n, x, y);
+}
+
+/** Undo and redo, anywhere but in a text field (which has its own). @param {KeyboardEvent} e @param {Keys} keys */
+function undoKey(e, { store, dragging }) {
+  if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+  const target = /** @type {HTMLElement | null} */ (e.target);
+  if (
+    target &&
+    (target.tagName === 'TEXTAREA' || (target.tagName === 'INPUT' && /** @type {HTMLInputElement} */ (target).type === 'text'))
+  )
+    return;
+  const key = e.key.toLowerCase();
+  const undo = key === 'z' && !e.shiftKey;
+  const redo = (key === 'z' && e.shiftKey) || (key === 'y' && e.ctrlKey);
+  if (!undo && !redo) return;
+  e.preventDefault();
+  if (dragging()) return;
+  if (undo) store.actions.undo();
+  else store.actions.redo();
+}
+
+/** Space: play or pause the car. @param {KeyboardEvent} e @param {Keys} keys */
+function playKey(e, { togglePlay }) {
+  if (e.ctrlKey || e.metaKey || e.altKey) return;
+  if (SPACE_TAKEN.includes(/** @type {HTMLElement} */ (e.target)?.tagName)) return;
+  e.preventDefault();
+  togglePlay();
 }
 
 /** @param {string} key @returns {1 | -1 | 'first' | 'last' | null} */

@@ -1,11 +1,15 @@
-import { decodeShare, encodeShare, SHARE_PREFIX } from '../state/share.js';
+import { exportShareLink } from '../export/exportShareLink.js';
+import { decodeShare, SHARE_PREFIX } from '../state/share.js';
+
+/** This page's address without its hash: what a share link is made from. @param {Window} win */
+export const pageAddress = (win) => win.location.href.replace(/#.*$/, '');
 
 /**
- * Share links, both ways. Copying one leaves this tab's address alone (a link is for others, and
- * a reload here must restore the autosave, not the link). Opening one — at load, or when only
- * the hash changes — takes the path in as an undoable replacement (the previous work goes to
- * Recent), saves it as the current work, and only then removes the hash: if the save fails,
- * the address bar keeps the only copy.
+ * Share links, both ways. Making one (the File section's share row copies it) leaves this tab's
+ * address alone (a link is for others, and a reload here must restore the autosave, not the
+ * link). Opening one — at load, or when only the hash changes — takes the path in as an
+ * undoable replacement (the previous work goes to Recent), saves it as the current work, and
+ * only then removes the hash: if the save fails, the address bar keeps the only copy.
  * @param {object} deps
  * @param {Window} deps.win
  * @param {import('../state/store.js').Store} deps.store
@@ -14,12 +18,9 @@ import { decodeShare, encodeShare, SHARE_PREFIX } from '../state/share.js';
  * @param {(text: string) => void} deps.notify
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
  * @param {(error: unknown) => string} deps.explain an error in the page's language
- * @param {(url: string) => void} deps.showByHand shows the link to copy by hand ('' hides it)
  */
-export function createLinks({ win, store, work, autosave, notify, t, explain, showByHand }) {
-  const here = () => win.location.href.replace(/#.*$/, '');
-  /** The share link of the current work: this page's address with the path in its hash. */
-  const shareLink = () => here() + encodeShare(store.getState().doc);
+export function createLinks({ win, store, work, autosave, notify, t, explain }) {
+  const here = () => pageAddress(win);
 
   /** Saves what the link brought, then drops the hash from the address bar. */
   function settle() {
@@ -40,24 +41,8 @@ export function createLinks({ win, store, work, autosave, notify, t, explain, sh
   }
 
   return {
-    shareLink,
-    /** Copies the link; when the clipboard is refused, shows it to copy by hand. */
-    share() {
-      const url = shareLink();
-      const byHand = () => {
-        showByHand(url);
-        notify(t('status.linkReady'));
-      };
-      showByHand('');
-      let copy;
-      try {
-        copy = win.navigator.clipboard?.writeText(url);
-      } catch {
-        copy = undefined;
-      }
-      if (copy) copy.then(() => notify(t('status.linkCopied')), byHand);
-      else byHand();
-    },
+    /** @returns {string} the share link of the current work: this page's address with the path in its hash */
+    shareLink: () => exportShareLink({ doc: store.getState().doc, address: here() }).text,
     /**
      * What the page opened with (see startState), then every later hash change.
      * @param {{ incoming: import('../state/document.js').Doc | null, fromLink: boolean }} start

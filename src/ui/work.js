@@ -1,17 +1,39 @@
-import { sameDoc } from '../state/document.js';
+import { makeDoc, sameDoc, validateDoc } from '../state/document.js';
+import { examplePoints } from '../state/examples.js';
+
+/**
+ * An example's points, laid out on a canvas of the given size, with the default settings.
+ * @param {string} name road | loop | racetrack | zigzag
+ * @param {{ width: number, height: number }} size CSS px
+ */
+export function exampleDoc(name, { width, height }) {
+  const { points, closed } = examplePoints(name, width, height);
+  return makeDoc(points, { closed });
+}
 
 /**
  * Replacing the current work — a share link, an example, an import, Clear, a Recent entry — is
  * one undoable edit, and the work it replaced goes into Recent first, so that nothing a user
- * made is ever one click from gone. The page says what happened.
+ * made is ever one click from gone. Another tab's newer work is shown here the same way
+ * (adopt, afterConflict: autosave.js decides when). The page says what happened.
  * @param {object} deps
  * @param {import('../state/store.js').Store} deps.store
  * @param {ReturnType<typeof import('../state/recent.js').createRecent>} deps.recent
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
  * @param {(text: string) => void} deps.notify
  * @param {() => void} deps.onRecentChange the Recent list changed (redraw its panel)
+ * @param {() => { width: number, height: number }} deps.size the canvas's CSS size, where an example is laid out
+ * @param {(ms: number) => string} [deps.recentDate] a Recent entry's date, for the message that reopening it shows
  */
-export function createWork({ store, recent, t, notify, onRecentChange }) {
+export function createWork({
+  store,
+  recent,
+  t,
+  notify,
+  onRecentChange,
+  size,
+  recentDate = (ms) => new Date(ms).toLocaleString(),
+}) {
   const { actions } = store;
   /** The documents that a replacement brought in: undoing one keeps it in Recent, not only on the redo stack. */
   const brought = new WeakSet();
@@ -59,11 +81,38 @@ export function createWork({ store, recent, t, notify, onRecentChange }) {
     /**
      * Reopens Recent entry `index` as one undoable edit; the work it replaces goes into Recent too.
      * @param {number} index 0 = newest
-     * @param {(ms: number) => string} [date] formats the entry's date for the message
      */
-    openRecent(index, date = (ms) => new Date(ms).toLocaleString()) {
+    openRecent(index) {
       const entry = recent.get(index);
-      replace(entry.doc, 'recent', { date: date(entry.savedAt) }, entry.view);
+      replace(entry.doc, 'recent', { date: recentDate(entry.savedAt) }, entry.view);
+    },
+    /** Replaces the points with an example's, keeping the other settings. @param {string} name */
+    loadExample(name) {
+      const next = exampleDoc(name, size());
+      replace(validateDoc({ ...store.getState().doc, points: next.points, closed: next.closed }), 'example');
+    },
+    /**
+     * Shows another tab's newer work here (this tab had nothing unsaved): nothing goes to Recent,
+     * and Undo goes back. @param {import('../state/document.js').Doc} doc
+     * @param {import('../state/document.js').View} view
+     */
+    adopt(doc, view) {
+      actions.loadDoc(doc);
+      actions.setView(view);
+      notify(t('status.adopted'));
+    },
+    /**
+     * A save met another tab's newer save: the page says which work is current; the other one
+     * is in Recent now. @param {import('./autosave.js').Conflict} kind
+     */
+    afterConflict(kind) {
+      notify(t(`status.conflict.${kind}`));
+      onRecentChange();
+    },
+    /** Removes every point (nothing happens when there is none). */
+    clear() {
+      const { doc } = store.getState();
+      if (doc.points.length > 0) replace(validateDoc({ ...doc, points: [] }), 'clear');
     },
   };
 }

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { advance, ends } from '../../src/car/advance.js';
+import { advance, atLoopEnd } from '../../src/car/advance.js';
 import { carPose } from '../../src/car/carPose.js';
 import { createCar, MAX_DT } from '../../src/car/carState.js';
 import { fractionOfSample, labSamplesPerFrame } from '../../src/car/labStepping.js';
@@ -118,7 +118,7 @@ describe('advance by arc length', () => {
       grain: 20,
     });
     expect(once).toMatchObject({ fraction: 1, playing: false });
-    expect(ends(-5, 100, -1, 'pingpong')).toEqual({ s: 5, direction: 1, playing: true });
+    expect(atLoopEnd(-5, 100, -1, 'pingpong')).toEqual({ s: 5, direction: 1, playing: true });
   });
 
   it('keeps the heading continuous across ±π, laps after laps', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { render } from '../../src/render/render.js';
-import { toSvg } from '../../src/render/toSvg.js';
+import { toSvg } from '../../src/export/exportSvg.js';
 import { createDeriver } from '../../src/state/derive.js';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
 import { fakeContext, named } from './fakeContext.js';

@@ -7,7 +7,7 @@ import { DEFAULT_VIEW, deserialize, makeDoc, serialize } from '../../src/state/d
 import { LIMITS } from '../../src/state/limits.js';
 import { decodeShare } from '../../src/state/share.js';
 import { createStore } from '../../src/state/store.js';
-import { readJsonFile } from '../../src/ui/files.js';
+import { readJsonFile } from '../../src/export/importJson.js';
 
 const valid = serialize(
   makeDoc([

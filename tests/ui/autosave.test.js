@@ -32,7 +32,7 @@ const TWO = [
 /** A tab: its own store and autosave over the shared storage. */
 function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
   const win = Object.assign(new EventTarget(), { setTimeout, clearTimeout });
-  const doc = Object.assign(new EventTarget(), { visibilityState: 'visible' });
+  const page = Object.assign(new EventTarget(), { visibilityState: 'visible' });
   const store = createStore({ doc: makeDoc(TWO) });
   const recent = createRecent(
     () => /** @type {any} */ (mem),
@@ -50,7 +50,7 @@ function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
     storage: /** @type {any} */ (storage),
     recent,
     win: /** @type {any} */ (win),
-    doc: /** @type {any} */ (doc),
+    page: /** @type {any} */ (page),
     extra: () => ({ lang: 'en' }),
     onFailure: (r) => events.failures.push(r),
     adopt: (d, v) => {
@@ -62,13 +62,13 @@ function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
     now: () => clock.now,
   });
   const hide = () => {
-    doc.visibilityState = 'hidden';
-    doc.dispatchEvent(new Event('visibilitychange'));
-    doc.visibilityState = 'visible';
+    page.visibilityState = 'hidden';
+    page.dispatchEvent(new Event('visibilitychange'));
+    page.visibilityState = 'visible';
   };
   /** What the browser does in every other tab when one writes: a storage event. */
   const told = () => win.dispatchEvent(Object.assign(new Event('storage'), { key: META_KEY, newValue: mem.getItem(META_KEY) }));
-  return { win, doc, store, storage, recent, events, autosave, hide, told };
+  return { win, page, store, storage, recent, events, autosave, hide, told };
 }
 
 afterEach(() => vi.useRealTimers());

@@ -36,7 +36,14 @@ describe('errorText', () => {
       'Parametrization must be uniform (α = 0), centripetal (α = 0.5) or chordal (α = 1), got 0.3',
     );
     expect(errorText(translator('zh'), alpha)).toMatch(/^参数化 必须是 .+、.+或.+，得到的是 0\.3$/);
-    const own = caught(() => validateDoc({ points: [{ x: 0, y: 0 }, { x: 1, y: 1, tension: 3 }] }));
+    const own = caught(() =>
+      validateDoc({
+        points: [
+          { x: 0, y: 0 },
+          { x: 1, y: 1, tension: 3 },
+        ],
+      }),
+    );
     expect(errorText(translator('en'), own)).toBe('the Tension τ of point 1 must be in [0, 1], got 3');
     expect(errorText(translator('zh'), own)).toBe('第 1 个控制点的张量 τ 必须在 [0, 1] 内，得到的是 3');
     const grain = caught(() => validateDoc({ points: [], grain: 2.5 }));

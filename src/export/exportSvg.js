@@ -1,5 +1,14 @@
+import { THEME } from '../render/theme.js';
 import { splineToSvgPath } from '../spline/index.js';
-import { THEME } from './theme.js';
+
+/**
+ * The curve as an SVG file, the size of the canvas.
+ * @param {{ doc: import('../state/document.js').Doc, width: number, height: number }} work width, height: CSS px
+ * @returns {{ filename: string, mime: string, text: string }}
+ */
+export function exportSvg({ doc, width, height }) {
+  return { filename: 'cardinal-path.svg', mime: 'image/svg+xml', text: toSvg(doc, width, height) };
+}
 
 /**
  * The curve as a standalone SVG document: the exact curve from the Bézier form, and the

@@ -1,0 +1,86 @@
+import { exportJson } from './exportJson.js';
+import { exportPng } from './exportPng.js';
+import { exportShareLink } from './exportShareLink.js';
+import { exportSvg } from './exportSvg.js';
+import { importJson } from './importJson.js';
+
+/**
+ * @typedef {object} ExportFile what an export makes: a file's name, its type and its contents
+ * @property {string} [filename] what a download is called (a link to copy has none)
+ * @property {string} mime
+ * @property {string} [text] the contents as text (JSON, SVG, a link); one of text and bytes
+ * @property {Blob} [bytes] the contents as bytes (PNG)
+ */
+
+/**
+ * @typedef {object} ExportContext all an export may read; each format takes only what it needs
+ * @property {import('../state/document.js').Doc} doc the curve and its settings
+ * @property {import('../state/document.js').View} view the display settings
+ * @property {number} width the canvas's width, CSS px
+ * @property {number} height the canvas's height, CSS px
+ * @property {{ toBlob: (callback: (blob: Blob | null) => void, type?: string) => void }} canvas the drawn canvas
+ * @property {string} address this page's address, without its hash
+ */
+
+/**
+ * @typedef {object} ExportRow
+ * @property {string} key the button's `data-action`
+ * @property {string} label the button's text: an i18n key (en and zh in src/ui/i18n.js)
+ * @property {'download' | 'copyLink'} kind how the page hands the result over: a download, or the
+ *   clipboard (shown in a field to copy by hand when the clipboard refuses)
+ * @property {(context: ExportContext) => ExportFile | Promise<ExportFile | null>} run pure: no DOM
+ */
+
+/**
+ * @typedef {object} ImportRow
+ * @property {string} key
+ * @property {string} label the picker's text: an i18n key
+ * @property {'import'} kind
+ * @property {string} accept the file picker's filter
+ * @property {string} inputId the id of its (hidden) file input
+ * @property {(file: Blob) => Promise<{ doc: import('../state/document.js').Doc, view?: Partial<import('../state/document.js').View> }>} run
+ *   reads a file into work, or throws a message for the user
+ */
+
+/** @typedef {ExportRow | ImportRow} FormatRow */
+
+/**
+ * Every way work leaves or enters the page through a file or a link, in the File section's
+ * order: one row per format, and the section's buttons are built from these rows. Import is a
+ * row too (its control is a file picker, and a file dropped on the canvas goes to the first
+ * import row). Adding a format: one file in src/export/, one row here, its label in both
+ * languages.
+ * @type {ReadonlyArray<FormatRow>}
+ */
+export const EXPORT_FORMATS = Object.freeze([
+  { key: 'export.json', label: 'export.json', kind: 'download', run: exportJson },
+  { key: 'export.svg', label: 'export.svg', kind: 'download', run: exportSvg },
+  { key: 'export.png', label: 'export.png', kind: 'download', run: exportPng },
+  {
+    key: 'import.json',
+    label: 'import.json',
+    kind: 'import',
+    accept: 'application/json,.json',
+    inputId: 'import-file',
+    run: importJson,
+  },
+  { key: 'share', label: 'share', kind: 'copyLink', run: exportShareLink },
+]);
+
+/**
+ * @param {string} key
+ * @returns {ExportRow | undefined}
+ */
+export function exportFormat(key) {
+  const row = EXPORT_FORMATS.find((r) => r.key === key);
+  return row && row.kind !== 'import' ? row : undefined;
+}
+
+/**
+ * @param {string} [key] the first import row when not given
+ * @returns {ImportRow | undefined}
+ */
+export function importFormat(key) {
+  const rows = EXPORT_FORMATS.filter((r) => r.kind === 'import');
+  return /** @type {ImportRow | undefined} */ (key === undefined ? rows[0] : rows.find((r) => r.key === key));
+}

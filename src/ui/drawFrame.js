@@ -1,0 +1,35 @@
+import { render } from '../render/render.js';
+import { loadCarImage } from './carImage.js';
+
+/**
+ * What one animation frame does: draws the canvas from the state and writes the state into the
+ * page around it. Nothing is drawn before the canvas has a size.
+ * @param {object} deps
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {() => import('../state/derive.js').Derived} deps.derived
+ * @param {HTMLCanvasElement} deps.canvas
+ * @param {{ canvasView: () => ReturnType<typeof import('./canvasView.js').createCanvasView> | null }} deps.stage
+ * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
+ * @param {{ active: () => boolean }} deps.grain whether the grain's samples are shown now
+ * @param {Pick<ReturnType<typeof import('./liveChrome.js').createLiveChrome>, 'update'>} deps.chrome
+ * @param {Pick<ReturnType<typeof import('./carMotion.js').createCarMotion>, 'actualSpeed' | 'trace'>} deps.motion
+ * @param {() => void} deps.requestFrame asks for a frame (when the car's picture has loaded)
+ * @returns {() => void}
+ */
+export function createDrawFrame({ store, derived, canvas, stage, t, grain, chrome, motion, requestFrame }) {
+  const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
+  const carImage = loadCarImage(requestFrame);
+  return () => {
+    const canvasView = stage.canvasView();
+    if (!canvasView) return;
+    const began = performance.now();
+    const state = store.getState();
+    const d = derived();
+    canvasView.prepare(ctx);
+    render(ctx, state, d, { width: canvasView.width, height: canvasView.height, t, carImage, grainPreview: grain.active() });
+    const extra = { canUndo: store.canUndo(), canRedo: store.canRedo(), actualSpeed: motion.actualSpeed(), trace: motion.trace };
+    chrome.update(state, d, extra);
+    // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
+    performance.measure('cps:frame', { start: began, end: performance.now() });
+  };
+}

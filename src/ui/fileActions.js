@@ -1,0 +1,75 @@
+import { exportFormat, importFormat } from '../export/formats.js';
+import { errorText } from './errorText.js';
+import { download } from './files.js';
+import { pageAddress } from './links.js';
+
+/** @typedef {import('../export/formats.js').ExportFile} ExportFile */
+/** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
+
+/**
+ * What the rows of src/export/formats.js do in the page. The formats only make files from the
+ * state; here an export's file is downloaded, or its link copied, and an import's work comes
+ * in as one undoable replacement (the previous work goes to Recent).
+ * @param {object} deps
+ * @param {Window} deps.win
+ * @param {Document} deps.page
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {HTMLCanvasElement} deps.canvas the drawn canvas (what PNG exports)
+ * @param {() => { width: number, height: number }} deps.size the canvas's CSS size
+ * @param {ReturnType<typeof import('./work.js').createWork>} deps.work
+ * @param {(text: string) => void} deps.notify
+ * @param {T} deps.t
+ * @param {(url: string) => void} deps.showByHand shows a link to copy by hand ('' hides it)
+ */
+export function createFileActions({ win, page, store, canvas, size, work, notify, t, showByHand }) {
+  /** @type {Record<import('../export/formats.js').ExportRow['kind'], (file: ExportFile) => void>} */
+  const deliver = {
+    download: (file) => download(page, file),
+    copyLink: (file) => copyLink(win, file.text ?? '', { notify, t, showByHand }),
+  };
+  return {
+    /** Makes export `key`'s file from the current work and hands it over. @param {string} key */
+    exportAs(key) {
+      const row = exportFormat(key);
+      if (!row) return;
+      const { doc, view } = store.getState();
+      const made = row.run({ doc, view, ...size(), canvas, address: pageAddress(win) });
+      void Promise.resolve(made).then((file) => file && deliver[row.kind](file));
+    },
+    /**
+     * Reads a file with import `key` (the first import when not given) and opens its work;
+     * a file that cannot be read changes nothing, and the page says why.
+     * @param {Blob & { name?: string }} file @param {string} [key]
+     */
+    async importFile(file, key) {
+      try {
+        const row = /** @type {import('../export/formats.js').ImportRow} */ (importFormat(key));
+        const { doc, view } = await row.run(file);
+        work.replace(doc, 'import', { name: file.name ?? 'file' }, view);
+      } catch (e) {
+        notify(t('status.importFailed', { reason: errorText(t, e) }));
+      }
+    },
+  };
+}
+
+/**
+ * Copies a link; when the clipboard is refused (or missing), shows it to copy by hand.
+ * @param {Window} win @param {string} url
+ * @param {{ notify: (text: string) => void, t: T, showByHand: (url: string) => void }} deps
+ */
+function copyLink(win, url, { notify, t, showByHand }) {
+  const byHand = () => {
+    showByHand(url);
+    notify(t('status.linkReady'));
+  };
+  showByHand('');
+  let copy;
+  try {
+    copy = win.navigator.clipboard?.writeText(url);
+  } catch {
+    copy = undefined;
+  }
+  if (copy) copy.then(() => notify(t('status.linkCopied')), byHand);
+  else byHand();
+}

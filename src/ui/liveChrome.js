@@ -1,0 +1,73 @@
+import { carPose } from '../car/carPose.js';
+import { RECENT_KEY } from '../state/recent.js';
+import { createCanvasDescription } from './canvasDescription.js';
+import { buildChrome } from './chrome.js';
+import { attachPanelToggle } from './panelToggle.js';
+import { createSpeedPlot } from './speedPlot.js';
+
+/**
+ * The page around the canvas, in the page's language and in step with the state: the side
+ * panel (built by buildChrome, and again on a language switch) with the page's lang and title,
+ * the canvas's and the panel's names, the Controls button and the first-time hint's text; every
+ * frame, the panels and the canvas's description for screen readers written from the state;
+ * the Recent list as the storage has it (another tab's change included: a click opens an entry
+ * by its index).
+ * @param {object} deps
+ * @param {Window} deps.win
+ * @param {Document} deps.page
+ * @param {ReturnType<typeof import('./pageElements.js').pageElements>} deps.elements
+ * @param {ReturnType<typeof import('./language.js').createLanguage>} deps.language
+ * @param {import('./panel.js').PanelHandlers & { switchLanguage: () => void }} deps.handlers
+ * @param {import('./carPanel.js').CarHandlers} deps.car the car's controls
+ * @param {(index: number) => void} deps.openRecent
+ * @param {{ get: (key: string) => unknown, set: (key: string, value: unknown) => void }} deps.prefs
+ * @param {() => import('../state/recent.js').RecentEntry[]} deps.recentList newest first
+ * @param {{ setText: (text: string) => void }} deps.hint the first-time hint
+ */
+export function createLiveChrome({ win, page, elements, language, handlers, car, openRecent, prefs, recentList, hint }) {
+  const { panel: host, canvas } = elements;
+  const panelToggle = attachPanelToggle(elements.panelToggle);
+  const description = createCanvasDescription(elements.description, language.t);
+  /** @type {ReturnType<typeof buildChrome> | undefined} */
+  let parts;
+  /** @type {ReturnType<typeof createSpeedPlot> | undefined} */
+  let speedPlot;
+  const updateRecent = () => parts?.recentPanel.update(recentList());
+  win.addEventListener('storage', (e) => {
+    if (e.key === RECENT_KEY) updateRecent();
+  });
+  return {
+    /** Builds it all in the current language; the focused control keeps the focus. */
+    rebuild() {
+      const { t } = language;
+      const lang = language.lang();
+      page.documentElement.lang = lang === 'zh' ? 'zh-CN' : 'en';
+      page.title = t('app.title');
+      const { switchLanguage } = handlers;
+      parts = buildChrome({ host, lang, t, handlers, carHandlers: car, openRecent, switchLanguage, prefs });
+      updateRecent();
+      speedPlot = createSpeedPlot(parts.carPanel.plot, win);
+      panelToggle.setText(t('panel.toggle'));
+      canvas.setAttribute('aria-label', t('app.title'));
+      host.setAttribute('aria-label', t('panel.toggle'));
+      hint.setText(t(win.matchMedia?.('(pointer: coarse)').matches ? 'canvas.firstHint.touch' : 'canvas.firstHint'));
+    },
+    /**
+     * Writes the state into the panels and the canvas's description.
+     * @param {import('../state/store.js').State} state
+     * @param {import('../state/derive.js').Derived} derived
+     * @param {{ canUndo: boolean, canRedo: boolean, actualSpeed: number, trace: import('../car/speedTrace.js').SpeedTrace }} extra
+     */
+    update(state, derived, { canUndo, canRedo, actualSpeed, trace }) {
+      if (!parts) return;
+      parts.matrix.update(state, derived);
+      parts.panel.update(state, canUndo, canRedo);
+      parts.carPanel.update(state.car, carPose(state.car, derived.path), actualSpeed);
+      speedPlot?.draw(state, derived, trace, language.t('car.plot'));
+      description.update(state.doc);
+    },
+    /** Shows a link to copy by hand in the File section ('' hides it). @param {string} url */
+    showShareLink: (url) => parts?.panel.showShareLink(url),
+    updateRecent,
+  };
+}
