@@ -20,7 +20,7 @@ export const MESSAGES = Object.freeze({
     'knot.tension.global': '{value} (the global τ)',
     'knot.tension.reset': 'Use the global τ',
     'knot.tension.hint':
-      'A point’s own τ replaces the global τ at that point only: m_k = ((1 − τ_k)/2)(p_{k+1} − p_{k−1}). Only the two segments that meet there change.',
+      'A point’s own τ replaces the global τ at that point only: mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁). Only the two segments that meet there change.',
     'knot.number': '{name}, as a number',
     'curve.label': 'Curve family',
     'curve.cardinal': 'Cardinal spline',
@@ -33,11 +33,11 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       'An open curve has no p₋₁ before p₀ (nor one after the last point), so a phantom point stands in: duplicate repeats the end point (p₋₁ = p₀, as the lab did); reflect mirrors the neighbour (p₋₁ = 2p₀ − p₁). Both start along the first chord; reflect gives a tangent twice as long.',
     'explain.curve':
-      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents m_k = s·(p_{k+1} − p_{k−1}); more families are to come.',
+      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents mₖ = s·(pₖ₊₁ − pₖ₋₁); more families are to come.',
     'explain.alpha':
       'How the knots are spaced. Uniform: every segment takes the same parameter time (the lab’s matrix M_C). Centripetal (α = 0.5): spacing by the square root of the chord length, which never makes cusps or loops inside a segment. Chordal (α = 1): spacing by the chord length.',
     'explain.bezier':
-      'Every Cardinal segment is exactly a cubic Bézier curve: its handles are p_k + m_k / 3 and p_{k+1} − m_{k+1} / 3, with m the tangents. The canvas draws this exact form; the handles show it.',
+      'Every Cardinal segment is exactly a cubic Bézier curve: its handles are pₖ + mₖ / 3 and pₖ₊₁ − mₖ₊₁ / 3, with m the tangents. The canvas draws this exact form; the handles show it.',
     'explain.drawMode':
       'Exact curve: each segment drawn as the cubic Bézier it is, whatever the grain. Polyline: straight lines through the grain samples, as the lab drew it: with a low grain you see the corners.',
     'explain.phantoms':
@@ -222,7 +222,7 @@ export const MESSAGES = Object.freeze({
     'knot.tension.global': '{value}（全局 τ）',
     'knot.tension.reset': '改用全局 τ',
     'knot.tension.hint':
-      '控制点自己的 τ 只在该点取代全局 τ：m_k = ((1 − τ_k)/2)(p_{k+1} − p_{k−1})。只有在该点相接的两段会改变。',
+      '控制点自己的 τ 只在该点取代全局 τ：mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁)。只有在该点相接的两段会改变。',
     'knot.number': '{name}（数值）',
     'curve.label': '曲线族',
     'curve.cardinal': 'Cardinal 样条',
@@ -235,11 +235,11 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       '开放曲线在 p₀ 之前没有 p₋₁（最后一点之后也没有），所以用隐含点代替：复制端点即 p₋₁ = p₀（实验的做法）；反射端点即 p₋₁ = 2p₀ − p₁。两者都沿第一条弦出发，反射端点的切向量长一倍。',
     'explain.curve':
-      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 m_k = s·(p_{k+1} − p_{k−1})；以后会加入更多曲线族。',
+      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 mₖ = s·(pₖ₊₁ − pₖ₋₁)；以后会加入更多曲线族。',
     'explain.alpha':
       '节点的间距。均匀：每段占相同的参数区间（实验的矩阵 M_C）。向心（α = 0.5）：按弦长的平方根，段内不会出现尖点或自交。弦长（α = 1）：按弦长。',
     'explain.bezier':
-      '每一段 Cardinal 曲线都恰好是一条三次贝塞尔曲线：控制柄为 p_k + m_k / 3 与 p_{k+1} − m_{k+1} / 3，m 为切向量。画布绘制的就是这个精确形式，控制柄显示了它。',
+      '每一段 Cardinal 曲线都恰好是一条三次贝塞尔曲线：控制柄为 pₖ + mₖ / 3 与 pₖ₊₁ − mₖ₊₁ / 3，m 为切向量。画布绘制的就是这个精确形式，控制柄显示了它。',
     'explain.drawMode':
       '精确曲线：每一段按它本来的三次贝塞尔曲线绘制，与 grain 无关。折线：用直线连接 grain 采样点，即实验的画法；grain 较小时可以看到折角。',
     'explain.phantoms': '开放曲线在两端虚构的点 p₋₁ 与 pₙ，使首末两段也有四个点可用（见“端点条件”）。',
