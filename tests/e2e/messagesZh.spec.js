@@ -46,6 +46,22 @@ test.describe('every refusal the UI shows is in Chinese with ?lang=zh', () => {
     await saysInChinese(page, '未执行：15000 个控制点在 grain 100 下产生');
   });
 
+  test('a point’s own τ out of range, and a newer link', async ({ page }) => {
+    await openApp(page, '?lang=zh');
+    await page.locator('#stage').focus();
+    await page.keyboard.press('Home');
+    await page.keyboard.press(']');
+    await nextFrame(page);
+    await page.locator('#ctl-knot-tension-number').fill('3');
+    await page.locator('#ctl-knot-tension-number').press('Enter');
+    await saysInChinese(page, '第 1 个控制点的张量 τ 必须在 [0, 1] 内，得到的是 3');
+    const newer = Buffer.from(JSON.stringify({ v: 9, p: [0, 0, 10, 10] })).toString('base64url');
+    await page.goto(`/?lang=zh#path=${newer}`);
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    await saysInChinese(page, '该链接由更新版本的应用制作');
+  });
+
   test('the storage full', async ({ page }) => {
     await page.addInitScript(() => {
       Storage.prototype.setItem = function () {
