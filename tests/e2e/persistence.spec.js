@@ -208,3 +208,27 @@ test('an autosave and a share link made by version 1 of the app still open', asy
   await page.waitForFunction(() => 'cardinal' in window);
   expect((await state(page)).points).toEqual(then.points);
 });
+
+test('an autosave and a share link made by version 2 of the app still open', async ({ page }) => {
+  const fixture = (name) => readFileSync(new URL(`../fixtures/v2/${name}`, import.meta.url), 'utf8').trim();
+  const then = JSON.parse(fixture('state.json'));
+  await page.addInitScript((text) => {
+    if (!sessionStorage.getItem('seeded')) localStorage.setItem('cardinal-path-studio', text);
+    sessionStorage.setItem('seeded', '1');
+  }, fixture('autosave.json'));
+  await openApp(page);
+  expect(await state(page)).toMatchObject({
+    points: then.points,
+    curve: 'cardinal',
+    tension: 0.35,
+    grain: 12,
+    closed: true,
+    ends: 'reflect',
+    alpha: 0.5,
+    view: then.view,
+    car: { speed: 420, loop: 'once', size: 52 },
+  });
+  await page.goto('/?lang=en' + fixture('share-link.txt'));
+  await page.waitForFunction(() => 'cardinal' in window);
+  expect((await state(page)).points).toEqual(then.points);
+});
