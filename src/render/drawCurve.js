@@ -68,7 +68,7 @@ export function drawSegmentHighlight(ctx, b, k) {
  * @param {{ tension: number, samples: Float64Array }[]} ghosts
  */
 export function drawGhosts(ctx, ghosts) {
-  ctx.lineWidth = 1.5;
+  ctx.lineWidth = THEME.ghostWidth;
   ghosts.forEach((g, i) => {
     ctx.strokeStyle = THEME.ghosts[i % THEME.ghosts.length];
     strokeSamples(ctx, g.samples);
@@ -89,22 +89,29 @@ export function drawGhostLegend(ctx, tensions, label, current, width) {
   ctx.textBaseline = 'middle';
   /** @type {{ text: string, colour: string, line: number }[]} */
   const rows = [{ text: current, colour: THEME.curve, line: THEME.curveWidth }];
-  tensions.forEach((t, i) => rows.push({ text: label(t), colour: THEME.ghosts[i % THEME.ghosts.length], line: 1.5 }));
+  tensions.forEach((t, i) =>
+    rows.push({ text: label(t), colour: THEME.ghosts[i % THEME.ghosts.length], line: THEME.ghostWidth }),
+  );
   const textWidth = Math.max(...rows.map((r) => ctx.measureText(r.text).width));
-  const x = width - textWidth - 54;
+  const L = THEME.legend;
+  const textX = L.swatchLength + L.swatchGap;
+  // The whole-pixel sums are formed before the (fractional) text width enters, so that x and the
+  // plate round exactly as the literal layout (x = width − textWidth − 54) did.
+  const x = width - textWidth - (L.margin + textX + L.padRight);
   ctx.fillStyle = THEME.background;
   ctx.globalAlpha = 0.9;
-  ctx.fillRect(x - 8, 8, textWidth + 54, rows.length * 18 + 6);
+  ctx.fillRect(x - L.padLeft, L.margin, textWidth + (L.padLeft + textX + L.padRight), rows.length * L.rowHeight + 2 * L.padY);
   ctx.globalAlpha = 1;
+  const firstY = L.margin + L.padY + L.rowHeight / 2;
   rows.forEach((r, i) => {
-    const y = 20 + i * 18;
+    const y = firstY + i * L.rowHeight;
     ctx.strokeStyle = r.colour;
     ctx.lineWidth = r.line;
     ctx.beginPath();
     ctx.moveTo(x, y);
-    ctx.lineTo(x + 24, y);
+    ctx.lineTo(x + L.swatchLength, y);
     ctx.stroke();
     ctx.fillStyle = THEME.label;
-    ctx.fillText(r.text, x + 30, y);
+    ctx.fillText(r.text, x + textX, y);
   });
 }

@@ -1,4 +1,4 @@
-import { segmentGeometry, STRIDE } from '../spline/index.js';
+import { dxAt, dyAt, segmentGeometry, STRIDE, xAt, yAt } from '../spline/index.js';
 import { CHUNK } from './chunk.js';
 import { THEME } from './theme.js';
 
@@ -35,15 +35,13 @@ export function drawTangents(ctx, derived) {
   ctx.lineWidth = 1.5;
   for (let k = 0; k < segments; k++) {
     const o = STRIDE * k;
+    // P(0) = d and P′(0) = c: the coefficients themselves, exactly (Horner at u = 0 would turn
+    // a −0 into +0).
     arrow(ctx, coeffs[o + 3], coeffs[o + 7], coeffs[o + 2], coeffs[o + 6]);
   }
   if (!closed && segments > 0) {
     const o = STRIDE * (segments - 1);
-    const x = coeffs[o] + coeffs[o + 1] + coeffs[o + 2] + coeffs[o + 3];
-    const y = coeffs[o + 4] + coeffs[o + 5] + coeffs[o + 6] + coeffs[o + 7];
-    const dx = 3 * coeffs[o] + 2 * coeffs[o + 1] + coeffs[o + 2];
-    const dy = 3 * coeffs[o + 4] + 2 * coeffs[o + 5] + coeffs[o + 6];
-    arrow(ctx, x, y, dx, dy);
+    arrow(ctx, xAt(coeffs, o, 1), yAt(coeffs, o, 1), dxAt(coeffs, o, 1), dyAt(coeffs, o, 1));
   }
 }
 
@@ -62,8 +60,9 @@ function arrow(ctx, x, y, dx, dy) {
   ctx.stroke();
   ctx.beginPath();
   ctx.moveTo(x + dx, y + dy);
-  ctx.lineTo(x + dx - 7 * ux + 3.5 * uy, y + dy - 7 * uy - 3.5 * ux);
-  ctx.lineTo(x + dx - 7 * ux - 3.5 * uy, y + dy - 7 * uy + 3.5 * ux);
+  const { length: l, halfWidth: w } = THEME.arrowhead;
+  ctx.lineTo(x + dx - l * ux + w * uy, y + dy - l * uy - w * ux);
+  ctx.lineTo(x + dx - l * ux - w * uy, y + dy - l * uy + w * ux);
   ctx.closePath();
   ctx.fill();
 }

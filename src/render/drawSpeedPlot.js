@@ -1,3 +1,5 @@
+import { THEME } from './theme.js';
+
 /**
  * The live plot of the car's actual speed (px/s, vertical) against its position along the
  * path (0 … 1, horizontal), with the set speed as a dashed line (by arc length; the lab's mode
@@ -10,13 +12,14 @@
  */
 export function drawSpeedPlot(ctx, trace, frame) {
   const { width, height, setSpeed, top } = frame;
-  ctx.fillStyle = '#fff';
+  const look = THEME.speedPlot;
+  ctx.fillStyle = look.background;
   ctx.fillRect(0, 0, width, height);
   const pad = 4;
   const x = (/** @type {number} */ f) => pad + f * (width - 2 * pad);
   const y = (/** @type {number} */ v) => height - pad - (Math.min(v, top) / top) * (height - 2 * pad - 12);
   if (setSpeed !== null) {
-    ctx.strokeStyle = '#9ca3af';
+    ctx.strokeStyle = look.setSpeed;
     ctx.setLineDash([4, 3]);
     ctx.lineWidth = 1;
     ctx.beginPath();
@@ -25,10 +28,10 @@ export function drawSpeedPlot(ctx, trace, frame) {
     ctx.stroke();
     ctx.setLineDash([]);
   }
-  ctx.fillStyle = '#0f766e';
+  ctx.fillStyle = look.trace;
   trace.forEach((f, v) => ctx.fillRect(x(f) - 1, y(v) - 1, 2, 2));
-  ctx.fillStyle = '#374151';
-  ctx.font = '11px system-ui, "Noto Sans CJK SC", sans-serif';
+  ctx.fillStyle = look.text;
+  ctx.font = look.font;
   ctx.textBaseline = 'top';
   ctx.fillText(`${frame.label} (0 – ${top} px/s)`, pad, 2);
 }

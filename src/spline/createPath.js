@@ -1,7 +1,7 @@
 import { adaptiveLength, gaussLength } from './arcLength.js';
 import { buildSpline } from './buildSpline.js';
 import { STRIDE } from './coefficients.js';
-import { speedAt } from './evaluate.js';
+import { speedAt, xAt, yAt } from './evaluate.js';
 import { headingAt } from './heading.js';
 
 /** Pieces per segment in the distance table (quarters of u): inversion starts inside one. */
@@ -118,11 +118,6 @@ function measureSegment(path, k) {
   }
 }
 
-/** @param {Float64Array} c @param {number} o @param {number} u */
-function value(c, o, u) {
-  return ((c[o] * u + c[o + 1]) * u + c[o + 2]) * u + c[o + 3];
-}
-
 /**
  * Length from the start of piece i (at u = ua) to u, as accurately as the piece was measured.
  * @param {Path} path @param {number} i piece index @param {number} ua @param {number} u
@@ -166,8 +161,8 @@ function pointAt(path, distance, out) {
   const ua = (lo % PIECES) / PIECES;
   const u = d >= length ? 1 : invert(path, lo, ua, d - table[lo]);
   const o = STRIDE * k;
-  result.x = value(coeffs, o, u);
-  result.y = value(coeffs, o + 4, u);
+  result.x = xAt(coeffs, o, u);
+  result.y = yAt(coeffs, o, u);
   result.angle = headingAt(coeffs, segments, closed, k, u);
   result.segment = k;
   result.u = u;

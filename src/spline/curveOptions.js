@@ -5,7 +5,9 @@
  * src/ui/i18n.js, in both languages.
  *
  * Two ranges per numeric row, on purpose: `core` is what the mathematics accepts (the library
- * takes τ = 2 and draws what it means), `limit` is what the editor and its files accept.
+ * takes τ = 2 and draws what it means), `limit` is what the editor and its files accept. A
+ * point's own value is checked against `limit` everywhere, the core included: it is an editing
+ * feature, and per point only [0, 1] has a meaning a user can read.
  *
  * @typedef {object} CurveOptionRow
  * @property {string} key the option's name, in options objects, documents and files

@@ -12,5 +12,9 @@ export const DEFAULTS = Object.freeze(/** @type {any} */ (Object.fromEntries(CUR
 /** The values `ends` accepts. */
 export const END_CONDITIONS = /** @type {readonly ('duplicate' | 'reflect')[]} */ (CURVE_OPTION.ends.values);
 
-/** Named parametrizations, α for each. */
-export const PARAMETRIZATIONS = Object.freeze({ uniform: 0, centripetal: 0.5, chordal: 1 });
+/** Named parametrizations, α for each: { uniform: 0, centripetal: 0.5, chordal: 1 }, from α's row. */
+export const PARAMETRIZATIONS = Object.freeze(
+  /** @type {Record<string, number>} */ (
+    Object.fromEntries((CURVE_OPTION.alpha.values ?? []).map((v) => [CURVE_OPTION.alpha.valueNotes?.[v], v]))
+  ),
+);

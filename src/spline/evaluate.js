@@ -4,7 +4,86 @@ import { STRIDE } from './coefficients.js';
  * Evaluators for one segment of a coefficient array (see computeCoefficients), by Horner's rule:
  * P(u) = ((a·u + b)·u + c)·u + d, P′(u) = (3a·u + 2b)·u + c, P″(u) = 6a·u + 2b.
  * u ∈ [0, 1] within the segment; results are in the points' units (per unit u for derivatives).
+ *
+ * This file is the one place those three formulas are written (sampleSpline's writeSamples keeps
+ * a measured inline copy). xAt … ddyAt take the segment's offset o = STRIDE·k and return a plain
+ * number, allocating nothing, for hot loops (heading, path points, arc length through speedAt).
+ * The object-returning functions below are built on them and give bit-identical results.
  */
+
+/** Where y's [a, b, c, d] start within a segment's STRIDE numbers [ax, bx, cx, dx, ay, by, cy, dy]. */
+const Y = 4;
+
+// One coordinate's polynomial, its [a, b, c, d] at c[i] … c[i + 3]. Keep the operation order:
+// tests compare samples and path points bit for bit, and a reordered sum changes the last bit.
+/** @param {ArrayLike<number>} c @param {number} i @param {number} u */
+function value(c, i, u) {
+  return ((c[i] * u + c[i + 1]) * u + c[i + 2]) * u + c[i + 3];
+}
+
+/** @param {ArrayLike<number>} c @param {number} i @param {number} u */
+function slope(c, i, u) {
+  return (3 * c[i] * u + 2 * c[i + 1]) * u + c[i + 2];
+}
+
+/** @param {ArrayLike<number>} c @param {number} i @param {number} u */
+function bend(c, i, u) {
+  return 6 * c[i] * u + 2 * c[i + 1];
+}
+
+/**
+ * x(u) of the segment whose coefficients start at offset o.
+ * @param {ArrayLike<number>} coeffs per-segment coefficients @param {number} o STRIDE·k
+ * @param {number} u ∈ [0, 1] @returns {number} in the points' units
+ */
+export function xAt(coeffs, o, u) {
+  return value(coeffs, o, u);
+}
+
+/**
+ * y(u) of the segment whose coefficients start at offset o.
+ * @param {ArrayLike<number>} coeffs @param {number} o STRIDE·k @param {number} u ∈ [0, 1]
+ * @returns {number} in the points' units
+ */
+export function yAt(coeffs, o, u) {
+  return value(coeffs, o + Y, u);
+}
+
+/**
+ * dx/du at u.
+ * @param {ArrayLike<number>} coeffs @param {number} o STRIDE·k @param {number} u ∈ [0, 1]
+ * @returns {number} units per unit u
+ */
+export function dxAt(coeffs, o, u) {
+  return slope(coeffs, o, u);
+}
+
+/**
+ * dy/du at u.
+ * @param {ArrayLike<number>} coeffs @param {number} o STRIDE·k @param {number} u ∈ [0, 1]
+ * @returns {number} units per unit u
+ */
+export function dyAt(coeffs, o, u) {
+  return slope(coeffs, o + Y, u);
+}
+
+/**
+ * d²x/du² at u.
+ * @param {ArrayLike<number>} coeffs @param {number} o STRIDE·k @param {number} u ∈ [0, 1]
+ * @returns {number} units per unit u²
+ */
+export function ddxAt(coeffs, o, u) {
+  return bend(coeffs, o, u);
+}
+
+/**
+ * d²y/du² at u.
+ * @param {ArrayLike<number>} coeffs @param {number} o STRIDE·k @param {number} u ∈ [0, 1]
+ * @returns {number} units per unit u²
+ */
+export function ddyAt(coeffs, o, u) {
+  return bend(coeffs, o + Y, u);
+}
 
 /**
  * @param {Float64Array} coeffs @param {number} k segment index @param {number} u ∈ [0, 1]
@@ -12,10 +91,7 @@ import { STRIDE } from './coefficients.js';
  */
 export function pointOnSegment(coeffs, k, u) {
   const o = STRIDE * k;
-  return {
-    x: ((coeffs[o] * u + coeffs[o + 1]) * u + coeffs[o + 2]) * u + coeffs[o + 3],
-    y: ((coeffs[o + 4] * u + coeffs[o + 5]) * u + coeffs[o + 6]) * u + coeffs[o + 7],
-  };
+  return { x: xAt(coeffs, o, u), y: yAt(coeffs, o, u) };
 }
 
 /**
@@ -25,10 +101,7 @@ export function pointOnSegment(coeffs, k, u) {
  */
 export function tangentOnSegment(coeffs, k, u) {
   const o = STRIDE * k;
-  return {
-    x: (3 * coeffs[o] * u + 2 * coeffs[o + 1]) * u + coeffs[o + 2],
-    y: (3 * coeffs[o + 4] * u + 2 * coeffs[o + 5]) * u + coeffs[o + 6],
-  };
+  return { x: dxAt(coeffs, o, u), y: dyAt(coeffs, o, u) };
 }
 
 /**
@@ -38,7 +111,7 @@ export function tangentOnSegment(coeffs, k, u) {
  */
 export function secondDerivativeOnSegment(coeffs, k, u) {
   const o = STRIDE * k;
-  return { x: 6 * coeffs[o] * u + 2 * coeffs[o + 1], y: 6 * coeffs[o + 4] * u + 2 * coeffs[o + 5] };
+  return { x: ddxAt(coeffs, o, u), y: ddyAt(coeffs, o, u) };
 }
 
 /**
@@ -47,11 +120,12 @@ export function secondDerivativeOnSegment(coeffs, k, u) {
  * @param {Float64Array} coeffs @param {number} k @param {number} u ∈ [0, 1]
  */
 export function curvatureOnSegment(coeffs, k, u) {
-  const d1 = tangentOnSegment(coeffs, k, u);
-  const d2 = secondDerivativeOnSegment(coeffs, k, u);
-  const speed = Math.hypot(d1.x, d1.y);
+  const o = STRIDE * k;
+  const x1 = dxAt(coeffs, o, u);
+  const y1 = dyAt(coeffs, o, u);
+  const speed = Math.hypot(x1, y1);
   if (!(speed > 0)) return 0;
-  return (d1.x * d2.y - d1.y * d2.x) / (speed * speed * speed);
+  return (x1 * ddyAt(coeffs, o, u) - y1 * ddxAt(coeffs, o, u)) / (speed * speed * speed);
 }
 
 /**
@@ -59,7 +133,8 @@ export function curvatureOnSegment(coeffs, k, u) {
  * @param {Float64Array} coeffs @param {number} o offset of the segment (STRIDE·k) @param {number} u
  */
 export function speedAt(coeffs, o, u) {
-  const dx = (3 * coeffs[o] * u + 2 * coeffs[o + 1]) * u + coeffs[o + 2];
-  const dy = (3 * coeffs[o + 4] * u + 2 * coeffs[o + 5]) * u + coeffs[o + 6];
+  // slope directly, one call level less than dxAt: this runs five times per Gauss–Legendre piece.
+  const dx = slope(coeffs, o, u);
+  const dy = slope(coeffs, o + Y, u);
   return Math.sqrt(dx * dx + dy * dy);
 }

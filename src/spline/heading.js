@@ -1,4 +1,5 @@
 import { STRIDE } from './coefficients.js';
+import { ddxAt, ddyAt, dxAt, dyAt } from './evaluate.js';
 
 const DEGENERATE = 1e-9;
 
@@ -46,13 +47,13 @@ function localHeading(c, k, u) {
   const scale = Math.abs(ax) + Math.abs(bx) + Math.abs(cx) + Math.abs(ay) + Math.abs(by) + Math.abs(cy);
   if (!(scale > 0)) return null;
   const eps = DEGENERATE * scale;
-  const tx = (3 * ax * u + 2 * bx) * u + cx;
-  const ty = (3 * ay * u + 2 * by) * u + cy;
+  const tx = dxAt(c, o, u);
+  const ty = dyAt(c, o, u);
   if (Math.abs(tx) + Math.abs(ty) > eps) return Math.atan2(ty, tx);
   // P′(u + δ) ≈ P″(u)·δ: just after u the curve moves along +P″, just before it along −P″.
   const sign = u < 1 ? 1 : -1;
-  const sx = sign * (6 * ax * u + 2 * bx);
-  const sy = sign * (6 * ay * u + 2 * by);
+  const sx = sign * ddxAt(c, o, u);
+  const sy = sign * ddyAt(c, o, u);
   if (Math.abs(sx) + Math.abs(sy) > eps) return Math.atan2(sy, sx);
   // P′(u + δ) ≈ 3a·δ², the same sign on both sides.
   if (Math.abs(ax) + Math.abs(ay) > eps) return Math.atan2(ay, ax);

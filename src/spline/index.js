@@ -10,7 +10,18 @@ export { cardinalMatrix } from './cardinalMatrix.js';
 export { computeCoefficients, STRIDE } from './coefficients.js';
 export { segmentGeometry } from './geometry.js';
 export { segmentCount, isClosed } from './segmentCount.js';
-export { pointOnSegment, tangentOnSegment, secondDerivativeOnSegment, curvatureOnSegment } from './evaluate.js';
+export {
+  pointOnSegment,
+  tangentOnSegment,
+  secondDerivativeOnSegment,
+  curvatureOnSegment,
+  xAt,
+  yAt,
+  dxAt,
+  dyAt,
+  ddxAt,
+  ddyAt,
+} from './evaluate.js';
 export { sampleSpline, sampleCount, sampleBuilt } from './sampleSpline.js';
 export { buildSpline } from './buildSpline.js';
 export { splineToBezier, coefficientsToBezier } from './splineToBezier.js';

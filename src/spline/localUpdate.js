@@ -19,7 +19,10 @@ import { finishSamples, writeSamples } from './sampleSpline.js';
 export function affectedSegments(index, segments, closed, before = 2, after = 1) {
   /** @type {number[]} */
   const out = [];
-  for (let k = index - before; k <= index + after; k++) {
+  // Clamped, so that a family whose reach is every segment (Infinity) visits each once.
+  const lo = Math.max(index - before, closed ? index - segments + 1 : 0);
+  const hi = Math.min(index + after, closed ? lo + segments - 1 : segments - 1);
+  for (let k = lo; k <= hi; k++) {
     const j = closed ? ((k % segments) + segments) % segments : k;
     if (j >= 0 && j < segments && !out.includes(j)) out.push(j);
   }
@@ -72,7 +75,7 @@ export function setKnotValue(spline, index, key, value) {
   }
   const knots = { ...spline.knots };
   let values = knots[key];
-  if (values === null) {
+  if (values == null) {
     if (value === undefined) return [];
     values = new Float64Array(spline.n).fill(NaN);
   }

@@ -12,8 +12,8 @@ import { showValue } from './showValue.js';
  *   where the point has none (it uses the option); null when no point has one
  */
 
-/** No point carries a per-knot value. @type {Readonly<Knots>} */
-export const NO_KNOTS = Object.freeze({ tension: null });
+/** No point carries a per-knot value: null for every row of KNOT_OPTIONS. @type {Readonly<Knots>} */
+export const NO_KNOTS = Object.freeze(/** @type {Knots} */ (Object.fromEntries(KNOT_OPTIONS.map((r) => [r.key, null]))));
 
 /**
  * Validates control points and copies their coordinates into a flat array [x0, y0, x1, y1, …].

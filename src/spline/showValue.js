@@ -18,6 +18,7 @@ const QUOTE_MAX = 40;
 export function valueOf(v) {
   if (v === undefined) return { kind: 'nothing' };
   if (typeof v === 'number') return { kind: 'text', text: String(v) };
+  if (typeof v === 'bigint') return { kind: 'text', text: `${v}n` };
   if (Array.isArray(v)) return { kind: 'list', n: v.length };
   if (v !== null && typeof v === 'object') return { kind: 'object' };
   const s = JSON.stringify(v) ?? String(v);

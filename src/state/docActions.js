@@ -1,5 +1,5 @@
 import { CURVE_OPTION } from '../spline/index.js';
-import { validateDoc } from './document.js';
+import { checkOption, docPoint, validateDoc } from './document.js';
 import { LIMITS } from './limits.js';
 import { UserError, valueOf } from './userError.js';
 
@@ -62,17 +62,18 @@ export function createPointActions({ getState, edit }) {
      */
     setPointOption(index, key, value) {
       checkIndex(index, getState().doc.points.length);
-      if (!CURVE_OPTION[key]?.perKnot) {
-        throw new UserError('option.unknown', { key: valueOf(key) }, `unknown per-point setting ${key}`);
+      const row = CURVE_OPTION[key];
+      if (!row) throw new UserError('option.unknown', { key: valueOf(key) }, `unknown setting ${key}`);
+      if (!row.perKnot) {
+        throw new UserError('option.notPerKnot', { name: key, label: row.label }, `${key} is not a per-point setting`);
       }
       const old = /** @type {Record<string, unknown>} */ (getState().doc.points[index]);
       if (old[key] === value) return;
       const { [key]: _previous, ...rest } = old;
-      const candidate = value === undefined ? rest : { ...rest, [key]: value };
+      // Only this point is checked (named as it is: points[7].tension), not the whole document.
+      const candidate = value === undefined ? rest : { ...rest, [key]: checkOption(row, value, `points[${index}].${key}`) };
       const points = [...getState().doc.points];
-      points[index] = /** @type {import('./document.js').DocPoint} */ (candidate);
-      // Checked in place, so that a refusal names the real point (points[7].tension …).
-      points[index] = validateDoc({ ...getState().doc, points }).points[index];
+      points[index] = docPoint(/** @type {import('./document.js').DocPoint} */ (candidate));
       edit(withDoc(getState().doc, { points }), { kind: 'knot', index, key }, `knot:${key}:${index}`);
     },
 

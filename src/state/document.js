@@ -103,13 +103,13 @@ export function validateDoc(value) {
     for (const row of KNOT_OPTIONS) {
       const own = Array.isArray(p) ? undefined : /** @type {Record<string, unknown>} */ (p)[row.key];
       if (own !== undefined)
-        /** @type {Record<string, unknown>} */ (point)[row.key] = option(row, own, `points[${i}].${row.key}`);
+        /** @type {Record<string, unknown>} */ (point)[row.key] = checkOption(row, own, `points[${i}].${row.key}`);
     }
     return point;
   });
   /** @type {Record<string, unknown>} */
   const settings = {};
-  for (const row of CURVE_OPTIONS) settings[row.key] = option(row, v[row.key] ?? row.default, row.key);
+  for (const row of CURVE_OPTIONS) settings[row.key] = checkOption(row, v[row.key] ?? row.default, row.key);
   const grain = /** @type {number} */ (settings.grain);
   const segments = settings.closed && clean.length >= 3 ? clean.length : Math.max(0, clean.length - 1);
   const samples = segments * grain + 1;
@@ -127,8 +127,10 @@ export function validateDoc(value) {
  * Checks one option's value against its row (the editor's limits, not the core's wider ones).
  * @param {import('../spline/curveOptions.js').CurveOptionRow} row
  * @param {unknown} v @param {string} name where it is, for the message: 'grain', 'points[3].tension'
+ * @returns {unknown} the value, when it is accepted
+ * @throws {UserError} saying what is wrong, with the row's label for the translated message
  */
-function option(row, v, name) {
+export function checkOption(row, v, name) {
   if (row.type === 'boolean') {
     if (typeof v !== 'boolean') {
       throw new UserError(
@@ -246,7 +248,7 @@ export function deserialize(value) {
     throw new UserError(
       newer ? 'file.newerVersion' : 'file.badVersion',
       { version: valueOf(v.version), reads },
-      `${newer ? 'made by a newer version of the app: ' : ''}unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.slice(0, -1).join(', ')} and ${READS_VERSIONS[READS_VERSIONS.length - 1]}`,
+      `${newer ? 'made by a newer version of the app: ' : ''}unsupported version ${show(v.version)}: this app reads versions ${READS_VERSIONS.slice(0, -1).join(', ')} and ${READS_VERSIONS.at(-1)}`,
     );
   }
   return { doc: validateDoc(v), view: validateView(v.view) };

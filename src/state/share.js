@@ -81,9 +81,12 @@ export function decodeShare(hash) {
 function readOwn(list, key, points) {
   if (list === undefined) return;
   if (!Array.isArray(list) || list.length % 2 !== 0) throw new UserError('link.badPoints', {}, "the link's points are damaged");
+  const seen = new Set();
   for (let j = 0; j < list.length; j += 2) {
     const point = Number.isInteger(list[j]) ? points[list[j]] : undefined;
-    if (!point) throw new UserError('link.badPoints', {}, "the link's points are damaged");
+    // A point named twice is as damaged as one that does not exist: neither value can be trusted.
+    if (!point || seen.has(list[j])) throw new UserError('link.badPoints', {}, "the link's points are damaged");
+    seen.add(list[j]);
     point[key] = list[j + 1];
   }
 }

@@ -1,3 +1,4 @@
+import { CAR_SETTINGS } from '../car/carState.js';
 import { createRecent } from '../state/recent.js';
 import { startState } from '../state/startState.js';
 import { createStorage } from '../state/storage.js';
@@ -120,4 +121,5 @@ export function startApp(page, win) {
 }
 
 /** The car's settings that are saved with the work (not its motion). @param {import('../car/carState.js').Car} car */
-const carSettings = ({ speed, loop, mode, size }) => ({ speed, loop, mode, size });
+const carSettings = (car) =>
+  Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (car)[r.key]]));

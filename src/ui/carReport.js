@@ -1,4 +1,5 @@
 import { carPose } from '../car/carPose.js';
+import { CAR_SETTINGS } from '../car/carState.js';
 
 /**
  * The car as `window.cardinal.getState().car` reports it: its settings, where it is on the
@@ -9,7 +10,8 @@ import { carPose } from '../car/carPose.js';
  */
 export function carReport(car, path, actualSpeed) {
   const pose = carPose(car, path);
-  const { playing, speed, loop, mode, size, fraction, direction } = car;
+  const { playing, fraction, direction } = car;
+  const settings = Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (car)[r.key]]));
   return {
     distance: pose.distance,
     length: pose.length,
@@ -17,10 +19,7 @@ export function carReport(car, path, actualSpeed) {
     y: pose.y,
     angle: pose.angle,
     playing,
-    speed,
-    loop,
-    mode,
-    size,
+    ...settings,
     fraction,
     direction,
     actualSpeed,

@@ -181,6 +181,7 @@ export const MESSAGES = Object.freeze({
     'error.number.notNumber': '{name} must be a number, got {got}',
     'error.number.outOfRange': '{name} must be in [{min}, {max}], got {value}',
     'error.option.unknown': 'there is no setting {key}',
+    'error.option.notPerKnot': '{name} is a setting of the whole curve, not of one point',
     'error.file.notObject': 'not a Cardinal Path Studio file: expected a JSON object, got {got}',
     'error.file.wrongFormat': 'not a Cardinal Path Studio file: "format" is {got}, expected "{expected}"',
     'error.file.newerVersion':
@@ -221,8 +222,7 @@ export const MESSAGES = Object.freeze({
     'knot.tension.own': '{value}（自己的）',
     'knot.tension.global': '{value}（全局 τ）',
     'knot.tension.reset': '改用全局 τ',
-    'knot.tension.hint':
-      '控制点自己的 τ 只在该点取代全局 τ：mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁)。只有在该点相接的两段会改变。',
+    'knot.tension.hint': '控制点自己的 τ 只在该点取代全局 τ：mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁)。只有在该点相接的两段会改变。',
     'knot.number': '{name}（数值）',
     'curve.label': '曲线族',
     'curve.cardinal': 'Cardinal 样条',
@@ -377,6 +377,7 @@ export const MESSAGES = Object.freeze({
     'error.number.notNumber': '{name} 必须是数字，得到的是 {got}',
     'error.number.outOfRange': '{name} 必须在 [{min}, {max}] 内，得到的是 {value}',
     'error.option.unknown': '没有名为 {key} 的设置',
+    'error.option.notPerKnot': '{name} 是整条曲线的设置，不能为单个控制点设置',
     'error.file.notObject': '不是 Cardinal 路径工作室的文件：应为 JSON 对象，得到的是 {got}',
     'error.file.wrongFormat': '不是 Cardinal 路径工作室的文件："format" 为 {got}，应为 "{expected}"',
     'error.file.newerVersion': '该文件由更新版本的应用制作（版本 {version}）；本应用可读取版本 {reads}',

@@ -21,6 +21,9 @@ describe('local control', () => {
     expect(affectedSegments(9, 9, false)).toEqual([7, 8]);
     expect(affectedSegments(0, 10, true)).toEqual([0, 1, 8, 9]);
     expect(affectedSegments(1, 3, true)).toEqual([0, 1, 2]);
+    // a family that reaches every segment (a global one) gets each segment once, and ends
+    expect(affectedSegments(2, 5, false, Infinity, Infinity)).toEqual([0, 1, 2, 3, 4]);
+    expect(affectedSegments(4, 5, true, Infinity, Infinity)).toEqual([0, 1, 2, 3, 4]);
   });
 
   it('changes only those segments: moving a point leaves all other samples as they were', () => {

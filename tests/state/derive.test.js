@@ -66,6 +66,23 @@ describe('derive', () => {
     expect(check().spline.knots.tension?.[4]).toBe(0.9);
   });
 
+  it('rebuilds when the last change does not explain every difference (a move, then that point’s τ)', () => {
+    const store = createStore({ doc: makeDoc(points) });
+    const derive = createDeriver();
+    derive(store.getState());
+    store.actions.movePoint(3, 400, -200);
+    store.actions.setPointOption(3, 'tension', 0.2);
+    const d = derive(store.getState(), { kind: 'knot', index: 3, key: 'tension' });
+    expect(d.changed).toBeNull();
+    expect(d.spline.coeffs).toEqual(buildSpline(store.getState().doc.points, store.getState().doc).coeffs);
+    // …and a τ change, then a move of the same point, seen only as the move.
+    store.actions.setPointOption(6, 'tension', 0.9);
+    store.actions.movePoint(6, 10, 10);
+    const e = derive(store.getState(), { kind: 'move', index: 6 });
+    expect(e.changed).toBeNull();
+    expect(e.samples).toEqual(sampleSpline(store.getState().doc.points, store.getState().doc));
+  });
+
   it('rebuilds when states were skipped between two moves', () => {
     const store = createStore({ doc: makeDoc(points) });
     const derive = createDeriver();

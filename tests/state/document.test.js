@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_VIEW, deserialize, makeDoc, serialize, validateDoc } from '../../src/state/document.js';
+import { DEFAULT_VIEW, deserialize, makeDoc, sameDoc, serialize, validateDoc } from '../../src/state/document.js';
 import { LIMITS } from '../../src/state/limits.js';
 
 describe('document', () => {
@@ -47,6 +47,14 @@ describe('document', () => {
     [{ format: 'cardinal-path-studio', version: 1, points: [], closed: 'yes' }, 'closed must be true or false'],
   ])('rejects %j with a message saying what is wrong', (value, message) => {
     expect(() => deserialize(value)).toThrow(message);
+  });
+
+  it('tells two documents apart by a point’s own τ alone', () => {
+    const a = makeDoc([{ x: 1, y: 2 }, { x: 3, y: 4 }]);
+    const b = makeDoc([{ x: 1, y: 2 }, { x: 3, y: 4, tension: 0.2 }]);
+    expect(sameDoc(a, b)).toBe(false);
+    expect(sameDoc(b, makeDoc([{ x: 1, y: 2 }, { x: 3, y: 4, tension: 0.2 }]))).toBe(true);
+    expect(sameDoc(a, makeDoc(a.points, { curve: 'cardinal' }))).toBe(true);
   });
 
   it('enforces the point and sample limits', () => {

@@ -79,6 +79,7 @@ describe('the curve option table', () => {
     store.actions.setPointOption(0, key, row.limit.min);
     expect(store.getState().doc.points[0][key]).toBe(row.limit.min);
     expect(() => store.actions.setPointOption(0, key, 'abc')).toThrow(`points[0].${key}`);
+    expect(() => store.actions.setPointOption(0, 'grain', 3)).toThrow('grain is not a per-point setting');
     store.actions.undo();
     expect(store.getState().doc).toBe(doc);
   });
@@ -91,7 +92,7 @@ describe('the curve option table', () => {
       expect(section.querySelector(`[data-key="${row.key}"]`), row.key).not.toBeNull();
       for (const lang of ['en', 'zh']) {
         for (const key of [row.label, row.hint, row.help, ...(row.values ?? []).map((v) => `${row.key}.${v}`)]) {
-          if (key && row.type !== 'number') expect(MESSAGES[lang], `${lang} ${key}`).toHaveProperty([key]);
+          if (key) expect(MESSAGES[lang], `${lang} ${key}`).toHaveProperty([key]);
         }
         if (row.control.kind === 'select') {
           for (const v of row.values) expect(MESSAGES[lang], `${lang} ${row.key}.${v}`).toHaveProperty([`${row.key}.${v}`]);
