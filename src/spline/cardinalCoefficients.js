@@ -42,15 +42,15 @@ export function cardinalCoefficients(xy, opts, out, first = 0, last = Infinity, 
     uniform(xy, opts, c, start, end, base);
     return c;
   }
+  // Only segments that meet a point with its own τ need a matrix of their own.
+  const global = alpha === 0 ? cardinalMatrix(tension) : mk;
   for (let k = start; k <= end; k++) {
     segmentGeometry(xy, k, closed, ends, g);
     // The segment's two ends: knots k and k + 1 (wrapping to 0 on a closed curve).
     const t0 = own === null ? tension : knotTension(own, k, tension);
     const t1 = own === null ? tension : knotTension(own, (k + 1) % n, tension);
-    if (alpha === 0) {
-      cardinalMatrix(t0, t1, mk);
-      multiply(mk, g, c, STRIDE * (k - base));
-    } else nonUniform(g, t0, t1, alpha, c, STRIDE * (k - base));
+    if (alpha !== 0) nonUniform(g, t0, t1, alpha, c, STRIDE * (k - base));
+    else multiply(t0 === tension && t1 === tension ? global : cardinalMatrix(t0, t1, mk), g, c, STRIDE * (k - base));
   }
   return c;
 }

@@ -1,3 +1,4 @@
+import { subscript } from '../render/drawGuides.js';
 import { formatValue, isValueDescription } from '../state/userError.js';
 
 /** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
@@ -38,13 +39,13 @@ export function errorText(t, err) {
 
 /**
  * An option by its label ('tension' → "Tension τ"), a point's own value as that point's
- * ('points[3].tension' → "the Tension τ of point 3"); without a label, the name as it is.
+ * ('points[3].tension' → "the Tension τ of p₃", named as the canvas and the panel name it); without a label, the name as it is.
  * @param {T} t @param {string} name @param {unknown} label the row's i18n key, when the error has one
  */
 function optionName(t, name, label) {
   const text = typeof label === 'string' ? t(label) : name;
   const own = /^points\[(\d+)\]\./.exec(name);
-  return own ? t('error.pointField', { index: Number(own[1]), field: text }) : text;
+  return own ? t('error.pointField', { point: `p${subscript(Number(own[1]))}`, field: text }) : text;
 }
 
 /**

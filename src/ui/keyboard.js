@@ -108,13 +108,14 @@ function addAfter(selected, { canvas, store, derived }) {
   actions.insertPoint(n, x, y);
 }
 
-/** Undo and redo, anywhere but in a text field (which has its own). @param {KeyboardEvent} e @param {Keys} keys */
+/** Undo and redo, anywhere but in a text or number field (which has its own). @param {KeyboardEvent} e @param {Keys} keys */
 function undoKey(e, { store, dragging }) {
   if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
   const target = /** @type {HTMLElement | null} */ (e.target);
   if (
     target &&
-    (target.tagName === 'TEXTAREA' || (target.tagName === 'INPUT' && /** @type {HTMLInputElement} */ (target).type === 'text'))
+    (target.tagName === 'TEXTAREA' ||
+      (target.tagName === 'INPUT' && ['text', 'number'].includes(/** @type {HTMLInputElement} */ (target).type)))
   )
     return;
   const key = e.key.toLowerCase();

@@ -165,8 +165,16 @@ function knotField(t, row, on, updaters) {
   const name = h('span', {});
   const reset = h('button', { type: 'button', 'data-action': `knot.${row.key}.reset`, text: t(`knot.${row.key}.reset`) });
   let index = -1;
+  // Set after the box's own input: the next update writes the state back even though the box
+  // has the focus (a refused or unreadable value springs back).
+  let rewrite = false;
   input.addEventListener('input', () => on.setPointOption(index, row.key, Number(input.value)));
-  exact.addEventListener('change', () => on.setPointOption(index, row.key, exact.value === '' ? undefined : Number(exact.value)));
+  exact.addEventListener('change', () => {
+    rewrite = true;
+    // Text the browser cannot read as a number reaches us as '': it is no value, and only the
+    // reset button gives the point back to the global τ.
+    if (exact.value !== '' && !exact.validity.badInput) on.setPointOption(index, row.key, Number(exact.value));
+  });
   reset.addEventListener('click', () => on.setPointOption(index, row.key, undefined));
   const field = h('div', { class: 'field knot-field', 'data-knot-field': row.key, hidden: true }, [
     h('label', { for: id }, [name, ' ', readout]),
@@ -174,7 +182,6 @@ function knotField(t, row, on, updaters) {
     reset,
     h('div', { class: 'hint', text: t(/** @type {string} */ (row.hint)) }),
   ]);
-  exact.setAttribute('aria-label', t('knot.number', { name: t(row.label, { point: '' }) }));
   updaters.push((state) => {
     index = state.selected;
     if (field.hidden !== index < 0) field.hidden = index < 0;
@@ -182,9 +189,15 @@ function knotField(t, row, on, updaters) {
     const own = /** @type {number | undefined} */ (/** @type {Record<string, unknown>} */ (state.doc.points[index])[row.key]);
     const value = own ?? /** @type {number} */ (/** @type {Record<string, unknown>} */ (state.doc)[row.key]);
     if (Number(input.value) !== value) input.value = String(value);
-    if (exact.ownerDocument.activeElement !== exact && Number(exact.value) !== value) exact.value = String(value);
+    if ((rewrite || exact.ownerDocument.activeElement !== exact) && (exact.value === '' || Number(exact.value) !== value)) {
+      exact.value = String(value);
+    }
+    rewrite = false;
     const text = t(row.label, { point: `p${subscript(index)}` });
-    if (name.textContent !== text) name.textContent = text;
+    if (name.textContent !== text) {
+      name.textContent = text;
+      exact.setAttribute('aria-label', t('knot.number', { name: text }));
+    }
     readout.textContent = t(own === undefined ? `knot.${row.key}.global` : `knot.${row.key}.own`, {
       value: value.toFixed(row.digits),
     });

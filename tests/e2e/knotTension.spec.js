@@ -63,8 +63,22 @@ test.describe('per-point tension', () => {
     await number.fill('7');
     await number.press('Enter');
     await nextFrame(page);
-    await expect(page.locator('#status')).toContainText('the Tension τ of point 3 must be in [0, 1], got 7');
+    await expect(page.locator('#status')).toContainText('the Tension τ of p₃ must be in [0, 1], got 7');
     expect((await state(page)).points[3].tension).toBe(0.25);
+    await expect(number).toHaveValue('0.25');
+    // Text that is no number changes nothing: the point keeps its own τ, and the box shows it.
+    await number.selectText();
+    await page.keyboard.type('1..2');
+    await number.press('Enter');
+    await nextFrame(page);
+    expect((await state(page)).points[3].tension).toBe(0.25);
+    await expect(number).toHaveValue('0.25');
+    // Ctrl+Z in the box is the box's own; Undo in the panel takes the 0.25 back.
+    await page.locator('[data-action=undo]').click();
+    await nextFrame(page);
+    expect((await state(page)).points[3]).not.toHaveProperty('tension');
+    await page.locator('[data-action=redo]').click();
+    await nextFrame(page);
 
     await page.clock.runFor(2000);
     await page.reload();

@@ -50,10 +50,24 @@ describe('document', () => {
   });
 
   it('tells two documents apart by a point’s own τ alone', () => {
-    const a = makeDoc([{ x: 1, y: 2 }, { x: 3, y: 4 }]);
-    const b = makeDoc([{ x: 1, y: 2 }, { x: 3, y: 4, tension: 0.2 }]);
+    const a = makeDoc([
+      { x: 1, y: 2 },
+      { x: 3, y: 4 },
+    ]);
+    const b = makeDoc([
+      { x: 1, y: 2 },
+      { x: 3, y: 4, tension: 0.2 },
+    ]);
     expect(sameDoc(a, b)).toBe(false);
-    expect(sameDoc(b, makeDoc([{ x: 1, y: 2 }, { x: 3, y: 4, tension: 0.2 }]))).toBe(true);
+    expect(
+      sameDoc(
+        b,
+        makeDoc([
+          { x: 1, y: 2 },
+          { x: 3, y: 4, tension: 0.2 },
+        ]),
+      ),
+    ).toBe(true);
     expect(sameDoc(a, makeDoc(a.points, { curve: 'cardinal' }))).toBe(true);
   });
 

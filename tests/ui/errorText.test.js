@@ -44,8 +44,8 @@ describe('errorText', () => {
         ],
       }),
     );
-    expect(errorText(translator('en'), own)).toBe('the Tension τ of point 1 must be in [0, 1], got 3');
-    expect(errorText(translator('zh'), own)).toBe('第 1 个控制点的张量 τ 必须在 [0, 1] 内，得到的是 3');
+    expect(errorText(translator('en'), own)).toBe('the Tension τ of p₁ must be in [0, 1], got 3');
+    expect(errorText(translator('zh'), own)).toBe('p₁ 的张量 τ 必须在 [0, 1] 内，得到的是 3');
     const grain = caught(() => validateDoc({ points: [], grain: 2.5 }));
     expect(errorText(translator('zh'), grain)).toContain('插值密度');
   });
