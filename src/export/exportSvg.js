@@ -22,7 +22,7 @@ export function toSvg(doc, width, height) {
   const dots = doc.points.map((p) => `<circle cx="${num(p.x)}" cy="${num(p.y)}" r="${THEME.pointRadius}"/>`).join('');
   return (
     `<svg xmlns="http://www.w3.org/2000/svg" width="${num(width)}" height="${num(height)}" viewBox="0 0 ${num(width)} ${num(height)}">` +
-    `<title>Cardinal spline, tension ${num(doc.tension)}</title>` +
+    `<title>Cardinal spline, tension ${num(doc.tension)}${ownTitle(doc)}</title>` +
     (d
       ? `<path d="${d}" fill="none" stroke="${THEME.curve}" stroke-width="${THEME.curveWidth}" stroke-linecap="round" stroke-linejoin="round"/>`
       : '') +
@@ -32,3 +32,9 @@ export function toSvg(doc, width, height) {
 
 /** @param {number} v */
 const num = (v) => String(Math.round(v * 100) / 100);
+
+/** ", 2 points with their own tension" when some have one. @param {import('../state/document.js').Doc} doc */
+function ownTitle(doc) {
+  const n = doc.points.filter((p) => p.tension !== undefined).length;
+  return n === 0 ? '' : `, ${n} point${n === 1 ? '' : 's'} with ${n === 1 ? 'its' : 'their'} own tension`;
+}

@@ -3,7 +3,7 @@ import { LIMITS } from '../state/limits.js';
 import { UserError } from '../state/userError.js';
 
 /**
- * A JSON file made by exportJson (or an autosave's format, version 1 or 2) read back into work.
+ * A JSON file made by exportJson (or an autosave's format, any version the app reads: READS_VERSIONS) read back into work.
  * @param {Blob} file
  * @returns {Promise<{ doc: import('../state/document.js').Doc, view: import('../state/document.js').View }>}
  * @throws {Error} with a message for the user, naming what is wrong (the file, or the field)

@@ -28,7 +28,8 @@ const KEYS = CURVE_OPTIONS.map((r) => r.key);
  * Merges `options` over DEFAULTS and validates every value once, so the numeric code below
  * never has to. Unknown keys are ignored: the UI passes its whole state.
  * @param {SplineOptions | undefined} options
- * @returns {ResolvedOptions} a new frozen object
+ * @returns {ResolvedOptions} frozen: DEFAULTS itself when nothing differs, the last result again
+ *   for equal options
  * @throws {TypeError | RangeError} naming the option and the value
  */
 export function resolveOptions(options) {

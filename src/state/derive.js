@@ -97,7 +97,11 @@ function localChange(last, next, change) {
 /** @param {object} o @param {string} key */
 const field = (o, key) => /** @type {Record<string, unknown>} */ (o)[key];
 
-/** @param {import('./document.js').Doc} doc */
+/**
+ * The compare overlay: the curve at each global τ of COMPARE_TENSIONS, which is what the τ
+ * slider would give. Points with their own τ keep it, as they would under the slider.
+ * @param {import('./document.js').Doc} doc
+ */
 function ghosts(doc) {
   return COMPARE_TENSIONS.map((tension) => ({ tension, samples: sampleSpline(doc.points, { ...doc, tension }) }));
 }

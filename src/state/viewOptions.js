@@ -11,7 +11,6 @@
  * @property {readonly string[]} [values] for 'enum'
  * @property {string} label i18n key
  * @property {string} [help] i18n key of a "?" explanation
- * @property {number} [since] the document version that added it (older files get the default)
  * @property {{ kind: 'select' | 'checkbox', section: string, order: number }} control
  */
 
@@ -90,7 +89,6 @@ export const VIEW_OPTIONS = Object.freeze([
     type: 'boolean',
     default: false,
     label: 'show.numbers',
-    since: 2,
     control: { kind: 'checkbox', section: 'show', order: 80 },
   }),
 ]);

@@ -30,8 +30,9 @@ export function createAutomation({ store, work, links, car }) {
     },
     /**
      * Applies a validated change as one undoable edit. Throws, changing nothing, when invalid.
-     * @param {Record<string, unknown>} partial any of points, tension, grain, closed, ends, alpha,
-     *   view: {…}, car: {speed, size, loop, mode, fraction, playing}
+     * @param {Record<string, unknown>} partial any curve option (CURVE_OPTIONS: curve, tension, grain,
+     *   closed, ends, alpha), points ({x, y} with a point's own `tension` where it has one),
+     *   view: {…} (VIEW_OPTIONS), car: {…} (CAR_SETTINGS, and fraction, playing)
      */
     setState(partial) {
       if (!partial || typeof partial !== 'object') throw new TypeError('setState expects an object');

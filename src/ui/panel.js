@@ -71,7 +71,7 @@ export function createPanel(t, on, number) {
  * The value a row shows: from the document or the view.
  * @param {import('../state/store.js').State} state @param {Row} row
  */
-const valueOf = (state, row) => /** @type {Record<string, unknown>} */ (row.scope === 'view' ? state.view : state.doc)[row.key];
+const current = (state, row) => /** @type {Record<string, unknown>} */ (row.scope === 'view' ? state.view : state.doc)[row.key];
 
 /**
  * Writes a row's new value through its handler.
@@ -99,7 +99,7 @@ function slider(t, row, on, updaters) {
     write(on, row, Number(input.value));
   });
   updaters.push((state) => {
-    const value = /** @type {number} */ (valueOf(state, row));
+    const value = /** @type {number} */ (current(state, row));
     if (Number(input.value) !== value) input.value = String(value);
     readout.textContent = value.toFixed(row.digits);
   });
@@ -120,7 +120,7 @@ function choice(t, row, on, updaters) {
     write(on, row, typeof options[0] === 'number' ? Number(select.value) : select.value);
   });
   updaters.push((state) => {
-    const value = String(valueOf(state, row));
+    const value = String(current(state, row));
     if (select.value !== value) select.value = value;
   });
   const { head, text } = labelled(t, row, h('label', { for: id, text: t(row.label) }));
@@ -136,7 +136,7 @@ function toggle(t, row, on, updaters) {
   updaters.push((state) => {
     const off = row.minPoints !== undefined && state.doc.points.length < row.minPoints;
     // Below its minimum the setting does not act, and the box shows what the curve does.
-    box.checked = !off && Boolean(valueOf(state, row));
+    box.checked = !off && Boolean(current(state, row));
     if (!why) return;
     // Written only when it changes: this runs every frame, and a DOM write costs a layout.
     if (box.disabled === off) return;

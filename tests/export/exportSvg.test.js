@@ -34,6 +34,14 @@ describe('exportSvg', () => {
     expect(found[0].endsWith('Z')).toBe(closed);
   });
 
+  it('draws the curve the points’ own τ make, and says so in its title', () => {
+    const own = points.map((p, i) => (i === 2 ? { ...p, tension: 1 } : p));
+    const { text } = exportSvg({ doc: makeDoc(own), width: 400, height: 300 });
+    const plain = exportSvg({ doc: makeDoc(points), width: 400, height: 300 }).text;
+    expect(paths(text)[0]).not.toBe(paths(plain)[0]);
+    expect(text).toContain('<title>Cardinal spline, tension 0.5, 1 point with its own tension</title>');
+  });
+
   it('draws every control point once, and never NaN', () => {
     const { text } = exportSvg({ doc: makeDoc(points, { tension: 1 }), width: 400, height: 300 });
     expect(text.match(/<circle /g)).toHaveLength(points.length);
