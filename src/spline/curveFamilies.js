@@ -1,4 +1,5 @@
 import { cardinalCoefficients } from './cardinalCoefficients.js';
+import { showValue } from './showValue.js';
 
 /**
  * The curve families: how each forms the per-segment coefficients from the points, the options
@@ -36,6 +37,6 @@ export const CURVE_FAMILIES = Object.freeze({
  */
 export function curveFamily(curve) {
   const family = CURVE_FAMILIES[curve];
-  if (!family) throw new RangeError(`there is no curve family ${JSON.stringify(curve)}`);
+  if (!family) throw new RangeError(`there is no curve family ${showValue(curve)}`);
   return family;
 }

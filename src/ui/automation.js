@@ -1,5 +1,5 @@
 import { validateCarSettings } from '../car/carState.js';
-import { serialize, validateView } from '../state/document.js';
+import { serialize, show, validateView } from '../state/document.js';
 
 /**
  * `window.cardinal`: a small scripting handle for the devtools console and the browser tests.
@@ -41,7 +41,7 @@ export function createAutomation({ store, work, links, car }) {
       // Validate everything before changing anything.
       validateCarSettings(carSettings);
       if (fraction !== undefined && (typeof fraction !== 'number' || !(fraction >= 0 && fraction <= 1))) {
-        throw new Error(`car.fraction must be a number in [0, 1], got ${JSON.stringify(fraction)}`);
+        throw new Error(`car.fraction must be a number in [0, 1], got ${show(fraction)}`);
       }
       if (Object.keys(docPart).length > 0) store.actions.loadDoc({ ...store.getState().doc, ...docPart });
       if (view && typeof view === 'object') store.actions.setView(validateView({ ...store.getState().view, ...view }));

@@ -1,5 +1,5 @@
 import { subscript } from '../render/drawGuides.js';
-import { formatValue, isValueDescription } from '../state/userError.js';
+import { formatValue, isValueDescription, valueOf } from '../state/userError.js';
 
 /** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
 
@@ -56,7 +56,7 @@ function valueNames(t, name, values) {
   const key = name.replace(/^points\[\d+\]\./, '');
   const names = values.map((v) => {
     const text = t(`${key}.${v}`);
-    return text === `${key}.${v}` ? JSON.stringify(v) : text;
+    return text === `${key}.${v}` ? formatValue(valueOf(v)) : text;
   });
   if (names.length <= 1) return names.join('');
   return t('list.or', { rest: names.slice(0, -1).join(t('list.separator')), last: names[names.length - 1] });
