@@ -1,0 +1,108 @@
+/**
+ * The camera: which part of the world the canvas shows. World units are CSS px at zoom 1; the
+ * camera names the world point at the canvas's centre and the zoom (screen px per world unit).
+ * Pure functions of plain numbers, no DOM: the editor, the renderer and the tests share them.
+ *
+ * @typedef {{ x: number, y: number, zoom: number }} Camera
+ * @typedef {{ width: number, height: number }} Size the canvas in CSS px, both > 0
+ * @typedef {{ x: number, y: number }} Point
+ * @typedef {{ minX: number, minY: number, maxX: number, maxY: number }} Bounds world units
+ */
+
+/** The zoom range: 0.05× (20 world units a pixel) to 50×. */
+export const ZOOM = Object.freeze({ min: 0.05, max: 50 });
+
+/** The camera of a new canvas: world = screen, origin at the top-left. @param {Size} size @returns {Camera} */
+export function identityCamera(size) {
+  return { x: size.width / 2, y: size.height / 2, zoom: 1 };
+}
+
+/**
+ * A world point on the canvas.
+ * @param {Camera} camera @param {Size} size @param {Point} p world units
+ * @returns {Point} CSS px from the canvas's top-left
+ */
+export function toScreen(camera, size, p) {
+  return { x: (p.x - camera.x) * camera.zoom + size.width / 2, y: (p.y - camera.y) * camera.zoom + size.height / 2 };
+}
+
+/**
+ * The world point under a canvas point.
+ * @param {Camera} camera @param {Size} size @param {Point} s CSS px from the canvas's top-left
+ * @returns {Point} world units
+ */
+export function toWorld(camera, size, s) {
+  return { x: (s.x - size.width / 2) / camera.zoom + camera.x, y: (s.y - size.height / 2) / camera.zoom + camera.y };
+}
+
+/**
+ * Zooms by `factor` about a canvas point: the world point under it stays under it. The zoom is
+ * clamped to ZOOM, and the point stays fixed at the clamped zoom too.
+ * @param {Camera} camera @param {Size} size @param {Point} at CSS px @param {number} factor > 0
+ * @returns {Camera}
+ */
+export function zoomAbout(camera, size, at, factor) {
+  const zoom = clampZoom(camera.zoom * factor);
+  const w = toWorld(camera, size, at);
+  // Solve toScreen(next, w) = at for the centre.
+  return { x: w.x - (at.x - size.width / 2) / zoom, y: w.y - (at.y - size.height / 2) / zoom, zoom };
+}
+
+/**
+ * Moves the view with the pointer: a drag of (dx, dy) screen px moves the world with it.
+ * @param {Camera} camera @param {number} dx CSS px @param {number} dy CSS px
+ * @returns {Camera}
+ */
+export function panBy(camera, dx, dy) {
+  return { x: camera.x - dx / camera.zoom, y: camera.y - dy / camera.zoom, zoom: camera.zoom };
+}
+
+/**
+ * The smallest box holding every point, or null for none.
+ * @param {ReadonlyArray<Point>} points world units
+ * @returns {Bounds | null}
+ */
+export function pointBounds(points) {
+  if (points.length === 0) return null;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
+  for (const p of points) {
+    if (p.x < minX) minX = p.x;
+    if (p.x > maxX) maxX = p.x;
+    if (p.y < minY) minY = p.y;
+    if (p.y > maxY) maxY = p.y;
+  }
+  return { minX, minY, maxX, maxY };
+}
+
+/**
+ * The camera that shows `bounds` whole and centred, `margin` screen px from the edges, at the
+ * largest zoom that does (never above 1× for a small path: a lone point is not blown up).
+ * @param {Bounds} bounds @param {Size} size @param {number} [margin] CSS px, ≥ 0
+ * @returns {Camera}
+ */
+export function fitCamera(bounds, size, margin = 40) {
+  const w = Math.max(1, size.width - 2 * margin);
+  const h = Math.max(1, size.height - 2 * margin);
+  const spanX = bounds.maxX - bounds.minX;
+  const spanY = bounds.maxY - bounds.minY;
+  const zoom = clampZoom(Math.min(1, spanX > 0 ? w / spanX : Infinity, spanY > 0 ? h / spanY : Infinity));
+  return { x: (bounds.minX + bounds.maxX) / 2, y: (bounds.minY + bounds.maxY) / 2, zoom };
+}
+
+/**
+ * Whether `bounds` is on the canvas whole, at least `margin` screen px inside every edge.
+ * @param {Camera} camera @param {Size} size @param {Bounds} bounds @param {number} [margin] CSS px
+ */
+export function showsWhole(camera, size, bounds, margin = 0) {
+  const a = toScreen(camera, size, { x: bounds.minX, y: bounds.minY });
+  const b = toScreen(camera, size, { x: bounds.maxX, y: bounds.maxY });
+  return a.x >= margin && a.y >= margin && b.x <= size.width - margin && b.y <= size.height - margin;
+}
+
+/** @param {number} zoom */
+function clampZoom(zoom) {
+  return Math.min(ZOOM.max, Math.max(ZOOM.min, zoom));
+}

@@ -1,0 +1,81 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  fitCamera,
+  identityCamera,
+  panBy,
+  pointBounds,
+  showsWhole,
+  toScreen,
+  toWorld,
+  ZOOM,
+  zoomAbout,
+} from '../../src/view/camera.js';
+
+const size = { width: 390, height: 844 };
+const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true });
+const cameraArb = fc.record({ x: coord, y: coord, zoom: fc.double({ min: ZOOM.min, max: ZOOM.max, noNaN: true }) });
+const screenArb = fc.record({ x: fc.double({ min: 0, max: 390, noNaN: true }), y: fc.double({ min: 0, max: 844, noNaN: true }) });
+
+describe('camera', () => {
+  it('is the identity at first: world = CSS px of the canvas', () => {
+    const c = identityCamera(size);
+    expect(toScreen(c, size, { x: 12.5, y: 700 })).toEqual({ x: 12.5, y: 700 });
+    expect(toWorld(c, size, { x: 0, y: 0 })).toEqual({ x: 0, y: 0 });
+  });
+
+  it('round-trips world → screen → world within 1e-9 (relative to the coordinates)', () => {
+    fc.assert(
+      fc.property(cameraArb, fc.record({ x: coord, y: coord }), (c, p) => {
+        const back = toWorld(c, size, toScreen(c, size, p));
+        const scale = 1 + Math.abs(p.x) + Math.abs(c.x) + Math.abs(p.y) + Math.abs(c.y);
+        expect(Math.abs(back.x - p.x) / scale).toBeLessThan(1e-9);
+        expect(Math.abs(back.y - p.y) / scale).toBeLessThan(1e-9);
+      }),
+    );
+  });
+
+  it('zooms about a point: the world point under it stays under it, and the zoom stays in range', () => {
+    fc.assert(
+      fc.property(cameraArb, screenArb, fc.double({ min: 0.01, max: 100, noNaN: true }), (c, at, factor) => {
+        const before = toWorld(c, size, at);
+        const next = zoomAbout(c, size, at, factor);
+        expect(next.zoom).toBeGreaterThanOrEqual(ZOOM.min);
+        expect(next.zoom).toBeLessThanOrEqual(ZOOM.max);
+        const s = toScreen(next, size, before);
+        expect(Math.abs(s.x - at.x)).toBeLessThan(1e-6 * (1 + Math.abs(before.x) * next.zoom));
+        expect(Math.abs(s.y - at.y)).toBeLessThan(1e-6 * (1 + Math.abs(before.y) * next.zoom));
+      }),
+    );
+    const c = zoomAbout(identityCamera(size), size, { x: 100, y: 100 }, 2);
+    expect(c.zoom).toBe(2);
+    expect(toScreen(c, size, { x: 100, y: 100 })).toEqual({ x: 100, y: 100 });
+    expect(zoomAbout(c, size, { x: 0, y: 0 }, 1e9).zoom).toBe(50);
+  });
+
+  it('pans with the pointer: a world point moves by the drag on screen', () => {
+    const c = { x: 10, y: 20, zoom: 4 };
+    const p = { x: 33, y: -7 };
+    const a = toScreen(c, size, p);
+    const b = toScreen(panBy(c, 12, -30), size, p);
+    expect(b.x - a.x).toBeCloseTo(12, 9);
+    expect(b.y - a.y).toBeCloseTo(-30, 9);
+  });
+
+  it('fits a path made on a 1920 × 1080 screen onto a phone, whole, with its margin', () => {
+    const points = [
+      { x: 60, y: 900 },
+      { x: 1860, y: 80 },
+      { x: 900, y: 500 },
+    ];
+    const bounds = pointBounds(points);
+    if (!bounds) throw new Error('no bounds');
+    expect(showsWhole(identityCamera(size), size, bounds)).toBe(false);
+    const fit = fitCamera(bounds, size, 40);
+    expect(showsWhole(fit, size, bounds, 39.999)).toBe(true);
+    expect(fit.zoom).toBeCloseTo((390 - 80) / 1800, 12);
+    // A single point is centred, not magnified.
+    expect(fitCamera({ minX: 5, minY: 5, maxX: 5, maxY: 5 }, size)).toEqual({ x: 5, y: 5, zoom: 1 });
+    expect(pointBounds([])).toBeNull();
+  });
+});
