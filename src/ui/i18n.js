@@ -101,7 +101,7 @@ export const MESSAGES = Object.freeze({
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
     'matrix.horner': 'Evaluated by Horner: P(u) = ((a·u + b)·u + c)·u + d',
     'matrix.source':
-      'computed by computeCoefficients() in src/spline/coefficients.js, sampled by writeSamples() in src/spline/sampleSpline.js',
+      'computed by cardinalCoefficients() in src/spline/cardinalCoefficients.js (the Cardinal family of computeCoefficients()), sampled by writeSamples() in src/spline/sampleSpline.js',
     'matrix.nonuniform': 'α ≠ 0: the tangents come from the knot spacing (Hermite form), not from M_C.',
     'section.car': 'Car',
     'car.play': 'Play',
@@ -299,7 +299,7 @@ export const MESSAGES = Object.freeze({
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
     'matrix.horner': '按 Horner 法求值：P(u) = ((a·u + b)·u + c)·u + d',
     'matrix.source':
-      '由 src/spline/coefficients.js 中的 computeCoefficients() 计算，由 src/spline/sampleSpline.js 中的 writeSamples() 采样',
+      '由 src/spline/cardinalCoefficients.js 中的 cardinalCoefficients()（computeCoefficients() 的 Cardinal 曲线族）计算，由 src/spline/sampleSpline.js 中的 writeSamples() 采样',
     'matrix.nonuniform': 'α ≠ 0：切向量由节点间距决定（Hermite 形式），不再是 M_C。',
     'section.car': '小车',
     'car.play': '播放',
