@@ -74,10 +74,12 @@ function badNumber(v) {
  * typed arrays, NaN where a point has none. A key no point uses stays null, so the common case
  * allocates nothing and the coefficient code takes its fast path.
  * @param {ArrayLike<PointLike>} points already checked by readPoints
+ * @param {Record<string, Float64Array>} [scratch] arrays reused per key when they have exactly
+ *   points.length numbers (per-frame sampling then allocates nothing); filled in when absent
  * @returns {Knots} NO_KNOTS when no point has a value
  * @throws {TypeError | RangeError} naming the point and field, e.g. `points[3].tension must be a number in [0, 1], got 2`
  */
-export function readKnots(points) {
+export function readKnots(points, scratch) {
   /** @type {Record<string, Float64Array | null> | null} */
   let out = null;
   for (const row of KNOT_OPTIONS) {
@@ -92,10 +94,21 @@ export function readKnots(points) {
         const Err = typeof v === 'number' && Number.isFinite(v) ? RangeError : TypeError;
         throw new Err(`points[${i}].${key} must be a number in [${min}, ${max}], got ${showValue(v)}`);
       }
-      if (values === null) values = new Float64Array(points.length).fill(NaN);
+      if (values === null) values = knotArray(scratch, key, points.length);
       values[i] = v;
     }
     if (values !== null) (out ??= { ...NO_KNOTS })[key] = values;
   }
   return out === null ? NO_KNOTS : /** @type {Knots} */ (/** @type {unknown} */ (out));
+}
+
+/**
+ * An array of n NaN for one key: the scratch's when it fits (and then kept in it).
+ * @param {Record<string, Float64Array> | undefined} scratch @param {string} key @param {number} n
+ */
+function knotArray(scratch, key, n) {
+  const kept = scratch?.[key];
+  const values = kept && kept.length === n ? kept : new Float64Array(n);
+  if (scratch) scratch[key] = values;
+  return values.fill(NaN);
 }

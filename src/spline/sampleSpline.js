@@ -6,6 +6,8 @@ import { isClosed, segmentCount } from './segmentCount.js';
 // Reused between calls so that sampling into a caller's `out` allocates nothing per frame.
 /** @type {Float64Array<ArrayBufferLike>} */
 let xyScratch = new Float64Array(0);
+/** @type {Record<string, Float64Array>} */
+const knotScratch = {};
 // Segments are computed and sampled in blocks, so that their coefficients stay in the L1 cache.
 const BLOCK = 128;
 const block = new Float64Array(STRIDE * BLOCK);
@@ -41,7 +43,7 @@ export function sampleSpline(points, options, out) {
   const size = points !== null && typeof points === 'object' ? 2 * points.length : -1;
   const xy = readPoints(points, xyScratch.length === size ? xyScratch : undefined);
   xyScratch = xy;
-  const knots = readKnots(points);
+  const knots = readKnots(points, knotScratch);
   const n = xy.length >> 1;
   const count = n <= 1 ? n : segmentCount(n, opts.closed) * opts.grain + 1;
   const target = fit(out, 2 * count);

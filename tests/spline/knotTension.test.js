@@ -5,6 +5,7 @@ import {
   cardinalMatrix,
   createPath,
   readKnots,
+  sampleBuilt,
   sampleSpline,
   setKnotValue,
   splineToBezier,
@@ -16,6 +17,9 @@ import { optionsArb, pointsArb } from './helpers.js';
 
 const tau01 = fc.double({ min: 0, max: 1, noNaN: true });
 const ZIG = Array.from({ length: 8 }, (_, i) => ({ x: i * 60 + (i % 3) * 7, y: (i % 2) * 90 - (i % 3) * 11 }));
+
+/** Samples by way of buildSpline, which reads the points afresh. @param {object[]} pts */
+const buildSplineSamples = (pts) => sampleBuilt(buildSpline(pts));
 
 /** @param {Float64Array} coeffs @param {number} k */
 const segment = (coeffs, k) => Array.from(coeffs.subarray(STRIDE * k, STRIDE * (k + 1)));
@@ -97,6 +101,17 @@ describe('per-knot tension', () => {
     expect(cardinalMatrix(0, 0.8).map((v) => Number(v.toFixed(12)))).toEqual(
       [-s, 2 - e, s - 2, e, 2 * s, e - 3, 3 - 2 * s, -e, -s, 0, s, 0, 0, 1, 0, 0].map((v) => Number(v.toFixed(12))),
     );
+  });
+
+  it('samples each call with its own points’ τ, though the arrays behind them are reused', () => {
+    const a = ZIG.map((p, i) => (i === 2 ? { ...p, tension: 1 } : p));
+    const b = ZIG.map((p, i) => (i === 5 ? { ...p, tension: 0 } : p));
+    const out = new Float64Array(2 * (7 * 20 + 1));
+    const first = Array.from(sampleSpline(a, {}, out));
+    const second = Array.from(sampleSpline(b, {}, out));
+    expect(first).toEqual(Array.from(buildSplineSamples(a)));
+    expect(second).toEqual(Array.from(buildSplineSamples(b)));
+    expect(Array.from(sampleSpline(ZIG, {}, out))).toEqual(Array.from(buildSplineSamples(ZIG)));
   });
 
   it('refuses a bad per-knot value, naming the point and the field', () => {
