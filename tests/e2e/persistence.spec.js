@@ -187,48 +187,34 @@ test('two tabs: a tab with nothing unsaved follows the other, and the later edit
   expect(await a.evaluate(() => /** @type {any} */ (window).cardinal.recent())).toEqual([]);
 });
 
-test('an autosave and a share link made by version 1 of the app still open', async ({ page }) => {
-  const fixture = (name) => readFileSync(new URL(`../fixtures/v1/${name}`, import.meta.url), 'utf8').trim();
-  const then = JSON.parse(fixture('state.json'));
-  await page.addInitScript((text) => {
-    if (!sessionStorage.getItem('seeded')) localStorage.setItem('cardinal-path-studio', text);
-    sessionStorage.setItem('seeded', '1');
-  }, fixture('autosave.json'));
-  await openApp(page);
-  expect(await state(page)).toMatchObject({
-    points: then.points,
-    tension: 0.3,
-    grain: 12,
-    ends: 'reflect',
-    alpha: 0.5,
-    view: { ...then.view, showNumbers: false },
-    car: { speed: 350, loop: 'pingpong', size: 60 },
-  });
-  await page.goto('/?lang=en' + fixture('share-link.txt'));
-  await page.waitForFunction(() => 'cardinal' in window);
-  expect((await state(page)).points).toEqual(then.points);
-});
+// What each older app saved, as getState() must report it here (the rest of the view from the fixture).
+const OLDER = [
+  [
+    '1',
+    { tension: 0.3, grain: 12, ends: 'reflect', alpha: 0.5 },
+    { showNumbers: false },
+    { speed: 350, loop: 'pingpong', size: 60 },
+  ],
+  [
+    '2',
+    { curve: 'cardinal', tension: 0.35, grain: 12, closed: true, ends: 'reflect', alpha: 0.5 },
+    {},
+    { speed: 420, loop: 'once', size: 52 },
+  ],
+];
 
-test('an autosave and a share link made by version 2 of the app still open', async ({ page }) => {
-  const fixture = (name) => readFileSync(new URL(`../fixtures/v2/${name}`, import.meta.url), 'utf8').trim();
-  const then = JSON.parse(fixture('state.json'));
-  await page.addInitScript((text) => {
-    if (!sessionStorage.getItem('seeded')) localStorage.setItem('cardinal-path-studio', text);
-    sessionStorage.setItem('seeded', '1');
-  }, fixture('autosave.json'));
-  await openApp(page);
-  expect(await state(page)).toMatchObject({
-    points: then.points,
-    curve: 'cardinal',
-    tension: 0.35,
-    grain: 12,
-    closed: true,
-    ends: 'reflect',
-    alpha: 0.5,
-    view: then.view,
-    car: { speed: 420, loop: 'once', size: 52 },
+for (const [version, doc, view, car] of OLDER) {
+  test(`an autosave and a share link made by version ${version} of the app still open`, async ({ page }) => {
+    const fixture = (name) => readFileSync(new URL(`../fixtures/v${version}/${name}`, import.meta.url), 'utf8').trim();
+    const then = JSON.parse(fixture('state.json'));
+    await page.addInitScript((text) => {
+      if (!sessionStorage.getItem('seeded')) localStorage.setItem('cardinal-path-studio', text);
+      sessionStorage.setItem('seeded', '1');
+    }, fixture('autosave.json'));
+    await openApp(page);
+    expect(await state(page)).toMatchObject({ points: then.points, ...doc, view: { ...then.view, ...view }, car });
+    await page.goto('/?lang=en' + fixture('share-link.txt'));
+    await page.waitForFunction(() => 'cardinal' in window);
+    expect((await state(page)).points).toEqual(then.points);
   });
-  await page.goto('/?lang=en' + fixture('share-link.txt'));
-  await page.waitForFunction(() => 'cardinal' in window);
-  expect((await state(page)).points).toEqual(then.points);
-});
+}

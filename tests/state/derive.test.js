@@ -6,21 +6,31 @@ import { createStore } from '../../src/state/store.js';
 
 const points = Array.from({ length: 9 }, (_, i) => ({ x: i * 60, y: (i % 3) * 40 }));
 
+/**
+ * A store and a deriver fed with every change, and `check()`: derives, and asserts that the
+ * result is what a full recompute of the current document gives.
+ */
+function watched() {
+  const store = createStore({ doc: makeDoc(points) });
+  const derive = createDeriver();
+  let change;
+  store.subscribe((_, c) => (change = c));
+  const check = () => {
+    const d = derive(store.getState(), change);
+    const { doc } = store.getState();
+    expect(d.doc).toBe(doc);
+    expect(d.samples).toEqual(sampleSpline(doc.points, doc));
+    expect(d.spline.coeffs).toEqual(buildSpline(doc.points, doc).coeffs);
+    expect(d.bezier).toEqual(splineToBezier(doc.points, doc));
+    expect(d.path.length).toBeCloseTo(createPath(doc.points, doc).length, 6);
+    return d;
+  };
+  return { store, check, lastChange: () => change };
+}
+
 describe('derive', () => {
   it('matches a full recompute after every kind of edit, moves updated locally', () => {
-    const store = createStore({ doc: makeDoc(points) });
-    const derive = createDeriver();
-    let change;
-    store.subscribe((_, c) => (change = c));
-    const check = () => {
-      const d = derive(store.getState(), change);
-      const { doc } = store.getState();
-      expect(d.doc).toBe(doc);
-      expect(d.samples).toEqual(sampleSpline(doc.points, doc));
-      expect(d.spline.coeffs).toEqual(buildSpline(doc.points, doc).coeffs);
-      expect(d.path.length).toBeCloseTo(createPath(doc.points, doc).length, 6);
-      return d;
-    };
+    const { store, check } = watched();
     check();
     store.actions.movePoint(4, 250, 90);
     expect(check().changed).toEqual([2, 3, 4, 5]);
@@ -35,22 +45,10 @@ describe('derive', () => {
   });
 
   it('updates locally when one point gets or loses its own τ, and moves keep it', () => {
-    const store = createStore({ doc: makeDoc(points) });
-    const derive = createDeriver();
-    let change;
-    store.subscribe((_, c) => (change = c));
-    const check = () => {
-      const d = derive(store.getState(), change);
-      const { doc } = store.getState();
-      expect(d.samples).toEqual(sampleSpline(doc.points, doc));
-      expect(d.spline.coeffs).toEqual(buildSpline(doc.points, doc).coeffs);
-      expect(d.bezier).toEqual(splineToBezier(doc.points, doc));
-      expect(d.path.length).toBeCloseTo(createPath(doc.points, doc).length, 6);
-      return d;
-    };
+    const { store, check, lastChange } = watched();
     check();
     store.actions.setPointOption(4, 'tension', 0.9);
-    expect(change).toEqual({ kind: 'knot', index: 4, key: 'tension' });
+    expect(lastChange()).toEqual({ kind: 'knot', index: 4, key: 'tension' });
     expect(check().changed).toEqual([3, 4]);
     store.actions.movePoint(4, 260, 10);
     expect(store.getState().doc.points[4]).toEqual({ x: 260, y: 10, tension: 0.9 });
