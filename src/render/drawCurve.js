@@ -1,4 +1,5 @@
 import { CHUNK } from './chunk.js';
+import { worldPath } from './lens.js';
 import { THEME } from './theme.js';
 
 /**
@@ -7,40 +8,48 @@ import { THEME } from './theme.js';
  * @param {CanvasRenderingContext2D} ctx
  * @param {import('../state/derive.js').Derived} derived
  * @param {'exact' | 'polyline'} mode
+ * @param {import('./lens.js').Lens} lens
  */
-export function drawCurve(ctx, derived, mode) {
+export function drawCurve(ctx, derived, mode, lens) {
   ctx.strokeStyle = THEME.curve;
   ctx.lineWidth = THEME.curveWidth;
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
-  if (mode === 'polyline') strokeSamples(ctx, derived.samples);
-  else strokeBezier(ctx, derived.bezier, derived.spline.closed);
+  if (mode === 'polyline') strokeSamples(ctx, derived.samples, lens);
+  else strokeBezier(ctx, derived.bezier, derived.spline.closed, lens);
 }
 
-/** @param {CanvasRenderingContext2D} ctx @param {Float64Array} samples */
-export function strokeSamples(ctx, samples) {
+/** @param {CanvasRenderingContext2D} ctx @param {Float64Array} samples world units @param {import('./lens.js').Lens} lens */
+export function strokeSamples(ctx, samples, lens) {
   const count = samples.length / 2;
   for (let first = 0; first + 1 < count; first += CHUNK) {
     const last = Math.min(count - 1, first + CHUNK);
-    ctx.beginPath();
-    ctx.moveTo(samples[2 * first], samples[2 * first + 1]);
-    for (let i = first + 1; i <= last; i++) ctx.lineTo(samples[2 * i], samples[2 * i + 1]);
+    worldPath(ctx, lens, () => {
+      ctx.beginPath();
+      ctx.moveTo(samples[2 * first], samples[2 * first + 1]);
+      for (let i = first + 1; i <= last; i++) ctx.lineTo(samples[2 * i], samples[2 * i + 1]);
+    });
     ctx.stroke();
   }
 }
 
-/** @param {CanvasRenderingContext2D} ctx @param {Float64Array} b @param {boolean} closed */
-export function strokeBezier(ctx, b, closed) {
+/**
+ * @param {CanvasRenderingContext2D} ctx @param {Float64Array} b the Bézier form, world units
+ * @param {boolean} closed @param {import('./lens.js').Lens} lens
+ */
+export function strokeBezier(ctx, b, closed, lens) {
   const segments = b.length / 8;
   for (let first = 0; first < segments; first += CHUNK) {
     const last = Math.min(segments, first + CHUNK);
-    ctx.beginPath();
-    ctx.moveTo(b[8 * first], b[8 * first + 1]);
-    for (let k = first; k < last; k++) {
-      const i = 8 * k;
-      ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
-    }
-    if (closed && segments <= CHUNK) ctx.closePath();
+    worldPath(ctx, lens, () => {
+      ctx.beginPath();
+      ctx.moveTo(b[8 * first], b[8 * first + 1]);
+      for (let k = first; k < last; k++) {
+        const i = 8 * k;
+        ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+      }
+      if (closed && segments <= CHUNK) ctx.closePath();
+    });
     ctx.stroke();
   }
 }
@@ -48,16 +57,19 @@ export function strokeBezier(ctx, b, closed) {
 /**
  * Highlights one segment (hovered or selected in the matrix panel).
  * @param {CanvasRenderingContext2D} ctx @param {Float64Array} b @param {number} k
+ * @param {import('./lens.js').Lens} lens
  */
-export function drawSegmentHighlight(ctx, b, k) {
+export function drawSegmentHighlight(ctx, b, k, lens) {
   if (k < 0 || 8 * k >= b.length) return;
   const i = 8 * k;
   ctx.strokeStyle = THEME.hover;
   ctx.lineWidth = THEME.curveWidth + 4;
   ctx.globalAlpha = 0.45;
-  ctx.beginPath();
-  ctx.moveTo(b[i], b[i + 1]);
-  ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+  worldPath(ctx, lens, () => {
+    ctx.beginPath();
+    ctx.moveTo(b[i], b[i + 1]);
+    ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+  });
   ctx.stroke();
   ctx.globalAlpha = 1;
 }
@@ -66,12 +78,13 @@ export function drawSegmentHighlight(ctx, b, k) {
  * The compare overlay: one thin curve per tension, drawn under the current one.
  * @param {CanvasRenderingContext2D} ctx
  * @param {{ tension: number, samples: Float64Array }[]} ghosts
+ * @param {import('./lens.js').Lens} lens
  */
-export function drawGhosts(ctx, ghosts) {
+export function drawGhosts(ctx, ghosts, lens) {
   ctx.lineWidth = THEME.ghostWidth;
   ghosts.forEach((g, i) => {
     ctx.strokeStyle = THEME.ghosts[i % THEME.ghosts.length];
-    strokeSamples(ctx, g.samples);
+    strokeSamples(ctx, g.samples, lens);
   });
 }
 

@@ -1,13 +1,16 @@
 import { dxAt, dyAt, segmentGeometry, STRIDE, xAt, yAt } from '../spline/index.js';
 import { CHUNK } from './chunk.js';
+import { worldPath } from './lens.js';
 import { THEME } from './theme.js';
+
+/** @typedef {import('./lens.js').Lens} Lens */
 
 /**
  * The control polygon p₀ → p₁ → … (closed when the curve is).
  * @param {CanvasRenderingContext2D} ctx
- * @param {ReadonlyArray<{x: number, y: number}>} points @param {boolean} closed
+ * @param {ReadonlyArray<{x: number, y: number}>} points @param {boolean} closed @param {Lens} lens
  */
-export function drawPolygon(ctx, points, closed) {
+export function drawPolygon(ctx, points, closed, lens) {
   if (points.length < 2) return;
   ctx.strokeStyle = THEME.polygon;
   ctx.lineWidth = 1;
@@ -15,9 +18,11 @@ export function drawPolygon(ctx, points, closed) {
   const n = points.length;
   const edges = closed && n >= 3 ? n : n - 1;
   for (let first = 0; first < edges; first += CHUNK) {
-    ctx.beginPath();
-    ctx.moveTo(points[first].x, points[first].y);
-    for (let i = first + 1; i <= Math.min(edges, first + CHUNK); i++) ctx.lineTo(points[i % n].x, points[i % n].y);
+    worldPath(ctx, lens, () => {
+      ctx.beginPath();
+      ctx.moveTo(points[first].x, points[first].y);
+      for (let i = first + 1; i <= Math.min(edges, first + CHUNK); i++) ctx.lineTo(points[i % n].x, points[i % n].y);
+    });
     ctx.stroke();
   }
   ctx.setLineDash([]);
@@ -26,10 +31,12 @@ export function drawPolygon(ctx, points, closed) {
 /**
  * Tangent vectors at the control points: m_k = P′(0) of each segment (and P′(1) of the last),
  * at full length, so that the picture shows the length s·(p_{k+1} − p_{k−1}) shrink as τ grows.
- * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived
+ * The vectors are in world units (they scale with the curve); the arrowheads keep their size.
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived @param {Lens} lens
  */
-export function drawTangents(ctx, derived) {
+export function drawTangents(ctx, derived, lens) {
   const { coeffs, segments, closed } = derived.spline;
+  const { zoom: z, ox, oy } = lens;
   ctx.strokeStyle = THEME.tangent;
   ctx.fillStyle = THEME.tangent;
   ctx.lineWidth = 1.5;
@@ -37,17 +44,17 @@ export function drawTangents(ctx, derived) {
     const o = STRIDE * k;
     // P(0) = d and P′(0) = c: the coefficients themselves, exactly (Horner at u = 0 would turn
     // a −0 into +0).
-    arrow(ctx, coeffs[o + 3], coeffs[o + 7], coeffs[o + 2], coeffs[o + 6]);
+    arrow(ctx, coeffs[o + 3] * z + ox, coeffs[o + 7] * z + oy, coeffs[o + 2] * z, coeffs[o + 6] * z);
   }
   if (!closed && segments > 0) {
     const o = STRIDE * (segments - 1);
-    arrow(ctx, xAt(coeffs, o, 1), yAt(coeffs, o, 1), dxAt(coeffs, o, 1), dyAt(coeffs, o, 1));
+    arrow(ctx, xAt(coeffs, o, 1) * z + ox, yAt(coeffs, o, 1) * z + oy, dxAt(coeffs, o, 1) * z, dyAt(coeffs, o, 1) * z);
   }
 }
 
 /**
  * @param {CanvasRenderingContext2D} ctx
- * @param {number} x @param {number} y @param {number} dx @param {number} dy
+ * @param {number} x @param {number} y @param {number} dx @param {number} dy screen px
  */
 function arrow(ctx, x, y, dx, dy) {
   const len = Math.hypot(dx, dy);
@@ -69,51 +76,70 @@ function arrow(ctx, x, y, dx, dy) {
 
 /**
  * The Bézier handles b₀b₁ and b₂b₃ of every segment, with the inner control points.
- * @param {CanvasRenderingContext2D} ctx @param {Float64Array} b
+ * @param {CanvasRenderingContext2D} ctx @param {Float64Array} b world units @param {Lens} lens
  */
-export function drawHandles(ctx, b) {
+export function drawHandles(ctx, b, lens) {
   ctx.strokeStyle = THEME.handle;
   ctx.fillStyle = THEME.handle;
   ctx.lineWidth = 1;
-  ctx.beginPath();
-  for (let i = 0; i < b.length; i += 8) {
-    ctx.moveTo(b[i], b[i + 1]);
-    ctx.lineTo(b[i + 2], b[i + 3]);
-    ctx.moveTo(b[i + 6], b[i + 7]);
-    ctx.lineTo(b[i + 4], b[i + 5]);
-  }
+  worldPath(ctx, lens, () => {
+    ctx.beginPath();
+    for (let i = 0; i < b.length; i += 8) {
+      ctx.moveTo(b[i], b[i + 1]);
+      ctx.lineTo(b[i + 2], b[i + 3]);
+      ctx.moveTo(b[i + 6], b[i + 7]);
+      ctx.lineTo(b[i + 4], b[i + 5]);
+    }
+  });
   ctx.stroke();
+  const { zoom: z, ox, oy } = lens;
   for (let i = 0; i < b.length; i += 8) {
-    ctx.fillRect(b[i + 2] - 2.5, b[i + 3] - 2.5, 5, 5);
-    ctx.fillRect(b[i + 4] - 2.5, b[i + 5] - 2.5, 5, 5);
+    ctx.fillRect(b[i + 2] * z + ox - 2.5, b[i + 3] * z + oy - 2.5, 5, 5);
+    ctx.fillRect(b[i + 4] * z + ox - 2.5, b[i + 5] * z + oy - 2.5, 5, 5);
   }
 }
 
 /**
  * The phantom end points of an open curve: where each is, the end it extends, its name and
- * the side its label reads to.
- * @param {import('../state/derive.js').Derived} derived
- * @returns {{ x: number, y: number, ax: number, ay: number, name: string, side: 'left' | 'right' }[]}
+ * the side its label reads to, on the canvas.
+ * @param {import('../state/derive.js').Derived} derived @param {Lens} lens
+ * @returns {{ x: number, y: number, ax: number, ay: number, name: string, side: 'left' | 'right' }[]} CSS px
  */
-function phantomEnds(derived) {
+function phantomEnds(derived, lens) {
   const { xy, segments, closed, options } = derived.spline;
   if (closed || segments === 0) return [];
   const g = new Float64Array(8);
+  const { zoom: z, ox, oy } = lens;
   segmentGeometry(xy, 0, false, options.ends, g);
-  const start = { x: g[0], y: g[1], ax: g[2], ay: g[3], name: 'p₋₁', side: /** @type {const} */ ('left') };
+  const start = {
+    x: g[0] * z + ox,
+    y: g[1] * z + oy,
+    ax: g[2] * z + ox,
+    ay: g[3] * z + oy,
+    name: 'p₋₁',
+    side: /** @type {const} */ ('left'),
+  };
   segmentGeometry(xy, segments - 1, false, options.ends, g);
-  const end = { x: g[6], y: g[7], ax: g[4], ay: g[5], name: `p${subscript(segments + 1)}`, side: /** @type {const} */ ('right') };
+  const name = `p${subscript(segments + 1)}`;
+  const end = {
+    x: g[6] * z + ox,
+    y: g[7] * z + oy,
+    ax: g[4] * z + ox,
+    ay: g[5] * z + oy,
+    name,
+    side: /** @type {const} */ ('right'),
+  };
   return [start, end];
 }
 
 /**
  * The phantom end points p₋₁ and pₙ of an open curve, dashed to the end they extend.
- * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived @param {Lens} lens
  */
-export function drawPhantoms(ctx, derived) {
+export function drawPhantoms(ctx, derived, lens) {
   ctx.strokeStyle = THEME.phantom;
   ctx.lineWidth = 1.5;
-  for (const { x, y, ax, ay } of phantomEnds(derived)) {
+  for (const { x, y, ax, ay } of phantomEnds(derived, lens)) {
     ctx.setLineDash([3, 3]);
     ctx.beginPath();
     ctx.moveTo(ax, ay);
@@ -130,9 +156,9 @@ export function drawPhantoms(ctx, derived) {
  * The phantom points' names, on a halo of the background colour: drawn after the car, so
  * that it never hides them.
  * @param {CanvasRenderingContext2D} ctx @param {import('../state/derive.js').Derived} derived
- * @param {string} [label] text after each name, e.g. "(phantom)"
+ * @param {string} label text after each name, e.g. "(phantom)"; '' for none @param {Lens} lens
  */
-export function drawPhantomLabels(ctx, derived, label) {
+export function drawPhantomLabels(ctx, derived, label, lens) {
   ctx.font = THEME.font;
   ctx.lineJoin = 'round';
   ctx.lineWidth = 3;
@@ -140,7 +166,7 @@ export function drawPhantomLabels(ctx, derived, label) {
   ctx.fillStyle = THEME.phantom;
   // The start's label reads to the right of it, the end's to the left, so neither leaves the canvas
   // when the path runs from edge to edge.
-  for (const { x, y, name, side } of phantomEnds(derived)) {
+  for (const { x, y, name, side } of phantomEnds(derived, lens)) {
     ctx.textAlign = side === 'right' ? 'right' : 'left';
     const text = `${name}${label ? ' ' + label : ''}`;
     const tx = x + (side === 'right' ? -11 : 11);

@@ -9,9 +9,10 @@ export const MAX_NUMBERED = 500;
  * matrix panel is what a student sees on the canvas. Drawn on a halo of the background
  * colour so that the curve, the guides and the car never hide them.
  * @param {CanvasRenderingContext2D} ctx
- * @param {ReadonlyArray<{x: number, y: number}>} points
+ * @param {ReadonlyArray<{x: number, y: number}>} points world units
+ * @param {import('./lens.js').Lens} lens
  */
-export function drawPointNumbers(ctx, points) {
+export function drawPointNumbers(ctx, points, lens) {
   if (points.length > MAX_NUMBERED) return;
   ctx.font = THEME.font;
   ctx.textBaseline = 'bottom';
@@ -20,9 +21,12 @@ export function drawPointNumbers(ctx, points) {
   ctx.strokeStyle = THEME.background;
   ctx.fillStyle = THEME.label;
   const offset = THEME.pointRadius + 3;
+  const { zoom: z, ox, oy } = lens;
   points.forEach((p, i) => {
     const text = `p${subscript(i)}`;
-    ctx.strokeText(text, p.x + offset, p.y - offset);
-    ctx.fillText(text, p.x + offset, p.y - offset);
+    const x = p.x * z + ox + offset;
+    const y = p.y * z + oy - offset;
+    ctx.strokeText(text, x, y);
+    ctx.fillText(text, x, y);
   });
 }

@@ -13,33 +13,36 @@ export const DENSE_MARKERS = 2000;
  * @param {CanvasRenderingContext2D} ctx
  * @param {ReadonlyArray<{x: number, y: number}>} points
  * @param {number} selected index, −1 for none
+ * @param {import('./lens.js').Lens} lens markers keep their size on screen at every zoom
  */
-export function drawControlPoints(ctx, points, selected) {
+export function drawControlPoints(ctx, points, selected, lens) {
   const r = THEME.pointRadius;
+  const { zoom, ox, oy } = lens;
   ctx.fillStyle = THEME.point;
-  const x = (/** @type {number} */ i) => points[i].x;
-  const y = (/** @type {number} */ i) => points[i].y;
+  const x = (/** @type {number} */ i) => points[i].x * zoom + ox;
+  const y = (/** @type {number} */ i) => points[i].y * zoom + oy;
   (points.length > DENSE_MARKERS ? fillSquares : fillCircles)(ctx, points.length, x, y, r);
   if (selected >= 0 && selected < points.length) {
-    const p = points[selected];
     ctx.strokeStyle = THEME.pointSelected;
     ctx.lineWidth = 2;
     ctx.beginPath();
-    ctx.arc(p.x, p.y, r + 4, 0, 2 * Math.PI);
+    ctx.arc(x(selected), y(selected), r + 4, 0, 2 * Math.PI);
     ctx.stroke();
   }
 }
 
 /**
  * The interpolated samples, the points the lab's "show interpolation points" drew.
- * @param {CanvasRenderingContext2D} ctx @param {Float64Array} samples
+ * @param {CanvasRenderingContext2D} ctx @param {Float64Array} samples world units
+ * @param {import('./lens.js').Lens} lens
  */
-export function drawSamples(ctx, samples) {
+export function drawSamples(ctx, samples, lens) {
   const r = THEME.sampleRadius;
+  const { zoom, ox, oy } = lens;
   ctx.fillStyle = THEME.samples;
   const count = samples.length / 2;
-  const x = (/** @type {number} */ i) => samples[2 * i];
-  const y = (/** @type {number} */ i) => samples[2 * i + 1];
+  const x = (/** @type {number} */ i) => samples[2 * i] * zoom + ox;
+  const y = (/** @type {number} */ i) => samples[2 * i + 1] * zoom + oy;
   (count > DENSE_MARKERS ? fillSquares : fillCircles)(ctx, count, x, y, r);
 }
 

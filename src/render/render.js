@@ -6,6 +6,7 @@ import { drawHandles, drawPhantomLabels, drawPhantoms, drawPolygon, drawTangents
 import { THEME } from './theme.js';
 import { drawCar } from './drawCar.js';
 import { carPose } from '../car/carPose.js';
+import { IDENTITY_LENS, lensOf } from './lens.js';
 
 /**
  * @typedef {object} Frame
@@ -16,6 +17,8 @@ import { carPose } from '../car/carPose.js';
  *   the car's picture, drawn only once loaded
  * @property {boolean} [grainPreview] the grain is being changed: show the samples and their
  *   polyline over the exact curve, so that the slider's effect is visible
+ * @property {import('../view/camera.js').Camera | null} [camera] what part of the world to show;
+ *   without one, world = canvas CSS px
  */
 
 /**
@@ -29,29 +32,30 @@ import { carPose } from '../car/carPose.js';
  */
 export function render(ctx, state, derived, frame) {
   const { view, doc, selected, hoverSegment } = state;
+  const lens = frame.camera ? lensOf(frame.camera, frame.width, frame.height) : IDENTITY_LENS;
   ctx.fillStyle = THEME.background;
   ctx.fillRect(0, 0, frame.width, frame.height);
-  if (derived.ghosts) drawGhosts(ctx, derived.ghosts);
-  if (view.showPolygon) drawPolygon(ctx, doc.points, derived.spline.closed);
-  if (hoverSegment >= 0) drawSegmentHighlight(ctx, derived.bezier, hoverSegment);
-  drawCurve(ctx, derived, view.drawMode);
+  if (derived.ghosts) drawGhosts(ctx, derived.ghosts, lens);
+  if (view.showPolygon) drawPolygon(ctx, doc.points, derived.spline.closed, lens);
+  if (hoverSegment >= 0) drawSegmentHighlight(ctx, derived.bezier, hoverSegment, lens);
+  drawCurve(ctx, derived, view.drawMode, lens);
   if (frame.grainPreview && view.drawMode !== 'polyline') {
     ctx.strokeStyle = THEME.samples;
     ctx.lineWidth = 1.5;
-    strokeSamples(ctx, derived.samples);
+    strokeSamples(ctx, derived.samples, lens);
   }
-  if (view.showHandles) drawHandles(ctx, derived.bezier);
-  if (view.showTangents) drawTangents(ctx, derived);
-  if (view.showPhantoms) drawPhantoms(ctx, derived);
-  if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples);
-  drawControlPoints(ctx, doc.points, selected);
+  if (view.showHandles) drawHandles(ctx, derived.bezier, lens);
+  if (view.showTangents) drawTangents(ctx, derived, lens);
+  if (view.showPhantoms) drawPhantoms(ctx, derived, lens);
+  if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples, lens);
+  drawControlPoints(ctx, doc.points, selected, lens);
   if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
-    drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size);
+    drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size, lens);
   }
   // Words last: nothing drawn may hide a label.
-  if (view.showPhantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'));
-  if (view.showNumbers) drawPointNumbers(ctx, doc.points);
-  if (derived.spline.knots.tension) drawOwnTension(ctx, doc.points);
+  if (view.showPhantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
+  if (view.showNumbers) drawPointNumbers(ctx, doc.points, lens);
+  if (derived.spline.knots.tension) drawOwnTension(ctx, doc.points, lens);
   if (derived.ghosts) {
     const label = (/** @type {number} */ tension) => frame.t('legend.tension', { tension: tension.toFixed(2) });
     const tensions = derived.ghosts.map((g) => g.tension);

@@ -2,6 +2,7 @@ import { CURVE_OPTIONS, DEFAULTS, KNOT_OPTIONS } from '../spline/index.js';
 import { orList } from '../spline/resolveOptions.js';
 import { LIMITS } from './limits.js';
 import { show, UserError, valueOf } from './userError.js';
+import { readCamera } from './cameraSetting.js';
 import { VIEW_OPTIONS } from './viewOptions.js';
 
 /**
@@ -9,15 +10,17 @@ import { VIEW_OPTIONS } from './viewOptions.js';
  * and keep reading the older ones. 2: the view gained showNumbers (version 1 files open with
  * its default). 3: the curve family (`curve`) and points' own values (`{x, y, tension}`);
  * older files have neither, and open as the Cardinal curve with the global τ everywhere.
+ * 4: points are in world units and the view has a camera (`view.camera`); older files have
+ * none, and open at 1× with the world where the canvas was (fitted when it would not show whole).
  */
 export const FORMAT = 'cardinal-path-studio';
-export const VERSION = 3;
+export const VERSION = 4;
 /** Versions this app reads. */
-export const READS_VERSIONS = Object.freeze([1, 2, 3]);
+export const READS_VERSIONS = Object.freeze([1, 2, 3, 4]);
 
 /**
- * @typedef {{x: number, y: number, tension?: number}} DocPoint a control point in CSS px of the
- *   canvas, with its own τ ∈ [0, 1] when it has one (see KNOT_OPTIONS)
+ * @typedef {{x: number, y: number, tension?: number}} DocPoint a control point in world units
+ *   (CSS px at zoom 1), with its own τ ∈ [0, 1] when it has one (see KNOT_OPTIONS)
  *
  * @typedef {object} Doc the undoable part of the state: the curve and its settings
  * @property {ReadonlyArray<Readonly<DocPoint>>} points
@@ -40,10 +43,14 @@ export const READS_VERSIONS = Object.freeze([1, 2, 3]);
  * @property {boolean} compare ghost curves for τ = 0, 0.25, 0.5, 0.75, 1
  * @property {boolean} showCar the car on the path
  * @property {boolean} showNumbers the control points' names p₀ … pₙ₋₁ (since version 2)
+ * @property {Readonly<import('../view/camera.js').Camera> | null} camera what part of the world the
+ *   canvas shows (since version 4; null: not chosen, see cameraSetting.js)
  */
 
 /** @type {Readonly<View>} */
-export const DEFAULT_VIEW = Object.freeze(/** @type {View} */ (Object.fromEntries(VIEW_OPTIONS.map((r) => [r.key, r.default]))));
+export const DEFAULT_VIEW = Object.freeze(
+  /** @type {View} */ ({ ...Object.fromEntries(VIEW_OPTIONS.map((r) => [r.key, r.default])), camera: null }),
+);
 
 /** @param {ReadonlyArray<DocPoint>} points @param {Partial<Doc>} [settings] @returns {Doc} */
 export function makeDoc(points, settings = {}) {
@@ -203,6 +210,7 @@ export function validateView(value) {
     const ok = row.type === 'boolean' ? typeof given === 'boolean' : (row.values ?? []).includes(/** @type {string} */ (given));
     if (ok) /** @type {Record<string, unknown>} */ (out)[row.key] = given;
   }
+  out.camera = readCamera(v.camera);
   return Object.freeze(out);
 }
 

@@ -16,9 +16,9 @@ import { DEFAULT_VIEW } from './document.js';
  * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
  * @typedef {{ kind: 'move', index: number } | { kind: 'knot', index: number, key: string }
- *   | { kind: 'doc', via?: 'undo' | 'redo' } | { kind: 'view' } | { kind: 'ui' } | { kind: 'car' } | { kind: 'carSettings' }} Change
+ *   | { kind: 'doc', via?: 'undo' | 'redo' } | { kind: 'view' } | { kind: 'camera' } | { kind: 'ui' } | { kind: 'car' } | { kind: 'carSettings' }} Change
  *   what an action changed: 'move' and 'knot' (one point's own value) let derived data update
- *   locally, 'doc' needs a rebuild,
+ *   locally, 'doc' needs a rebuild, 'camera' is the view moving (pan, zoom, fit),
  *   'car' is the car moving, 'carSettings' its speed, size, loop or mode
  */
 
@@ -98,6 +98,16 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     /** @param {Partial<View>} patch */
     setView(patch) {
       set({ view: Object.freeze({ ...state.view, ...patch }) }, { kind: 'view' });
+    },
+
+    /**
+     * Moves the view: a pan, a zoom or a fit. Not an edit (no undo step), but saved with the work.
+     * @param {Readonly<import('../view/camera.js').Camera> | null} camera checked by the caller
+     */
+    setCamera(camera) {
+      const now = state.view.camera;
+      if (camera === now || (camera && now && camera.x === now.x && camera.y === now.y && camera.zoom === now.zoom)) return;
+      set({ view: Object.freeze({ ...state.view, camera: camera && Object.freeze({ ...camera }) }) }, { kind: 'camera' });
     },
 
     ...createCarActions(() => state, set),

@@ -5,6 +5,7 @@ import { createStorage } from '../state/storage.js';
 import { createStore } from '../state/store.js';
 import { createAutomation } from './automation.js';
 import { startAutosave } from './autosave.js';
+import { attachCanvasInput } from './canvasInput.js';
 import { createCarControls } from './carControls.js';
 import { createCarMotion } from './carMotion.js';
 import { createDrawFrame } from './drawFrame.js';
@@ -16,17 +17,16 @@ import { createFrameScheduler } from './frameScheduler.js';
 import { createGrainPreview } from './grainPreview.js';
 import { createGuard } from './guard.js';
 import { MESSAGES } from './i18n.js';
-import { attachKeyboard } from './keyboard.js';
 import { createLanguage } from './language.js';
 import { createLinks } from './links.js';
 import { createLiveChrome } from './liveChrome.js';
 import { liveDerived } from './liveDerived.js';
 import { pageElements } from './pageElements.js';
-import { attachPointerTool } from './pointerTool.js';
 import { createPrefs } from './prefs.js';
 import { recentDateFormat } from './recentPanel.js';
 import { createStage } from './stage.js';
 import { createStatus } from './status.js';
+import { createViewCamera } from './viewCamera.js';
 import { createWork, exampleDoc } from './work.js';
 
 /**
@@ -54,17 +54,20 @@ export function startApp(page, win) {
   const store = createStore({ doc: opening.doc, view: opening.view, car: opening.car });
   const { actions } = store;
   const derived = liveDerived(store);
+  const camera = createViewCamera({ store, size, derived });
   const frames = createFrameScheduler(win, () => drawFrame());
   const grain = createGrainPreview(win, frames.request);
   const recentDate = (/** @type {number} */ ms) => recentDateFormat(language.lang()).format(ms);
-  const work = createWork({ store, recent, t, notify, onRecentChange: () => chrome.updateRecent(), size, recentDate });
+  const onRecentChange = () => chrome.updateRecent();
+  const work = createWork({ store, recent, t, notify, onRecentChange, ...pick(camera), recentDate });
   const autosave = startAutosave({
     store,
     storage,
     recent,
     win,
     page,
-    extra: () => ({ lang: language.lang(), car: carSettings(store.getState().car) }),
+    // The canvas's size: a camera restored on another window size is checked (startApp's fit).
+    extra: () => ({ lang: language.lang(), car: carSettings(store.getState().car), canvas: size() }),
     onFailure: (code) => notify(t('status.saveFailed', { reason: explain({ code }) })),
     adopt: work.adopt,
     onConflict: work.afterConflict,
@@ -77,7 +80,56 @@ export function startApp(page, win) {
   const showByHand = (/** @type {string} */ url) => chrome.showShareLink(url);
   const files = createFileActions({ win, page, store, canvas, size, work, notify, t, showByHand });
 
-  const handlers = {
+  const switchLanguage = () => {
+    language.toggle();
+    chrome.rebuild();
+    viewing.tools.rebuild(t);
+    autosave.markChanged();
+    autosave.saveNow();
+    frames.request();
+  };
+  const handlers = panelHandlers({ actions, guarded, work, grain, files, switchLanguage });
+
+  const hint = createFirstHint(elements.firstHint, store, prefs);
+  const openRecent = (/** @type {number} */ i) => guarded(() => work.openRecent(i));
+  const recentList = () => recent.list();
+  const chrome = createLiveChrome({ win, page, elements, language, handlers, car, openRecent, prefs, recentList, hint });
+  chrome.rebuild();
+  attachDropImport(canvas, files.importFile);
+  const { toCanvas } = stage.measure(frames.request);
+  const savedOn = saved.status === 'ok' ? saved.extra.canvas : null;
+  const input = { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay: car.togglePlay, t, win };
+  const viewing = attachCanvasInput(canvas, input);
+  const requestFrame = frames.request;
+  const drawFrame = createDrawFrame({ store, derived, canvas, stage, camera, t, grain, chrome, motion, requestFrame });
+
+  /** @type {any} */ (win).cardinal = createAutomation({ store, work, links, car, camera });
+  if (opening.message) notify(opening.message);
+  links.start(opening);
+  hint.watch();
+  frames.request();
+  return { store, derived, messages: MESSAGES };
+}
+
+/** The car's settings that are saved with the work (not its motion). @param {import('../car/carState.js').Car} car */
+const carSettings = (car) =>
+  Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (car)[r.key]]));
+
+/** What the work needs of the camera. @param {import('./viewCamera.js').ViewCamera} camera */
+const pick = ({ visible, fitIfHidden }) => ({ visible, fitIfHidden });
+
+/**
+ * What the panel's controls do: each a store action or a piece of work, refusals shown.
+ * @param {object} deps
+ * @param {import('../state/store.js').Store['actions']} deps.actions
+ * @param {(run: () => void) => void} deps.guarded runs an edit, showing why it was refused
+ * @param {ReturnType<typeof createWork>} deps.work
+ * @param {{ start: () => void }} deps.grain
+ * @param {{ exportAs: (key: string) => void, importFile: (file: File) => void }} deps.files
+ * @param {() => void} deps.switchLanguage
+ */
+function panelHandlers({ actions, guarded, work, grain, files, switchLanguage }) {
+  return {
     setOption: (/** @type {any} */ key, /** @type {unknown} */ value) => guarded(() => actions.setOption(key, value)),
     setPointOption: (/** @type {number} */ index, /** @type {string} */ key, /** @type {number | undefined} */ value) =>
       guarded(() => actions.setPointOption(index, key, value)),
@@ -91,35 +143,6 @@ export function startApp(page, win) {
     loadExample: (/** @type {string} */ name) => guarded(() => work.loadExample(name)),
     exportAs: files.exportAs,
     importFile: files.importFile,
-    switchLanguage: () => {
-      language.toggle();
-      chrome.rebuild();
-      autosave.markChanged();
-      autosave.saveNow();
-      frames.request();
-    },
+    switchLanguage,
   };
-
-  const hint = createFirstHint(elements.firstHint, store, prefs);
-  const openRecent = (/** @type {number} */ i) => guarded(() => work.openRecent(i));
-  const recentList = () => recent.list();
-  const chrome = createLiveChrome({ win, page, elements, language, handlers, car, openRecent, prefs, recentList, hint });
-  chrome.rebuild();
-  attachDropImport(canvas, files.importFile);
-  const { toCanvas } = stage.measure(frames.request);
-  const pointer = attachPointerTool(canvas, { store, derived, toCanvas, bounds: size, notify: refused });
-  attachKeyboard(canvas, store, refused, { ...pointer, derived, togglePlay: car.togglePlay });
-  const requestFrame = frames.request;
-  const drawFrame = createDrawFrame({ store, derived, canvas, stage, t, grain, chrome, motion, requestFrame });
-
-  /** @type {any} */ (win).cardinal = createAutomation({ store, work, links, car });
-  if (opening.message) notify(opening.message);
-  links.start(opening);
-  hint.watch();
-  frames.request();
-  return { store, derived, messages: MESSAGES };
 }
-
-/** The car's settings that are saved with the work (not its motion). @param {import('../car/carState.js').Car} car */
-const carSettings = (car) =>
-  Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (car)[r.key]]));

@@ -1,4 +1,5 @@
 import { validateCarSettings } from '../car/carState.js';
+import { checkCamera } from '../state/cameraSetting.js';
 import { serialize, show, validateView } from '../state/document.js';
 
 /**
@@ -11,16 +12,20 @@ import { serialize, show, validateView } from '../state/document.js';
  * @param {{ shareLink: () => string }} deps.links
  * @param {{ drivable: () => boolean, report: () => Record<string, unknown> }} deps.car whether the
  *   path has a length to drive, and the car as getState() reports it
+ * @param {import('./viewCamera.js').ViewCamera} deps.camera
  */
-export function createAutomation({ store, work, links, car }) {
+export function createAutomation({ store, work, links, car, camera }) {
   const canPlay = car.drivable;
   return Object.freeze({
     /** @returns {Record<string, unknown>} a plain, detached copy of the state */
     getState() {
       const { doc, view, selected, hoverSegment } = store.getState();
-      const { format: _format, version: _version, ...rest } = serialize(doc, view);
+      const { format: _format, version: _version, view: shown, ...rest } = serialize(doc, view);
+      const { camera: _saved, ...display } = shown;
       return structuredClone({
         ...rest,
+        view: display,
+        camera: { ...camera.current() },
         selected,
         hoverSegment,
         canUndo: store.canUndo(),
@@ -32,24 +37,33 @@ export function createAutomation({ store, work, links, car }) {
      * Applies a validated change as one undoable edit. Throws, changing nothing, when invalid.
      * @param {Record<string, unknown>} partial any curve option (CURVE_OPTIONS: curve, tension, grain,
      *   closed, ends, alpha), points ({x, y} with a point's own `tension` where it has one),
-     *   view: {…} (VIEW_OPTIONS), car: {…} (CAR_SETTINGS, and fraction, playing)
+     *   view: {…} (VIEW_OPTIONS), car: {…} (CAR_SETTINGS, and fraction, playing), camera: {x, y, zoom}
+     *   (the world point at the canvas's centre and the zoom: a view setting, not an edit)
      */
     setState(partial) {
       if (!partial || typeof partial !== 'object') throw new TypeError('setState expects an object');
-      const { view, car, ...docPart } = /** @type {Record<string, unknown>} */ (partial);
+      const { view, car, camera: cam, ...docPart } = /** @type {Record<string, unknown>} */ (partial);
       const { playing, fraction, ...carSettings } = /** @type {Record<string, unknown>} */ (car ?? {});
       // Validate everything before changing anything.
       validateCarSettings(carSettings);
+      const nextCamera = cam === undefined ? null : checkCamera(cam);
       if (fraction !== undefined && (typeof fraction !== 'number' || !(fraction >= 0 && fraction <= 1))) {
         throw new Error(`car.fraction must be a number in [0, 1], got ${show(fraction)}`);
       }
       if (Object.keys(docPart).length > 0) store.actions.loadDoc({ ...store.getState().doc, ...docPart });
       if (view && typeof view === 'object') store.actions.setView(validateView({ ...store.getState().view, ...view }));
+      if (nextCamera) store.actions.setCamera(nextCamera);
       if (Object.keys(carSettings).length > 0) store.actions.setCar(carSettings);
       if (fraction !== undefined) store.actions.scrubCar(/** @type {number} */ (fraction));
       if (playing === true && canPlay()) store.actions.play();
       if (playing === false) store.actions.pause();
     },
+    /** @param {{x: number, y: number}} p world units @returns {{x: number, y: number}} canvas CSS px from its top-left */
+    toScreen: (p) => camera.toScreen(p),
+    /** @param {{x: number, y: number}} p canvas CSS px from its top-left @returns {{x: number, y: number}} world units */
+    toWorld: (p) => camera.toWorld(p),
+    /** Shows the whole path (the Fit button, F). */
+    fit: () => camera.fit(),
     /** @param {string} name road | loop | racetrack | zigzag */
     loadExample(name) {
       work.loadExample(name);

@@ -9,6 +9,7 @@ import { loadCarImage } from './carImage.js';
  * @param {() => import('../state/derive.js').Derived} deps.derived
  * @param {HTMLCanvasElement} deps.canvas
  * @param {{ canvasView: () => ReturnType<typeof import('./canvasView.js').createCanvasView> | null }} deps.stage
+ * @param {{ current: () => import('../view/camera.js').Camera }} deps.camera what part of the world to draw
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
  * @param {{ active: () => boolean }} deps.grain whether the grain's samples are shown now
  * @param {Pick<ReturnType<typeof import('./liveChrome.js').createLiveChrome>, 'update'>} deps.chrome
@@ -16,7 +17,7 @@ import { loadCarImage } from './carImage.js';
  * @param {() => void} deps.requestFrame asks for a frame (when the car's picture has loaded)
  * @returns {() => void}
  */
-export function createDrawFrame({ store, derived, canvas, stage, t, grain, chrome, motion, requestFrame }) {
+export function createDrawFrame({ store, derived, canvas, stage, camera, t, grain, chrome, motion, requestFrame }) {
   const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
   const carImage = loadCarImage(requestFrame);
   return () => {
@@ -26,7 +27,8 @@ export function createDrawFrame({ store, derived, canvas, stage, t, grain, chrom
     const state = store.getState();
     const d = derived();
     canvasView.prepare(ctx);
-    render(ctx, state, d, { width: canvasView.width, height: canvasView.height, t, carImage, grainPreview: grain.active() });
+    const { width, height } = canvasView;
+    render(ctx, state, d, { width, height, camera: camera.current(), t, carImage, grainPreview: grain.active() });
     const extra = { canUndo: store.canUndo(), canRedo: store.canRedo(), actualSpeed: motion.actualSpeed(), trace: motion.trace };
     chrome.update(state, d, extra);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).

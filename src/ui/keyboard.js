@@ -1,6 +1,7 @@
 import { pointOnSegment } from '../spline/index.js';
+import { ZOOM_STEP } from './viewCamera.js';
 
-/** How far a point added after the last one lands, in CSS px, when there is no chord to follow. */
+/** How far a point added after the last one lands, in world units, when there is no chord to follow. */
 const APPEND_STEP = 60;
 
 /** Elements where Space already means something: it does not play there. */
@@ -15,30 +16,65 @@ const SPACE_TAKEN = Object.freeze(['BUTTON', 'INPUT', 'SELECT', 'TEXTAREA', 'LAB
  * @property {() => void} cancelDrag
  * @property {() => import('../state/derive.js').Derived} derived
  * @property {() => void} togglePlay plays or pauses the car
+ * @property {import('./viewCamera.js').ViewCamera} camera
+ * @property {{ holdHand: (down: boolean) => void }} gestures the hand (H held: a drag pans)
  */
+
+/** Elements where a typed character is text: view keys (+ − 0 F H) do not act there. */
+const TYPING = Object.freeze(['INPUT', 'SELECT', 'TEXTAREA']);
 
 /**
  * Keyboard editing. On the canvas: `]` / `[` or Page Down / Page Up step through the points
- * (Home / End: first / last), arrows nudge 1 px (Shift: 10 px) as one undo step per burst,
- * Insert or `+` adds a point after the selected one (at its segment's midpoint), Delete /
+ * (Home / End: first / last), arrows nudge 1 unit (Shift: 10) as one undo step per burst,
+ * Insert or N adds a point after the selected one (at its segment's midpoint), Delete /
  * Backspace remove, Escape deselects. Tab is left to the browser: one Tab leaves the canvas,
  * however many points there are. Anywhere: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z or Ctrl+Y redo,
- * and Space plays and pauses the car (except where Space already means something: a button, a
- * field, a label). While a pointer drags a point, keys that change the points wait for its
- * release: they never act on a point the drag is about to move.
+ * Space plays and pauses the car (except where Space already means something: a button, a
+ * field, a label), and outside text fields `+` / `-` zoom about the centre, `0` goes back to
+ * 100 %, F fits the path and H held makes a drag pan. While a pointer drags a point, keys that
+ * change the points wait for its release: they never act on a point the drag is about to move.
  * @param {HTMLCanvasElement} canvas
  * @param {import('../state/store.js').Store} store
  * @param {(error: unknown) => void} notify
- * @param {Pick<Keys, 'dragging' | 'cancelDrag' | 'derived' | 'togglePlay'>} tools
+ * @param {Pick<Keys, 'dragging' | 'cancelDrag' | 'derived' | 'togglePlay' | 'camera' | 'gestures'>} tools
  */
 export function attachKeyboard(canvas, store, notify, tools) {
   /** @type {Keys} */
   const keys = { canvas, store, notify, ...tools };
+  const page = canvas.ownerDocument;
   canvas.addEventListener('keydown', (e) => canvasKey(e, keys));
-  canvas.ownerDocument.addEventListener('keydown', (e) => {
+  page.addEventListener('keydown', (e) => {
     if (e.key === ' ') playKey(e, keys);
-    else undoKey(e, keys);
+    else if (!viewKey(e, keys)) undoKey(e, keys);
   });
+  page.addEventListener('keyup', (e) => {
+    if (e.key === 'h' || e.key === 'H') keys.gestures.holdHand(false);
+  });
+  // A key released in another window never arrives: the hand must not stay on.
+  page.defaultView?.addEventListener('blur', () => keys.gestures.holdHand(false));
+}
+
+/**
+ * The view's keys, outside text fields: + (or =) and − zoom by ZOOM_STEP about the centre, 0
+ * resets to 100 %, F fits the path, H held pans. Ctrl/Cmd with them is the browser's own zoom.
+ * @param {KeyboardEvent} e @param {Keys} keys @returns {boolean} whether the key was one of them
+ */
+function viewKey(e, { camera, gestures }) {
+  if (e.ctrlKey || e.metaKey || e.altKey) return false;
+  if (TYPING.includes(/** @type {HTMLElement} */ (e.target)?.tagName)) return false;
+  const key = e.key.toLowerCase();
+  const act = /** @type {Record<string, () => void>} */ ({
+    '+': () => camera.zoomBy(ZOOM_STEP),
+    '=': () => camera.zoomBy(ZOOM_STEP),
+    '-': () => camera.zoomBy(1 / ZOOM_STEP),
+    0: () => camera.resetZoom(),
+    f: () => camera.fit(),
+    h: () => gestures.holdHand(true),
+  })[key];
+  if (!act) return false;
+  e.preventDefault();
+  act();
+  return true;
 }
 
 /** The keys that select and edit points, on the canvas. @param {KeyboardEvent} e @param {Keys} keys */
@@ -60,12 +96,13 @@ function canvasKey(e, keys) {
     else actions.select(-1);
     return;
   }
-  const edits = e.key === 'Insert' || e.key === '+' || e.key === 'Delete' || e.key === 'Backspace' || arrow(e.key);
+  const adds = e.key === 'Insert' || e.key === 'n' || e.key === 'N';
+  const edits = adds || e.key === 'Delete' || e.key === 'Backspace' || arrow(e.key);
   if (!edits) return;
   e.preventDefault();
   if (dragging()) return;
   try {
-    if (e.key === 'Insert' || e.key === '+') addAfter(selected, keys);
+    if (adds) addAfter(selected, keys);
     else if (selected < 0) return;
     else if (e.key === 'Delete' || e.key === 'Backspace') actions.deletePoint(selected);
     else {
@@ -80,14 +117,15 @@ function canvasKey(e, keys) {
 
 /**
  * Adds a point after `selected` (the last point when none is): mid-segment, or past the end.
- * @param {number} selected @param {Pick<Keys, 'canvas' | 'store' | 'derived'>} keys
+ * @param {number} selected @param {Pick<Keys, 'camera' | 'store' | 'derived'>} keys
  */
-function addAfter(selected, { canvas, store, derived }) {
+function addAfter(selected, { camera, store, derived }) {
   const { actions } = store;
   const { doc } = store.getState();
   const n = doc.points.length;
+  const seen = camera.visible();
   if (n === 0) {
-    actions.addPoint(canvas.clientWidth / 2, canvas.clientHeight / 2);
+    actions.addPoint(seen.x + seen.width / 2, seen.y + seen.height / 2);
     return;
   }
   const k = selected >= 0 ? selected : n - 1;
@@ -102,9 +140,9 @@ function addAfter(selected, { canvas, store, derived }) {
   const prev = n > 1 ? doc.points[n - 2] : { x: last.x - APPEND_STEP, y: last.y };
   const len = Math.hypot(last.x - prev.x, last.y - prev.y) || 1;
   const d = Math.min(len, APPEND_STEP * 2) / len;
-  // Kept on the canvas: there is no panning yet to reach a point beyond its edge.
-  const x = Math.min(Math.max(last.x + (last.x - prev.x) * d, 0), canvas.clientWidth);
-  const y = Math.min(Math.max(last.y + (last.y - prev.y) * d, 0), canvas.clientHeight);
+  // Kept in view: a point added from the keyboard is one the user can see and reach.
+  const x = Math.min(Math.max(last.x + (last.x - prev.x) * d, seen.x), seen.x + seen.width);
+  const y = Math.min(Math.max(last.y + (last.y - prev.y) * d, seen.y), seen.y + seen.height);
   actions.insertPoint(n, x, y);
 }
 

@@ -1,3 +1,4 @@
+import { createAutoScroll } from './autoScroll.js';
 import { HIT_RADIUS, hitPoint, nearestOnCurve } from './hitTest.js';
 
 /** A second click on the point the first click of a double-click added comes within this (ms). */
@@ -8,27 +9,43 @@ const DOUBLE_CLICK_MS = 600;
  * actions and ask for a frame; a drag (with what it started: an add or an insert) is one
  * undo gesture, and a press that does not move leaves no undo step. One radius decides both
  * what is highlighted under the pointer and what a press there does, so the highlight never
- * promises an insert that a click would not make.
+ * promises an insert that a click would not make. Everything is aimed in world units through
+ * the camera, with the radius on screen (a handle is as easy to grab at every zoom).
  * @param {HTMLCanvasElement} canvas
  * @param {object} deps
  * @param {import('../state/store.js').Store} deps.store
  * @param {() => import('../state/derive.js').Derived} deps.derived
  * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
  * @param {() => { width: number, height: number }} deps.bounds the canvas's size, CSS px
+ * @param {import('./viewCamera.js').ViewCamera} deps.camera
+ * @param {{ takes: (e: PointerEvent) => boolean }} deps.gestures presses that pan or zoom, not edit
  * @param {(error: unknown) => void} deps.notify shows a refused edit (limits)
+ * @param {Pick<Window, 'requestAnimationFrame' | 'cancelAnimationFrame'>} deps.win for the auto-scroll
  * @returns {{ dragging: () => boolean, cancelDrag: () => void }} cancelDrag: the drag's edit is undone
  */
-export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, notify }) {
+export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, camera, gestures, notify, win }) {
   const { actions } = store;
   /** @type {{ id: number, index: number, dx: number, dy: number } | null} */
   let drag = null;
+  const scroll = createAutoScroll({ win, size: bounds, pan: camera.panBy, dragTo });
   /** Touch pointers on the canvas: a second one makes the gesture a pinch, not an edit. */
   const touches = new Set();
   /** The point the last press added, so that the double-click it begins does not delete it. */
   let added = { index: -1, time: -Infinity };
 
   /** @param {PointerEvent} e */
-  const radiusOf = (e) => HIT_RADIUS[/** @type {'mouse' | 'pen' | 'touch'} */ (e.pointerType)] ?? HIT_RADIUS.mouse;
+  const radiusOf = (e) => worldRadius(e.pointerType, camera);
+
+  /** Moves the dragged point to where the pointer holds it, at a canvas point. @param {{x: number, y: number}} at */
+  function dragTo(at) {
+    if (!drag) return;
+    const w = camera.toWorld(at);
+    try {
+      actions.movePoint(drag.index, w.x + drag.dx, w.y + drag.dy);
+    } catch (err) {
+      notify(err);
+    }
+  }
 
   canvas.addEventListener('pointerdown', (e) => {
     if (e.pointerType === 'touch') {
@@ -38,48 +55,28 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, no
         return;
       }
     }
-    if (e.button !== 0 || drag) return;
+    if (e.button !== 0 || drag || gestures.takes(e)) return;
     canvas.focus({ preventScroll: true });
-    const p = toCanvas(e);
-    try {
-      actions.beginGesture();
-      const aim = target(store, derived, p, radiusOf(e));
-      const { index, grab } = press(store, aim, p);
-      if (aim.kind !== 'point') added = { index, time: e.timeStamp };
-      drag = { id: e.pointerId, index, ...grab };
-    } catch (err) {
-      actions.endGesture();
-      notify(err);
-      return;
-    }
-    try {
-      canvas.setPointerCapture(e.pointerId);
-    } catch {
-      // No capture (the pointer is already gone): the drag still ends on this pointer's up,
-      // cancel or lost capture, so it cannot stay stuck.
-    }
+    const pressed = begin(store, derived, camera.toWorld(toCanvas(e)), radiusOf(e), notify);
+    if (!pressed) return;
+    const { aim, index, grab } = pressed;
+    if (aim.kind !== 'point') added = { index, time: e.timeStamp };
+    drag = { id: e.pointerId, index, ...grab };
+    capture(canvas, e.pointerId);
   });
 
   canvas.addEventListener('pointermove', (e) => {
-    const p = toCanvas(e);
+    const s = toCanvas(e);
     if (drag && e.pointerId === drag.id) {
       const start = performance.now();
-      // Kept on the canvas: a point dropped under the panel (pointer capture follows the pointer
-      // off the canvas) could not be seen or grabbed again, and there is no panning yet.
-      // The size is the view's, measured on resize: reading clientWidth here would force a layout.
-      const { width, height } = bounds();
-      const x = Math.min(Math.max(p.x + drag.dx, 0), width);
-      const y = Math.min(Math.max(p.y + drag.dy, 0), height);
-      try {
-        actions.movePoint(drag.index, x, y);
-      } catch (err) {
-        notify(err);
-      }
+      // Pointer capture follows the pointer off the canvas (under the panel, off the window): the
+      // point stays at the edge and the view scrolls along, so it is never dropped out of reach.
+      scroll.follow(s);
       performance.measure('cps:drag-input', { start, end: performance.now() });
       return;
     }
-    if (drag || e.pointerType === 'touch') return;
-    const aim = target(store, derived, p, radiusOf(e));
+    if (drag || e.pointerType === 'touch' || gestures.takes(e)) return;
+    const aim = target(store, derived, camera.toWorld(s), radiusOf(e));
     actions.hover(aim.kind === 'insert' ? aim.near.segment : -1);
   });
 
@@ -88,6 +85,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, no
     if (!drag) return;
     if (canvas.hasPointerCapture(drag.id)) canvas.releasePointerCapture(drag.id);
     drag = null;
+    scroll.stop();
     added = { index: -1, time: -Infinity };
     actions.cancelGesture();
   }
@@ -97,6 +95,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, no
     touches.delete(e.pointerId);
     if (!drag || e.pointerId !== drag.id) return;
     drag = null;
+    scroll.stop();
     actions.endGesture();
     if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
   };
@@ -110,7 +109,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, no
   attachRemoveTool(
     canvas,
     store,
-    toCanvas,
+    (e) => ({ at: camera.toWorld(toCanvas(e)), radius: worldRadius('mouse', camera) }),
     (index, time) => index >= 0 && index === added.index && time - added.time < DOUBLE_CLICK_MS,
   );
 
@@ -118,20 +117,58 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, no
 }
 
 /**
+ * Begins a press's gesture and does what it aims at; a refused edit ends the gesture and says why.
+ * @param {import('../state/store.js').Store} store @param {() => import('../state/derive.js').Derived} derived
+ * @param {{x: number, y: number}} p world units @param {number} radius world units
+ * @param {(error: unknown) => void} notify
+ * @returns {{ aim: Aim, index: number, grab: { dx: number, dy: number } } | null}
+ */
+function begin(store, derived, p, radius, notify) {
+  try {
+    store.actions.beginGesture();
+    const aim = target(store, derived, p, radius);
+    return { aim, ...press(store, aim, p) };
+  } catch (err) {
+    store.actions.endGesture();
+    notify(err);
+    return null;
+  }
+}
+
+/**
+ * The hit radius of a kind of pointer in world units: the same on screen at every zoom.
+ * @param {string} pointerType mouse | pen | touch @param {{ current: () => { zoom: number } }} camera
+ */
+function worldRadius(pointerType, camera) {
+  return (HIT_RADIUS[/** @type {'mouse' | 'pen' | 'touch'} */ (pointerType)] ?? HIT_RADIUS.mouse) / camera.current().zoom;
+}
+
+/** @param {HTMLCanvasElement} canvas @param {number} id */
+function capture(canvas, id) {
+  try {
+    canvas.setPointerCapture(id);
+  } catch {
+    // No capture (the pointer is already gone): the drag still ends on this pointer's up,
+    // cancel or lost capture, so it cannot stay stuck.
+  }
+}
+
+/**
  * Double-click or right-click on a point deletes it. A double-click on empty canvas adds one
  * point (its first click's), as one step: it does not also delete the point it has just made.
  * @param {HTMLCanvasElement} canvas
  * @param {import('../state/store.js').Store} store
- * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} toCanvas
+ * @param {(e: MouseEvent) => { at: {x: number, y: number}, radius: number }} aimOf where a click is
+ *   and how near it must be, world units
  * @param {(index: number, time: number) => boolean} justAdded whether point `index` was added by
  *   the press that began this double-click (event time `time`, ms)
  */
-function attachRemoveTool(canvas, store, toCanvas, justAdded) {
+function attachRemoveTool(canvas, store, aimOf, justAdded) {
   /** @param {MouseEvent} e */
   const hitAt = (e) => {
-    const p = toCanvas(e);
+    const { at, radius } = aimOf(e);
     const { doc, selected } = store.getState();
-    return hitPoint(doc.points, p.x, p.y, HIT_RADIUS.mouse, selected);
+    return hitPoint(doc.points, at.x, at.y, radius, selected);
   };
   canvas.addEventListener('dblclick', (e) => {
     const hit = hitAt(e);
@@ -152,7 +189,7 @@ function attachRemoveTool(canvas, store, toCanvas, justAdded) {
  * decides the hover highlight, so what is highlighted is what a click does.
  * @param {import('../state/store.js').Store} store
  * @param {() => import('../state/derive.js').Derived} derived
- * @param {{x: number, y: number}} p canvas CSS px @param {number} radius CSS px
+ * @param {{x: number, y: number}} p world units @param {number} radius world units
  * @returns {Aim}
  */
 function target(store, derived, p, radius) {

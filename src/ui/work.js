@@ -2,13 +2,18 @@ import { makeDoc, sameDoc, validateDoc } from '../state/document.js';
 import { examplePoints } from '../state/examples.js';
 
 /**
- * An example's points, laid out on a canvas of the given size, with the default settings.
+ * An example's points, laid out to fill a box (the part of the world on screen), with the
+ * default settings.
  * @param {string} name road | loop | racetrack | zigzag
- * @param {{ width: number, height: number }} size CSS px
+ * @param {{ x?: number, y?: number, width: number, height: number }} box world units; x, y its
+ *   top-left (0, 0 when not given)
  */
-export function exampleDoc(name, { width, height }) {
+export function exampleDoc(name, { x = 0, y = 0, width, height }) {
   const { points, closed } = examplePoints(name, width, height);
-  return makeDoc(points, { closed });
+  return makeDoc(
+    points.map((p) => ({ x: p.x + x, y: p.y + y })),
+    { closed },
+  );
 }
 
 /**
@@ -22,7 +27,10 @@ export function exampleDoc(name, { width, height }) {
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
  * @param {(text: string) => void} deps.notify
  * @param {() => void} deps.onRecentChange the Recent list changed (redraw its panel)
- * @param {() => { width: number, height: number }} deps.size the canvas's CSS size, where an example is laid out
+ * @param {() => { x: number, y: number, width: number, height: number }} deps.visible the world
+ *   on screen, where an example is laid out
+ * @param {() => void} deps.fitIfHidden fits the view to the path when it is not whole on screen
+ *   (after a link, an example, an import or a Recent entry replaced the work)
  * @param {(ms: number) => string} [deps.recentDate] a Recent entry's date, for the message that reopening it shows
  */
 export function createWork({
@@ -31,7 +39,8 @@ export function createWork({
   t,
   notify,
   onRecentChange,
-  size,
+  visible,
+  fitIfHidden,
   recentDate = (ms) => new Date(ms).toLocaleString(),
 }) {
   const { actions } = store;
@@ -60,7 +69,9 @@ export function createWork({
       actions.loadDoc(next);
       brought.add(store.getState().doc);
     }
-    if (view) actions.setView(view);
+    // Work saved before cameras existed has none: the view stays where it is, then fits if need be.
+    if (view) actions.setView({ ...view, camera: view.camera ?? store.getState().view.camera });
+    if (reason !== 'clear') fitIfHidden();
     if (kept) onRecentChange();
     const lost = changes && !kept && doc.points.length > 0;
     notify(lost ? t('work.notKept', { what: t(`work.${reason}`, vars) }) : t(`work.${reason}${kept ? '.kept' : ''}`, vars));
@@ -88,7 +99,7 @@ export function createWork({
     },
     /** Replaces the points with an example's, keeping the other settings. @param {string} name */
     loadExample(name) {
-      const next = exampleDoc(name, size());
+      const next = exampleDoc(name, visible());
       replace(validateDoc({ ...store.getState().doc, points: next.points, closed: next.closed }), 'example');
     },
     /**
@@ -98,7 +109,8 @@ export function createWork({
      */
     adopt(doc, view) {
       actions.loadDoc(doc);
-      actions.setView(view);
+      // This window's view stays its own: the other tab's camera was for its window.
+      actions.setView({ ...view, camera: store.getState().view.camera });
       notify(t('status.adopted'));
     },
     /**

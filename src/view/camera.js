@@ -106,3 +106,33 @@ export function showsWhole(camera, size, bounds, margin = 0) {
 function clampZoom(zoom) {
   return Math.min(ZOOM.max, Math.max(ZOOM.min, zoom));
 }
+
+/**
+ * Widens `bounds` to hold the points of a flat [x0, y0, x1, y1, …] array (a Bézier form: its
+ * control points hold the curve, which a Cardinal curve's own points need not).
+ * @param {Bounds | null} bounds @param {ArrayLike<number>} xy world units
+ * @returns {Bounds | null} a new box, or null when both are empty
+ */
+export function growBounds(bounds, xy) {
+  if (xy.length < 2) return bounds;
+  let { minX, minY, maxX, maxY } = bounds ?? { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
+  for (let i = 0; i + 1 < xy.length; i += 2) {
+    const x = xy[i];
+    const y = xy[i + 1];
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+  }
+  return { minX, minY, maxX, maxY };
+}
+
+/**
+ * The part of the world the canvas shows.
+ * @param {Camera} camera @param {Size} size
+ * @returns {{ x: number, y: number, width: number, height: number }} its top-left and size, world units
+ */
+export function visibleWorld(camera, size) {
+  const a = toWorld(camera, size, { x: 0, y: 0 });
+  return { x: a.x, y: a.y, width: size.width / camera.zoom, height: size.height / camera.zoom };
+}

@@ -46,11 +46,12 @@ export async function nextFrame(page) {
 export const state = (page) => page.evaluate(() => /** @type {any} */ (window).cardinal.getState());
 
 /**
- * Page coordinates of a canvas point (CSS px of the canvas).
+ * Page coordinates of a point of the path (world units), through the camera.
  * @param {import('@playwright/test').Page} page @param {{x: number, y: number}} p
  */
 export async function toPage(page, p) {
-  return page.evaluate(({ x, y }) => {
+  return page.evaluate((world) => {
+    const { x, y } = /** @type {any} */ (window).cardinal.toScreen(world);
     const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
     const r = c.getBoundingClientRect();
     return { x: r.left + (x * r.width) / c.clientWidth, y: r.top + (y * r.height) / c.clientHeight };

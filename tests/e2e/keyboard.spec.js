@@ -27,7 +27,7 @@ test.describe('keyboard', () => {
     expect(await focused(page)).not.toBe('stage');
   });
 
-  test('Insert and + add a point after the selected one, at its segment’s midpoint, as one step each', async ({ page }) => {
+  test('Insert and N add a point after the selected one, at its segment’s midpoint, as one step each', async ({ page }) => {
     await openApp(page);
     const before = await state(page);
     const mid = await page.evaluate(async () => {
@@ -47,7 +47,7 @@ test.describe('keyboard', () => {
     expect(s.points[3].x).toBeCloseTo(mid.x, 6);
     expect(s.points[3].y).toBeCloseTo(mid.y, 6);
     await page.keyboard.press('End');
-    await page.keyboard.press('+');
+    await page.keyboard.press('n');
     s = await state(page);
     expect(s.points).toHaveLength(before.points.length + 2);
     expect(s.selected).toBe(s.points.length - 1);

@@ -31,10 +31,11 @@ test.describe('the canvas follows its container', () => {
     expect(await stage(page)).toEqual({ css: [940, 450], store: [940, 450], dpr: 1 });
     await page.evaluate(() => /** @type {any} */ (window).cardinal.loadExample('road'));
     for (const p of (await state(page)).points) {
-      expect(p.x).toBeGreaterThanOrEqual(0);
-      expect(p.x).toBeLessThanOrEqual(940);
-      expect(p.y).toBeGreaterThanOrEqual(0);
-      expect(p.y).toBeLessThanOrEqual(450);
+      const s = await page.evaluate((q) => /** @type {any} */ (window).cardinal.toScreen(q), p);
+      expect(s.x).toBeGreaterThanOrEqual(0);
+      expect(s.x).toBeLessThanOrEqual(940);
+      expect(s.y).toBeGreaterThanOrEqual(0);
+      expect(s.y).toBeLessThanOrEqual(450);
     }
     await emulate(page, 1280, 900);
     expect((await stage(page)).css).toEqual([940, 900]);

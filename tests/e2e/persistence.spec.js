@@ -201,6 +201,12 @@ const OLDER = [
     {},
     { speed: 420, loop: 'once', size: 52 },
   ],
+  [
+    '3',
+    { curve: 'cardinal', tension: 0.4, grain: 10, closed: false, ends: 'duplicate', alpha: 1 },
+    {},
+    { speed: 300, loop: 'pingpong', size: 48 },
+  ],
 ];
 
 for (const [version, doc, view, car] of OLDER) {

@@ -14,7 +14,7 @@ describe('document', () => {
   it('round-trips through the saved form', () => {
     const saved = JSON.parse(JSON.stringify(serialize(doc, DEFAULT_VIEW)));
     expect(saved.format).toBe('cardinal-path-studio');
-    expect(saved.version).toBe(3);
+    expect(saved.version).toBe(4);
     const back = deserialize(saved);
     expect(back.doc).toEqual(doc);
     expect(back.view).toEqual(DEFAULT_VIEW);
@@ -30,7 +30,7 @@ describe('document', () => {
     [null, 'expected a JSON object'],
     [[1, 2], 'expected a JSON object'],
     [{ format: 'other', version: 1 }, '"format" is "other"'],
-    [{ format: 'cardinal-path-studio', version: 4, points: [] }, 'unsupported version 4: this app reads versions 1, 2 and 3'],
+    [{ format: 'cardinal-path-studio', version: 5, points: [] }, 'unsupported version 5: this app reads versions 1, 2, 3 and 4'],
     [{ format: 'cardinal-path-studio', version: 1 }, 'points must be an array, got nothing'],
     [
       { format: 'cardinal-path-studio', version: 1, points: [{ x: 1, y: 'abc' }] },

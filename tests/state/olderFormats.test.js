@@ -6,10 +6,12 @@ import { createStorage, STORAGE_KEY } from '../../src/state/storage.js';
 
 // Work made by older apps (see each folder's README): a JSON export, an autosave and a share
 // link of the same work, and what getState() said of it then. Each opens as it was, as the
-// Cardinal curve (the only family before version 3) with no point carrying its own τ.
+// Cardinal curve (the only family before version 3; version 3's points keep their own τ) and
+// with no camera (version 4).
 describe.each([
   ['v1', { speed: 350, loop: 'pingpong', mode: 'arc', size: 60 }],
   ['v2', { speed: 420, loop: 'once', mode: 'arc', size: 52 }],
+  ['v3', { speed: 300, loop: 'pingpong', mode: 'arc', size: 48 }],
 ])('version %s work opens unchanged', (version, car) => {
   const fixture = (name) => readFileSync(new URL(`../fixtures/${version}/${name}`, import.meta.url), 'utf8').trim();
   const then = JSON.parse(fixture('state.json'));
@@ -27,7 +29,9 @@ describe.each([
     const { doc, view } = deserialize(JSON.parse(fixture('export.json')));
     expect(doc).toEqual(docThen);
     expect(view).toEqual({ ...DEFAULT_VIEW, ...then.view });
-    expect(view.showNumbers).toBe(version === 'v2');
+    expect(view.showNumbers).toBe(version !== 'v1');
+    // No camera before version 4: the editor shows the world as the canvas was, or fits it.
+    expect(view.camera).toBeNull();
   });
 
   it('an autosave, with its car settings', () => {

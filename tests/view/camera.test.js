@@ -2,12 +2,14 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   fitCamera,
+  growBounds,
   identityCamera,
   panBy,
   pointBounds,
   showsWhole,
   toScreen,
   toWorld,
+  visibleWorld,
   ZOOM,
   zoomAbout,
 } from '../../src/view/camera.js';
@@ -77,5 +79,34 @@ describe('camera', () => {
     // A single point is centred, not magnified.
     expect(fitCamera({ minX: 5, minY: 5, maxX: 5, maxY: 5 }, size)).toEqual({ x: 5, y: 5, zoom: 1 });
     expect(pointBounds([])).toBeNull();
+  });
+});
+
+describe('bounds and the visible world', () => {
+  it('grows a box by a flat array of points, and keeps it when there are none', () => {
+    expect(growBounds(null, new Float64Array(0))).toBeNull();
+    const box = growBounds(null, [3, 4, -1, 10, 2, -5]);
+    expect(box).toEqual({ minX: -1, minY: -5, maxX: 3, maxY: 10 });
+    expect(growBounds(box, [100, 0])).toEqual({ minX: -1, minY: -5, maxX: 100, maxY: 10 });
+    expect(growBounds(box, [])).toBe(box);
+  });
+
+  it('the visible world maps back onto the canvas corners', () => {
+    fc.assert(
+      fc.property(cameraArb, (c) => {
+        const r = visibleWorld(c, size);
+        const a = toScreen(c, size, { x: r.x, y: r.y });
+        const b = toScreen(c, size, { x: r.x + r.width, y: r.y + r.height });
+        const tol = 1e-6 * (1 + Math.abs(c.x) + Math.abs(c.y)) * c.zoom;
+        expect(Math.abs(a.x) + Math.abs(a.y)).toBeLessThan(tol);
+        expect(Math.abs(b.x - size.width) + Math.abs(b.y - size.height)).toBeLessThan(tol);
+      }),
+    );
+    expect(visibleWorld({ x: 100, y: 50, zoom: 2 }, { width: 200, height: 100 })).toEqual({
+      x: 50,
+      y: 25,
+      width: 100,
+      height: 50,
+    });
   });
 });

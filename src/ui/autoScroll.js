@@ -1,0 +1,66 @@
+/** How fast the view scrolls: this fraction of the pointer's distance past the edge, per frame. */
+const RATE = 0.25;
+/** …at most this many CSS px per frame (about 1 000 px/s at 60 Hz). */
+const MAX_STEP = 16;
+
+/**
+ * Dragging past the canvas's edge scrolls the view along, as Figma and Inkscape do, so a point
+ * is never dropped where no one can reach it: the point stays at the edge under the pointer's
+ * place there, and the world flows past it for as long as the pointer stays out.
+ * @param {object} deps
+ * @param {Pick<Window, 'requestAnimationFrame' | 'cancelAnimationFrame'>} deps.win its frames
+ * @param {() => { width: number, height: number }} deps.size the canvas, CSS px
+ * @param {(dx: number, dy: number) => void} deps.pan moves the world by (dx, dy) CSS px
+ * @param {(at: {x: number, y: number}) => void} deps.dragTo moves the dragged point to a canvas point
+ */
+export function createAutoScroll({ win, size, pan, dragTo }) {
+  /** @type {{x: number, y: number}} */
+  let pointer = { x: 0, y: 0 };
+  let frame = 0;
+
+  const step = () => {
+    frame = 0;
+    const { dx, dy } = overshoot(pointer, size());
+    if (dx === 0 && dy === 0) return;
+    // The world moves against the pointer's direction: past the right edge, it flows left.
+    pan(-scrollStep(dx), -scrollStep(dy));
+    dragTo(clampToCanvas(pointer, size()));
+    frame = win.requestAnimationFrame(step);
+  };
+
+  return {
+    /** The pointer moved during a drag (canvas CSS px, possibly outside it). @param {{x: number, y: number}} at */
+    follow(at) {
+      pointer = at;
+      dragTo(clampToCanvas(at, size()));
+      const { dx, dy } = overshoot(at, size());
+      if ((dx !== 0 || dy !== 0) && !frame) frame = win.requestAnimationFrame(step);
+    },
+    /** The drag ended. */
+    stop() {
+      if (frame) win.cancelAnimationFrame(frame);
+      frame = 0;
+    },
+  };
+}
+
+/**
+ * How far a canvas point is past each edge: negative past the left or top, 0 inside.
+ * @param {{x: number, y: number}} p @param {{ width: number, height: number }} size
+ */
+export function overshoot(p, size) {
+  const dx = p.x < 0 ? p.x : p.x > size.width ? p.x - size.width : 0;
+  const dy = p.y < 0 ? p.y : p.y > size.height ? p.y - size.height : 0;
+  return { dx, dy };
+}
+
+/** @param {{x: number, y: number}} p @param {{ width: number, height: number }} size */
+export function clampToCanvas(p, size) {
+  return { x: Math.min(Math.max(p.x, 0), size.width), y: Math.min(Math.max(p.y, 0), size.height) };
+}
+
+/** @param {number} d px past the edge, signed */
+function scrollStep(d) {
+  if (d === 0) return 0;
+  return Math.sign(d) * Math.min(MAX_STEP, Math.max(1, Math.abs(d) * RATE));
+}

@@ -1,0 +1,96 @@
+import { LIMITS } from '../state/limits.js';
+import {
+  fitCamera,
+  growBounds,
+  identityCamera,
+  panBy,
+  pointBounds,
+  showsWhole,
+  toScreen,
+  toWorld,
+  visibleWorld,
+  zoomAbout,
+} from '../view/camera.js';
+
+/** Fit leaves this much room (CSS px) between the path and the canvas's edges. */
+export const FIT_MARGIN = 40;
+/** A path counts as on screen when it is this far (CSS px) inside the edges: a point's handle. */
+const WHOLE_MARGIN = 6;
+/** One press of + or − zooms by this factor. */
+export const ZOOM_STEP = 1.25;
+
+/**
+ * The editor's camera: what the pointer, the keys and the renderer ask about the view, and the
+ * named ways it moves (each through the store's setCamera, so it is saved and redrawn). The
+ * store keeps no camera until the canvas has a size; until then, and for work saved before
+ * cameras existed, the world is the canvas's CSS px with its origin at the top-left.
+ * @param {object} deps
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {() => { width: number, height: number }} deps.size the canvas, CSS px
+ * @param {() => import('../state/derive.js').Derived} deps.derived for the curve's extent
+ */
+export function createViewCamera({ store, size, derived }) {
+  /** @returns {import('../view/camera.js').Camera} */
+  const current = () => store.getState().view.camera ?? identityCamera(size());
+  /** @param {import('../view/camera.js').Camera} c */
+  const set = (c) => store.actions.setCamera(keepInLimits(c));
+
+  /** The box holding the points and the curve, world units; null without points. */
+  function extent() {
+    const { points } = store.getState().doc;
+    return growBounds(pointBounds(points), derived().bezier);
+  }
+
+  const camera = {
+    current,
+    /** @param {{x: number, y: number}} s canvas CSS px @returns {{x: number, y: number}} world units */
+    toWorld: (s) => toWorld(current(), size(), s),
+    /** @param {{x: number, y: number}} p world units @returns {{x: number, y: number}} canvas CSS px */
+    toScreen: (p) => toScreen(current(), size(), p),
+    /** The world the canvas shows: top-left and size, world units. */
+    visible: () => visibleWorld(current(), size()),
+    /** Zooms about a canvas point. @param {{x: number, y: number}} at CSS px @param {number} factor > 0 */
+    zoomAt: (at, factor) => set(zoomAbout(current(), size(), at, factor)),
+    /** Zooms about the canvas's centre. @param {number} factor > 0 */
+    zoomBy: (factor) => camera.zoomAt({ x: size().width / 2, y: size().height / 2 }, factor),
+    /** Back to 1×, about the centre. */
+    resetZoom: () => camera.zoomBy(1 / current().zoom),
+    /** Moves the world with a drag of (dx, dy) CSS px. @param {number} dx @param {number} dy */
+    panBy: (dx, dy) => set(panBy(current(), dx, dy)),
+    /** Shows the whole path, centred (a new canvas's camera when there is none). */
+    fit() {
+      const box = extent();
+      set(box ? fitCamera(box, size(), FIT_MARGIN) : identityCamera(size()));
+    },
+    /** Fits when the path would not be whole on screen; otherwise leaves the view alone. */
+    fitIfHidden() {
+      const box = extent();
+      if (box && !showsWhole(current(), size(), box, WHOLE_MARGIN)) camera.fit();
+    },
+    /**
+     * The first view, once the canvas has a size: the saved camera when the work was saved on a
+     * canvas of this size, else the saved (or world = canvas) view, fitted when the path would
+     * not be whole on it.
+     * @param {{ width?: unknown, height?: unknown } | null} savedOn the canvas the camera was saved on
+     */
+    start(savedOn) {
+      const now = size();
+      const sameSize = !!savedOn && savedOn.width === now.width && savedOn.height === now.height;
+      if (!store.getState().view.camera) set(identityCamera(now));
+      if (!sameSize) camera.fitIfHidden();
+    },
+  };
+  return camera;
+}
+
+/**
+ * A camera a file can hold: its centre within the coordinate limit (a long auto-scroll or a
+ * pan cannot carry the view where no point can be).
+ * @param {import('../view/camera.js').Camera} c
+ */
+function keepInLimits(c) {
+  const m = LIMITS.maxCoordinate;
+  return { x: Math.min(m, Math.max(-m, c.x)), y: Math.min(m, Math.max(-m, c.y)), zoom: c.zoom };
+}
+
+/** @typedef {ReturnType<typeof createViewCamera>} ViewCamera */

@@ -1,0 +1,92 @@
+import { h } from './dom.js';
+import { ZOOM_STEP } from './viewCamera.js';
+
+/**
+ * The view's buttons, in the canvas's corner: zoom out, the zoom (pressing it goes back to
+ * 100 %), zoom in, Fit, and the hand (a drag pans while it is pressed: the way to pan for a
+ * mouse without a middle button, or a pen). Rebuilt in the page's language on a switch.
+ * @param {HTMLElement} host where the toolbar goes (the canvas's container)
+ * @param {object} deps
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {import('./viewCamera.js').ViewCamera} deps.camera
+ * @param {{ toggleHand: () => void, hand: () => boolean }} deps.gestures
+ */
+export function createViewTools(host, { store, camera, gestures }) {
+  const bar = h('div', { class: 'view-tools', role: 'toolbar' });
+  host.append(bar);
+  /** @type {(key: string, vars?: Record<string, string | number>) => string} */
+  let t = (k) => k;
+  /** @type {HTMLButtonElement | null} */
+  let zoomButton = null;
+  /** @type {HTMLButtonElement | null} */
+  let handButton = null;
+  let shown = '';
+
+  /** @param {string} action @param {string} text @param {string} label @param {() => void} run */
+  const button = (action, text, label, run) => {
+    const b = h('button', { type: 'button', 'data-action': action, 'aria-label': label, title: label, text });
+    b.addEventListener('click', run);
+    return b;
+  };
+
+  function update() {
+    const percent = `${formatZoom(camera.current().zoom)} %`;
+    if (zoomButton && percent !== shown) {
+      shown = percent;
+      zoomButton.textContent = percent;
+      const label = t('view.zoomReset', { zoom: percent });
+      zoomButton.setAttribute('aria-label', label);
+      zoomButton.title = label;
+    }
+    handButton?.setAttribute('aria-pressed', String(gestures.hand()));
+  }
+
+  store.subscribe((_, change) => {
+    if (change.kind === 'camera') update();
+  });
+
+  return {
+    /** Builds the buttons in a language. @param {(key: string, vars?: Record<string, string | number>) => string} translate */
+    rebuild(translate) {
+      t = translate;
+      shown = '';
+      bar.setAttribute('aria-label', t('view.label'));
+      zoomButton = button('view.zoomReset', '', '', () => camera.resetZoom());
+      handButton = button('view.hand', '', t('view.hand'), () => gestures.toggleHand());
+      handButton.append(panIcon(bar.ownerDocument));
+      bar.replaceChildren(
+        button('view.zoomOut', '−', t('view.zoomOut'), () => camera.zoomBy(1 / ZOOM_STEP)),
+        zoomButton,
+        button('view.zoomIn', '+', t('view.zoomIn'), () => camera.zoomBy(ZOOM_STEP)),
+        button('view.fit', t('view.fit'), t('view.fitHint'), () => camera.fit()),
+        handButton,
+      );
+      update();
+    },
+    update,
+  };
+}
+
+/** The zoom as a percentage: whole above 10 %, one decimal below (5 % is 0.05×). @param {number} zoom */
+export function formatZoom(zoom) {
+  const p = zoom * 100;
+  return p >= 10 ? String(Math.round(p)) : p.toFixed(1);
+}
+
+/** Four arrows: the pan tool's usual picture (an emoji hand needs a font the page may lack). @param {Document} page */
+function panIcon(page) {
+  const ns = 'http://www.w3.org/2000/svg';
+  const svg = page.createElementNS(ns, 'svg');
+  svg.setAttribute('viewBox', '0 0 16 16');
+  svg.setAttribute('width', '16');
+  svg.setAttribute('height', '16');
+  svg.setAttribute('aria-hidden', 'true');
+  const path = page.createElementNS(ns, 'path');
+  path.setAttribute(
+    'd',
+    'M8 1l2.5 2.5H9v3.5h3.5V5.5L15 8l-2.5 2.5V9H9v3.5h1.5L8 15l-2.5-2.5H7V9H3.5v1.5L1 8l2.5-2.5V7H7V3.5H5.5z',
+  );
+  path.setAttribute('fill', 'currentColor');
+  svg.append(path);
+  return svg;
+}

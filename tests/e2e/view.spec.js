@@ -1,0 +1,414 @@
+import { expect, nextFrame, openApp, state, test, toPage } from './fixtures.js';
+
+// The camera: zoom about the pointer and the centre, pan with each binding, fit on demand and
+// on every trigger, editing at any zoom, auto-scroll past the edge, pinch and two-finger pan.
+
+/** @param {import('@playwright/test').Page} page */
+const camera = async (page) => (await state(page)).camera;
+/** @param {import('@playwright/test').Page} page @param {{x: number, y: number}} p canvas CSS px */
+const toWorld = (page, p) => page.evaluate((q) => /** @type {any} */ (window).cardinal.toWorld(q), p);
+/** @param {import('@playwright/test').Page} page @param {{x: number, y: number}} p world units */
+const toScreen = (page, p) => page.evaluate((q) => /** @type {any} */ (window).cardinal.toScreen(q), p);
+/** @param {import('@playwright/test').Page} page */
+const canvasBox = async (page) => {
+  const box = await page.locator('#stage').boundingBox();
+  if (!box) throw new Error('no canvas');
+  return box;
+};
+/** @param {import('@playwright/test').Page} page @param {Record<string, unknown>} partial */
+const set = (page, partial) => page.evaluate((p) => /** @type {any} */ (window).cardinal.setState(p), partial);
+
+/**
+ * Whether every point is on the canvas, `margin` CSS px inside its edges.
+ * @param {import('@playwright/test').Page} page @param {number} margin
+ */
+const allOnScreen = (page, margin = 0) =>
+  page.evaluate((m) => {
+    const c = /** @type {any} */ (window).cardinal;
+    const el = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+    return c.getState().points.every((/** @type {{x: number, y: number}} */ p) => {
+      const s = c.toScreen(p);
+      return s.x >= m && s.y >= m && s.x <= el.clientWidth - m && s.y <= el.clientHeight - m;
+    });
+  }, margin);
+
+const FAR = [
+  { x: -2000, y: -1500 },
+  { x: 4000, y: 300 },
+  { x: 9000, y: 5200 },
+];
+
+test.describe('zoom', () => {
+  test('the wheel zooms about the pointer: the world point under it stays within 1 px', async ({ page }) => {
+    await openApp(page);
+    const box = await canvasBox(page);
+    const at = { x: 300, y: 220 };
+    const under = await toWorld(page, at);
+    await page.mouse.move(box.x + at.x, box.y + at.y);
+    await page.mouse.wheel(0, -300);
+    await nextFrame(page);
+    const zoomed = await camera(page);
+    expect(zoomed.zoom).toBeGreaterThan(1.5);
+    const back = await toScreen(page, under);
+    expect(Math.abs(back.x - at.x)).toBeLessThanOrEqual(1);
+    expect(Math.abs(back.y - at.y)).toBeLessThanOrEqual(1);
+    // Back out, about another point.
+    const at2 = { x: 700, y: 500 };
+    const under2 = await toWorld(page, at2);
+    await page.mouse.move(box.x + at2.x, box.y + at2.y);
+    await page.mouse.wheel(0, 600);
+    await nextFrame(page);
+    expect((await camera(page)).zoom).toBeLessThan(zoomed.zoom);
+    const back2 = await toScreen(page, under2);
+    expect(Math.abs(back2.x - at2.x)).toBeLessThanOrEqual(1);
+    expect(Math.abs(back2.y - at2.y)).toBeLessThanOrEqual(1);
+    await expect(page.locator('[data-action="view.zoomReset"]')).toHaveText(/%$/);
+    expect((await state(page)).canUndo).toBe(false);
+  });
+
+  test('Ctrl+wheel (a trackpad pinch) zooms about the pointer too', async ({ page }) => {
+    await openApp(page);
+    const box = await canvasBox(page);
+    const at = { x: 500, y: 300 };
+    const under = await toWorld(page, at);
+    await page.mouse.move(box.x + at.x, box.y + at.y);
+    await page.keyboard.down('Control');
+    await page.mouse.wheel(0, -40);
+    await page.keyboard.up('Control');
+    await nextFrame(page);
+    expect((await camera(page)).zoom).toBeCloseTo(Math.exp(0.4), 5);
+    const back = await toScreen(page, under);
+    expect(Math.abs(back.x - at.x)).toBeLessThanOrEqual(1);
+    expect(Math.abs(back.y - at.y)).toBeLessThanOrEqual(1);
+  });
+
+  test('+, - and 0 zoom about the centre; the zoom stays within 5 % and 5000 %', async ({ page }) => {
+    await openApp(page);
+    const start = await camera(page);
+    await page.locator('#stage').focus();
+    await page.keyboard.press('+');
+    expect((await camera(page)).zoom).toBeCloseTo(1.25, 9);
+    await page.keyboard.press('=');
+    await page.keyboard.press('-');
+    expect((await camera(page)).zoom).toBeCloseTo(1.25, 9);
+    const c = await camera(page);
+    // About the centre: the centre's world point does not move.
+    expect(c.x).toBeCloseTo(start.x, 9);
+    expect(c.y).toBeCloseTo(start.y, 9);
+    await page.keyboard.press('0');
+    expect((await camera(page)).zoom).toBe(1);
+    for (let i = 0; i < 30; i++) await page.keyboard.press('+');
+    expect((await camera(page)).zoom).toBe(50);
+    for (let i = 0; i < 60; i++) await page.keyboard.press('-');
+    expect((await camera(page)).zoom).toBe(0.05);
+    // The buttons do the same.
+    await page.click('[data-action="view.zoomReset"]');
+    await page.click('[data-action="view.zoomIn"]');
+    expect((await camera(page)).zoom).toBeCloseTo(1.25, 9);
+    await page.click('[data-action="view.zoomOut"]');
+    expect((await camera(page)).zoom).toBeCloseTo(1, 9);
+    await nextFrame(page);
+    await expect(page.locator('[data-action="view.zoomReset"]')).toHaveText('100 %');
+  });
+
+  test('typing + or 0 in a number field does not zoom', async ({ page }) => {
+    await openApp(page);
+    await page.locator('#stage').focus();
+    await page.keyboard.press(']');
+    await nextFrame(page);
+    await page.locator('#ctl-knot-tension-number').focus();
+    await expect(page.locator('#ctl-knot-tension-number')).toBeFocused();
+    await page.keyboard.press('0');
+    await page.keyboard.press('+');
+    expect((await camera(page)).zoom).toBe(1);
+  });
+});
+
+test.describe('pan', () => {
+  /**
+   * Drags from one canvas point to another and says how the camera and the points changed.
+   * @param {import('@playwright/test').Page} page @param {() => Promise<void>} down @param {() => Promise<void>} up
+   */
+  async function dragBy(page, down, up, from = { x: 600, y: 650 }, by = { x: -120, y: -80 }) {
+    const box = await canvasBox(page);
+    const before = await state(page);
+    await page.mouse.move(box.x + from.x, box.y + from.y);
+    await down();
+    await page.mouse.move(box.x + from.x + by.x, box.y + from.y + by.y, { steps: 6 });
+    await up();
+    await nextFrame(page);
+    const after = await state(page);
+    return { before, after, by };
+  }
+
+  /** @param {{ before: any, after: any, by: {x: number, y: number} }} r */
+  function expectPanned({ before, after, by }) {
+    // The world moved with the pointer: the centre's world point went the other way.
+    expect(after.camera.x).toBeCloseTo(before.camera.x - by.x / before.camera.zoom, 6);
+    expect(after.camera.y).toBeCloseTo(before.camera.y - by.y / before.camera.zoom, 6);
+    expect(after.points).toEqual(before.points);
+    expect(after.canUndo).toBe(false);
+  }
+
+  test('a middle-button drag pans and adds nothing', async ({ page }) => {
+    await openApp(page);
+    expectPanned(
+      await dragBy(
+        page,
+        () => page.mouse.down({ button: 'middle' }),
+        () => page.mouse.up({ button: 'middle' }),
+      ),
+    );
+  });
+
+  test('a drag with H held pans; with H let go, a click adds a point again', async ({ page }) => {
+    await openApp(page);
+    await page.locator('#stage').focus();
+    await page.keyboard.down('h');
+    await expect(page.locator('#stage')).toHaveClass(/hand/);
+    expectPanned(
+      await dragBy(
+        page,
+        () => page.mouse.down(),
+        () => page.mouse.up(),
+      ),
+    );
+    await page.keyboard.up('h');
+    await expect(page.locator('#stage')).not.toHaveClass(/hand/);
+    const n = (await state(page)).points.length;
+    const box = await canvasBox(page);
+    await page.mouse.click(box.x + 600, box.y + 650);
+    expect((await state(page)).points).toHaveLength(n + 1);
+  });
+
+  test('the hand button pans with a plain drag until it is pressed again', async ({ page }) => {
+    await openApp(page);
+    await page.click('[data-action="view.hand"]');
+    await expect(page.locator('[data-action="view.hand"]')).toHaveAttribute('aria-pressed', 'true');
+    expectPanned(
+      await dragBy(
+        page,
+        () => page.mouse.down(),
+        () => page.mouse.up(),
+      ),
+    );
+    await page.click('[data-action="view.hand"]');
+    await expect(page.locator('[data-action="view.hand"]')).toHaveAttribute('aria-pressed', 'false');
+  });
+});
+
+test.describe('fit', () => {
+  test('F and the Fit button show a path that runs far off the canvas, whole', async ({ page }) => {
+    await openApp(page);
+    await set(page, { points: FAR });
+    await nextFrame(page);
+    expect(await allOnScreen(page)).toBe(false);
+    await page.locator('#stage').focus();
+    await page.keyboard.press('f');
+    expect(await allOnScreen(page, 30)).toBe(true);
+    expect((await camera(page)).zoom).toBeLessThan(0.2);
+    await page.keyboard.press('0');
+    expect(await allOnScreen(page)).toBe(false);
+    await page.click('[data-action="view.fit"]');
+    expect(await allOnScreen(page, 30)).toBe(true);
+    // Fit is a view change, not an edit: Undo undoes the points, not the fit.
+    expect(await page.evaluate(() => /** @type {any} */ (window).cardinal.fit())).toBeUndefined();
+  });
+
+  test('loading an example while zoomed in lays it out in the view', async ({ page }) => {
+    await openApp(page);
+    await set(page, { camera: { x: 5000, y: -3000, zoom: 4 } });
+    await page.selectOption('#ctl-example', 'loop');
+    await page.click('[data-action="example.load"]');
+    await nextFrame(page);
+    expect(await allOnScreen(page)).toBe(true);
+    expect((await camera(page)).zoom).toBe(4);
+  });
+
+  test('importing a file and opening a share link fit a path that would not be whole', async ({ page }) => {
+    await openApp(page);
+    const file = { format: 'cardinal-path-studio', version: 3, points: FAR };
+    await page.locator('#import-file').setInputFiles({
+      name: 'far.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify(file)),
+    });
+    await expect(page.locator('#status')).toContainText('Imported far.json');
+    expect(await allOnScreen(page, 30)).toBe(true);
+    await page.keyboard.press('0');
+    await set(page, { camera: { x: 0, y: 0, zoom: 1 }, points: [{ x: 10, y: 10 }] });
+    const link = await page.evaluate(() => {
+      const c = /** @type {any} */ (window).cardinal;
+      const points = [
+        { x: 100, y: 100 },
+        { x: 1800, y: 1000 },
+        { x: 1900, y: 80 },
+      ];
+      c.setState({ points });
+      const made = c.shareLink();
+      c.setState({ points: [{ x: 10, y: 10 }] });
+      return made;
+    });
+    await page.evaluate((hash) => (location.hash = hash), new URL(link).hash);
+    await expect(page.locator('#status')).toContainText('Opened a shared path');
+    expect((await state(page)).points).toHaveLength(3);
+    expect(await allOnScreen(page, 30)).toBe(true);
+  });
+
+  test('a camera saved on another window size is fitted when the path would not be whole; on the same size it is kept', async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width: 1600, height: 900 });
+    await openApp(page);
+    const points = [
+      { x: 60, y: 80 },
+      { x: 1100, y: 700 },
+      { x: 1200, y: 120 },
+    ];
+    await set(page, { points, camera: { x: 640, y: 400, zoom: 1 } });
+    await page.clock.runFor(1000);
+    // The same size: the view is as it was left, even though part of the path is off it.
+    await set(page, { camera: { x: 200, y: 200, zoom: 2 } });
+    await page.clock.runFor(1000);
+    await page.reload();
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    expect(await camera(page)).toEqual({ x: 200, y: 200, zoom: 2 });
+    // A phone-sized window: fitted.
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.reload();
+    await page.waitForFunction(() => 'cardinal' in window);
+    await nextFrame(page);
+    expect((await state(page)).points).toEqual(points);
+    expect(await allOnScreen(page, 20)).toBe(true);
+  });
+
+  test('resizing the window keeps the world point at the centre', async ({ page }) => {
+    await openApp(page);
+    await set(page, { camera: { x: 321, y: 123, zoom: 2.5 } });
+    await page.setViewportSize({ width: 1000, height: 600 });
+    await nextFrame(page);
+    const box = await canvasBox(page);
+    const centre = await toWorld(page, { x: box.width / 2, y: box.height / 2 });
+    expect(centre.x).toBeCloseTo(321, 6);
+    expect(centre.y).toBeCloseTo(123, 6);
+    expect((await camera(page)).zoom).toBe(2.5);
+  });
+
+  test('setState({ camera }) is validated: a bad one is refused and changes nothing', async ({ page }) => {
+    await openApp(page);
+    const before = await state(page);
+    const error = await page.evaluate(() => {
+      try {
+        /** @type {any} */ (window).cardinal.setState({ camera: { x: 1, y: 2, zoom: 500 }, tension: 0.1 });
+        return '';
+      } catch (e) {
+        return String(/** @type {Error} */ (e).message);
+      }
+    });
+    expect(error).toBe('camera.zoom must be in [0.05, 50], got 500');
+    expect(await state(page)).toEqual(before);
+  });
+});
+
+test.describe('editing at any zoom, at deviceScaleFactor 2', () => {
+  test.use({ deviceScaleFactor: 2 });
+
+  for (const zoom of [0.2, 5]) {
+    test(`at zoom ${zoom}: a click adds a point under the pointer (±1 px) and a drag moves it by the world distance`, async ({
+      page,
+    }) => {
+      await openApp(page);
+      await page.click('[data-action=clear]');
+      await set(page, { camera: { x: 400, y: 300, zoom } });
+      const box = await canvasBox(page);
+      const click = { x: 333, y: 277 };
+      await page.mouse.click(box.x + click.x, box.y + click.y);
+      const [p] = (await state(page)).points;
+      const expected = await toWorld(page, click);
+      expect(p.x).toBeCloseTo(expected.x, 6);
+      expect(p.y).toBeCloseTo(expected.y, 6);
+      const back = await toPage(page, p);
+      expect(Math.abs(back.x - (box.x + click.x))).toBeLessThanOrEqual(1);
+      expect(Math.abs(back.y - (box.y + click.y))).toBeLessThanOrEqual(1);
+      // A second point, then drag the first by (40, 30) screen px: (40, 30) / zoom world units.
+      await page.mouse.click(box.x + 600, box.y + 400);
+      await page.mouse.move(box.x + click.x + 2, box.y + click.y + 1);
+      await page.mouse.down();
+      await page.mouse.move(box.x + click.x + 42, box.y + click.y + 31, { steps: 5 });
+      await page.mouse.up();
+      const moved = (await state(page)).points[0];
+      expect(moved.x).toBeCloseTo(p.x + 40 / zoom, 6);
+      expect(moved.y).toBeCloseTo(p.y + 30 / zoom, 6);
+      // The hit radius is on screen: 8 px off still grabs it (a world radius would not at zoom 5).
+      const s = await toPage(page, moved);
+      await page.mouse.click(s.x + 6, s.y + 5);
+      expect((await state(page)).selected).toBe(0);
+      expect((await state(page)).points).toHaveLength(2);
+    });
+  }
+});
+
+test('a point dragged past the canvas edge scrolls the view along and stays on screen', async ({ page }) => {
+  await openApp(page);
+  const box = await canvasBox(page);
+  const before = await state(page);
+  const p = await toPage(page, before.points[3]);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  // Past the right edge (under the panel) and below the window's bottom.
+  await page.mouse.move(box.x + box.width + 150, box.y + box.height + 60, { steps: 8 });
+  await page.clock.runFor(500);
+  const during = await state(page);
+  expect(during.camera.x).toBeGreaterThan(before.camera.x + 50);
+  expect(during.camera.y).toBeGreaterThan(before.camera.y + 20);
+  const shown = await toScreen(page, during.points[3]);
+  expect(shown.x).toBeGreaterThan(box.width - 20);
+  expect(shown.x).toBeLessThanOrEqual(box.width + 1);
+  expect(shown.y).toBeLessThanOrEqual(box.height + 1);
+  await page.mouse.up();
+  await page.clock.runFor(500);
+  const after = await state(page);
+  expect(after.camera).toEqual((await state(page)).camera);
+  expect(after.points[3]).toEqual(during.points[3]);
+  // The whole drag, scroll and all, is one undo step.
+  await page.keyboard.press('Control+z');
+  expect((await state(page)).points).toEqual(before.points);
+});
+
+test('two fingers pinch about their midpoint and pan with it (CDP touch), adding no point', async ({ browser }) => {
+  const context = await browser.newContext({ hasTouch: true, viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await openApp(page);
+  const before = await state(page);
+  const box = await canvasBox(page);
+  const cdp = await context.newCDPSession(page);
+  /** @param {string} type @param {{x: number, y: number, id: number}[]} points canvas CSS px */
+  const touch = (type, points) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p) => ({ ...p, x: box.x + p.x, y: box.y + p.y })) });
+  const under = await toWorld(page, { x: 400, y: 300 });
+  await touch('touchStart', [{ x: 350, y: 300, id: 1 }]);
+  await touch('touchStart', [
+    { x: 350, y: 300, id: 1 },
+    { x: 450, y: 300, id: 2 },
+  ]);
+  // Spread to twice the distance, and move the midpoint by (+60, +40).
+  for (let i = 1; i <= 4; i++) {
+    const mid = { x: 400 + 15 * i, y: 300 + 10 * i };
+    const half = 50 + 12.5 * i;
+    await touch('touchMove', [
+      { x: mid.x - half, y: mid.y, id: 1 },
+      { x: mid.x + half, y: mid.y, id: 2 },
+    ]);
+  }
+  await touch('touchEnd', []);
+  await nextFrame(page);
+  const after = await state(page);
+  expect(after.camera.zoom).toBeCloseTo(2, 6);
+  const back = await toScreen(page, under);
+  expect(Math.abs(back.x - 460)).toBeLessThanOrEqual(1);
+  expect(Math.abs(back.y - 340)).toBeLessThanOrEqual(1);
+  expect(after.points).toEqual(before.points);
+  expect(after.canUndo).toBe(false);
+  await context.close();
+});
