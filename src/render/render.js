@@ -6,7 +6,10 @@ import { drawHandles, drawPhantomLabels, drawPhantoms, drawPolygon, drawTangents
 import { THEME } from './theme.js';
 import { drawCar } from './drawCar.js';
 import { carPose } from '../car/carPose.js';
+import { identityCamera } from '../view/camera.js';
 import { IDENTITY_LENS, lensOf } from './lens.js';
+import { drawGrid } from './drawGrid.js';
+import { drawSnapGuides } from './drawSnapGuides.js';
 
 /**
  * @typedef {object} Frame
@@ -35,6 +38,7 @@ export function render(ctx, state, derived, frame) {
   const lens = frame.camera ? lensOf(frame.camera, frame.width, frame.height) : IDENTITY_LENS;
   ctx.fillStyle = THEME.background;
   ctx.fillRect(0, 0, frame.width, frame.height);
+  if (view.showGrid) drawGrid(ctx, frame.camera ?? identityCamera(frame), frame.width, frame.height);
   if (derived.ghosts) drawGhosts(ctx, derived.ghosts, lens);
   if (view.showPolygon) drawPolygon(ctx, doc.points, derived.spline.closed, lens);
   if (hoverSegment >= 0) drawSegmentHighlight(ctx, derived.bezier, hoverSegment, lens);
@@ -48,6 +52,7 @@ export function render(ctx, state, derived, frame) {
   if (view.showTangents) drawTangents(ctx, derived, lens);
   if (view.showPhantoms) drawPhantoms(ctx, derived, lens);
   if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples, lens);
+  if (state.guides.length > 0) drawSnapGuides(ctx, state.guides, lens);
   drawControlPoints(ctx, doc.points, selected, lens);
   if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
     drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size, lens);

@@ -33,6 +33,21 @@ export const THEME = Object.freeze({
     text: '#374151',
     font: '11px system-ui, "Noto Sans CJK SC", sans-serif',
   }),
+  /**
+   * The grid: minor lines, every 5th or 10th (major) line, the axes x = 0 and y = 0, and the
+   * rulers along the top and left edges (`rulerSize` CSS px wide) with the major lines' values.
+   */
+  grid: Object.freeze({
+    minor: '#efede7',
+    major: '#dedad0',
+    axis: '#b8b3a6',
+    ruler: 'rgba(251, 250, 247, 0.92)',
+    rulerSize: 16,
+    label: '#6b7280',
+    font: '10px system-ui, "Noto Sans CJK SC", sans-serif',
+  }),
+  /** A snapping guide: the thin line from the point aligned with to the snapped one. */
+  guide: Object.freeze({ colour: '#e11d48', width: 1, dash: Object.freeze([4, 3]) }),
   /** Points with their own τ: a ring `ringGap` outside the point, and the value beside it. */
   ownValue: Object.freeze({ colour: '#b45309', ringGap: 7, ringWidth: 1.5, dash: Object.freeze([3, 2]) }),
 });

@@ -10,8 +10,9 @@ import { VIEW_OPTIONS } from './viewOptions.js';
  * and keep reading the older ones. 2: the view gained showNumbers (version 1 files open with
  * its default). 3: the curve family (`curve`) and points' own values (`{x, y, tension}`);
  * older files have neither, and open as the Cardinal curve with the global τ everywhere.
- * 4: points are in world units and the view has a camera (`view.camera`); older files have
- * none, and open at 1× with the world where the canvas was (fitted when it would not show whole).
+ * 4: points are in world units and the view has a camera (`view.camera`), a grid (`showGrid`)
+ * and snapping (`snap`); older files have none, and open at 1× with the world where the canvas
+ * was (fitted when it would not show whole), without grid or snapping.
  */
 export const FORMAT = 'cardinal-path-studio';
 export const VERSION = 4;
@@ -43,6 +44,8 @@ export const READS_VERSIONS = Object.freeze([1, 2, 3, 4]);
  * @property {boolean} compare ghost curves for τ = 0, 0.25, 0.5, 0.75, 1
  * @property {boolean} showCar the car on the path
  * @property {boolean} showNumbers the control points' names p₀ … pₙ₋₁ (since version 2)
+ * @property {boolean} showGrid the grid and its rulers (since version 4)
+ * @property {boolean} snap snapping while adding and dragging (since version 4)
  * @property {Readonly<import('../view/camera.js').Camera> | null} camera what part of the world the
  *   canvas shows (since version 4; null: not chosen, see cameraSetting.js)
  */

@@ -13,6 +13,8 @@ import { DEFAULT_VIEW } from './document.js';
  * @property {View} view display settings
  * @property {number} selected index of the selected point, −1 for none
  * @property {number} hoverSegment segment under the pointer, −1 for none
+ * @property {ReadonlyArray<import('../view/snap.js').Guide>} guides the alignment guides of a snap
+ *   under way (a drag), world units; empty otherwise
  * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
  * @typedef {{ kind: 'move', index: number } | { kind: 'knot', index: number, key: string }
@@ -33,7 +35,7 @@ export { MERGE_WINDOW } from './history.js';
  */
 export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now = () => performance.now() }) {
   /** @type {State} */
-  let state = Object.freeze({ doc, view, selected: -1, hoverSegment: -1, car });
+  let state = Object.freeze({ doc, view, selected: -1, hoverSegment: -1, guides: NO_GUIDES, car });
   /** @type {ReturnType<typeof createHistory<Doc>>} */
   const history = createHistory(now);
   /** @type {Set<(state: State, change: Change) => void>} */
@@ -95,6 +97,12 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       if (segment !== state.hoverSegment) set({ hoverSegment: segment }, { kind: 'ui' });
     },
 
+    /** Shows a snap's guides (none: []). @param {ReadonlyArray<import('../view/snap.js').Guide>} guides */
+    showGuides(guides) {
+      if (guides.length === 0 && state.guides.length === 0) return;
+      set({ guides: guides.length === 0 ? NO_GUIDES : Object.freeze([...guides]) }, { kind: 'ui' });
+    },
+
     /** @param {Partial<View>} patch */
     setView(patch) {
       set({ view: Object.freeze({ ...state.view, ...patch }) }, { kind: 'view' });
@@ -141,6 +149,9 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     },
   };
 }
+
+/** @type {ReadonlyArray<import('../view/snap.js').Guide>} */
+const NO_GUIDES = Object.freeze([]);
 
 /** @param {number} index @param {number} length */
 function clampSelection(index, length) {

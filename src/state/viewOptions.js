@@ -91,4 +91,22 @@ export const VIEW_OPTIONS = Object.freeze([
     label: 'show.numbers',
     control: { kind: 'checkbox', section: 'show', order: 80 },
   }),
+  // A grid in world units with rulers (since version 4).
+  row({
+    key: 'showGrid',
+    type: 'boolean',
+    default: false,
+    label: 'show.grid',
+    control: { kind: 'checkbox', section: 'show', order: 90 },
+  }),
+  // Snapping while adding and dragging: to the grid (when shown), 15° from the previous point,
+  // other points' x and y (since version 4). Ctrl or Cmd held suspends it.
+  row({
+    key: 'snap',
+    type: 'boolean',
+    default: false,
+    label: 'show.snap',
+    help: 'explain.snap',
+    control: { kind: 'checkbox', section: 'show', order: 95 },
+  }),
 ]);

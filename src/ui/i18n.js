@@ -60,6 +60,10 @@ export const MESSAGES = Object.freeze({
     'show.compare': 'Compare tensions (τ = 0 … 1)',
     'show.car': 'The car',
     'show.numbers': 'Point numbers (p₀, p₁, …)',
+    'show.grid': 'Grid and rulers',
+    'show.snap': 'Snap while adding and dragging',
+    'explain.snap':
+      'A point added or dragged snaps into line with other points’ x or y (a thin guide shows it), to the grid when the grid is shown, and a new point’s direction from the previous one to steps of 15°. Hold Ctrl (Cmd on a Mac) to place it freely.',
     undo: 'Undo',
     redo: 'Redo',
     clear: 'Clear',
@@ -272,6 +276,10 @@ export const MESSAGES = Object.freeze({
     'show.compare': '比较不同张量（τ = 0 … 1）',
     'show.car': '小车',
     'show.numbers': '控制点编号（p₀、p₁ …）',
+    'show.grid': '网格与标尺',
+    'show.snap': '添加和拖动时吸附',
+    'explain.snap':
+      '添加或拖动的点会对齐其他点的 x 或 y（以细参考线显示），显示网格时吸附到网格；新点相对上一个点的方向按 15° 取整。按住 Ctrl（Mac 上为 Cmd）可自由放置。',
     undo: '撤销',
     redo: '重做',
     clear: '清空',

@@ -1,4 +1,5 @@
 import { createAutoScroll } from './autoScroll.js';
+import { createSnapping } from './snapping.js';
 import { HIT_RADIUS, hitPoint, nearestOnCurve } from './hitTest.js';
 
 /** A second click on the point the first click of a double-click added comes within this (ms). */
@@ -25,8 +26,11 @@ const DOUBLE_CLICK_MS = 600;
  */
 export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, camera, gestures, notify, win }) {
   const { actions } = store;
-  /** @type {{ id: number, index: number, dx: number, dy: number } | null} */
+  /** @type {{ id: number, index: number, adding: boolean, dx: number, dy: number } | null} */
   let drag = null;
+  const snapping = createSnapping(store, camera);
+  /** Ctrl or Cmd held at the last pointer event: snapping is suspended. */
+  let free = false;
   const scroll = createAutoScroll({ win, size: bounds, pan: camera.panBy, dragTo });
   /** Touch pointers on the canvas: a second one makes the gesture a pinch, not an edit. */
   const touches = new Set();
@@ -40,28 +44,28 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   function dragTo(at) {
     if (!drag) return;
     const w = camera.toWorld(at);
+    const p = snapping.place({ x: w.x + drag.dx, y: w.y + drag.dy }, drag.index, drag.adding, free);
     try {
-      actions.movePoint(drag.index, w.x + drag.dx, w.y + drag.dy);
+      actions.movePoint(drag.index, p.x, p.y);
     } catch (err) {
       notify(err);
     }
   }
 
   canvas.addEventListener('pointerdown', (e) => {
-    if (e.pointerType === 'touch') {
-      touches.add(e.pointerId);
-      if (touches.size > 1) {
-        cancelDrag();
-        return;
-      }
+    if (secondTouch(touches, e)) {
+      cancelDrag();
+      return;
     }
     if (e.button !== 0 || drag || gestures.takes(e)) return;
     canvas.focus({ preventScroll: true });
-    const pressed = begin(store, derived, camera.toWorld(toCanvas(e)), radiusOf(e), notify);
+    free = e.ctrlKey || e.metaKey;
+    const place = (/** @type {{x: number, y: number}} */ p) => snapping.place(p, -1, true, free);
+    const pressed = begin(store, derived, camera.toWorld(toCanvas(e)), radiusOf(e), notify, place);
     if (!pressed) return;
     const { aim, index, grab } = pressed;
     if (aim.kind !== 'point') added = { index, time: e.timeStamp };
-    drag = { id: e.pointerId, index, ...grab };
+    drag = { id: e.pointerId, index, adding: aim.kind === 'append', ...grab };
     capture(canvas, e.pointerId);
   });
 
@@ -69,6 +73,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     const s = toCanvas(e);
     if (drag && e.pointerId === drag.id) {
       const start = performance.now();
+      free = e.ctrlKey || e.metaKey;
       // Pointer capture follows the pointer off the canvas (under the panel, off the window): the
       // point stays at the edge and the view scrolls along, so it is never dropped out of reach.
       scroll.follow(s);
@@ -86,6 +91,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     if (canvas.hasPointerCapture(drag.id)) canvas.releasePointerCapture(drag.id);
     drag = null;
     scroll.stop();
+    snapping.clear();
     added = { index: -1, time: -Infinity };
     actions.cancelGesture();
   }
@@ -96,12 +102,12 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     if (!drag || e.pointerId !== drag.id) return;
     drag = null;
     scroll.stop();
+    snapping.clear();
     actions.endGesture();
     if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
   };
-  canvas.addEventListener('pointerup', end);
-  canvas.addEventListener('pointercancel', end);
-  canvas.addEventListener('lostpointercapture', end);
+  for (const type of /** @type {const} */ (['pointerup', 'pointercancel', 'lostpointercapture']))
+    canvas.addEventListener(type, end);
   canvas.addEventListener('pointerleave', () => {
     if (!drag) actions.hover(-1);
   });
@@ -117,17 +123,28 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
 }
 
 /**
+ * Counts a touch down; true when it is the second finger on the canvas (a pinch begins).
+ * @param {Set<number>} touches ids of the touches down @param {PointerEvent} e
+ */
+function secondTouch(touches, e) {
+  if (e.pointerType !== 'touch') return false;
+  touches.add(e.pointerId);
+  return touches.size > 1;
+}
+
+/**
  * Begins a press's gesture and does what it aims at; a refused edit ends the gesture and says why.
  * @param {import('../state/store.js').Store} store @param {() => import('../state/derive.js').Derived} derived
  * @param {{x: number, y: number}} p world units @param {number} radius world units
  * @param {(error: unknown) => void} notify
+ * @param {(p: {x: number, y: number}) => {x: number, y: number}} place where an appended point goes (snapping)
  * @returns {{ aim: Aim, index: number, grab: { dx: number, dy: number } } | null}
  */
-function begin(store, derived, p, radius, notify) {
+function begin(store, derived, p, radius, notify, place) {
   try {
     store.actions.beginGesture();
     const aim = target(store, derived, p, radius);
-    return { aim, ...press(store, aim, p) };
+    return { aim, ...press(store, aim, aim.kind === 'append' ? place(p) : p) };
   } catch (err) {
     store.actions.endGesture();
     notify(err);

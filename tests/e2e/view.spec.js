@@ -412,3 +412,73 @@ test('two fingers pinch about their midpoint and pan with it (CDP touch), adding
   expect(after.canUndo).toBe(false);
   await context.close();
 });
+
+test.describe('grid and snapping', () => {
+  test('the grid checkbox shows the grid; snapping puts a click on the grid, Ctrl places it freely', async ({ page }) => {
+    await openApp(page);
+    await page.click('[data-action=clear]');
+    await page.check('#ctl-showGrid');
+    await page.check('#ctl-snap');
+    expect((await state(page)).view).toMatchObject({ showGrid: true, snap: true });
+    const box = await canvasBox(page);
+    // At 100 % the grid is every 20 units.
+    await page.mouse.click(box.x + 333, box.y + 277);
+    const [p] = (await state(page)).points;
+    const world = await toWorld(page, { x: 333, y: 277 });
+    expect(p).toEqual({ x: Math.round(world.x / 20) * 20, y: Math.round(world.y / 20) * 20 });
+    await page.keyboard.down('Control');
+    await page.mouse.click(box.x + 613, box.y + 411);
+    await page.keyboard.up('Control');
+    const q = (await state(page)).points[1];
+    const free = await toWorld(page, { x: 613, y: 411 });
+    expect(q.x).toBeCloseTo(free.x, 6);
+    expect(q.y).toBeCloseTo(free.y, 6);
+  });
+
+  test('a point being added snaps to 15° steps of direction from the previous one', async ({ page }) => {
+    await openApp(page);
+    await page.click('[data-action=clear]');
+    await set(page, { points: [{ x: 200, y: 300 }], view: { snap: true } });
+    const s = await toScreen(page, { x: 200, y: 300 });
+    const box = await canvasBox(page);
+    // 200 px right and 24 px down: 6.8°, snapped to 0°, the same distance away.
+    await page.mouse.click(box.x + s.x + 200, box.y + s.y + 24);
+    const [, q] = (await state(page)).points;
+    expect(q.y).toBe(300);
+    expect(q.x).toBeCloseTo(200 + Math.hypot(200, 24), 6);
+    // From that new point: 101 left and 95 down, 136.8°, snapped to 135°.
+    await page.mouse.click(box.x + s.x + 100, box.y + s.y + 95);
+    const r = (await state(page)).points[2];
+    expect(r.x).toBeLessThan(q.x);
+    expect(Math.abs(Math.abs(r.x - q.x) - Math.abs(r.y - q.y))).toBeLessThan(1e-9);
+  });
+
+  test('a dragged point snaps into line with another point’s x, and Ctrl lets it go', async ({ page }) => {
+    await openApp(page);
+    await set(page, {
+      points: [
+        { x: 200, y: 200 },
+        { x: 420, y: 260 },
+        { x: 600, y: 420 },
+      ],
+      view: { snap: true },
+    });
+    const from = await toPage(page, { x: 600, y: 420 });
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    // 5 px to the right of p₀'s x, far from every y.
+    await page.mouse.move(from.x - 395, from.y + 30, { steps: 6 });
+    expect((await state(page)).points[2]).toEqual({ x: 200, y: 450 });
+    await page.keyboard.down('Control');
+    await page.mouse.move(from.x - 394, from.y + 31);
+    const free = (await state(page)).points[2];
+    expect(free.x).toBeCloseTo(206, 6);
+    await page.keyboard.up('Control');
+    await page.mouse.move(from.x - 396, from.y + 30);
+    await page.mouse.up();
+    expect((await state(page)).points[2]).toEqual({ x: 200, y: 450 });
+    // The drag, snapped or not, is one undo step.
+    await page.keyboard.press('Control+z');
+    expect((await state(page)).points[2]).toEqual({ x: 600, y: 420 });
+  });
+});

@@ -3,6 +3,7 @@ import { render } from '../../src/render/render.js';
 import { toSvg } from '../../src/export/exportSvg.js';
 import { createDeriver } from '../../src/state/derive.js';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
+import { THEME } from '../../src/render/theme.js';
 import { fakeContext, named } from './fakeContext.js';
 
 const points = [
@@ -19,6 +20,7 @@ function draw(view = {}, docSettings = {}, extra = {}) {
     view: { ...DEFAULT_VIEW, ...view },
     selected: -1,
     hoverSegment: -1,
+    guides: [],
     ...extra,
   };
   const derived = createDeriver()(state);
@@ -69,6 +71,7 @@ describe('render', () => {
       view: { ...DEFAULT_VIEW, showPhantoms: true, showNumbers: true, compare: true },
       selected: -1,
       hoverSegment: -1,
+      guides: [],
       car: { fraction: 0, direction: 1, heading: 0, size: 48 },
     };
     const ctx = fakeContext();
@@ -94,6 +97,7 @@ describe('render', () => {
       view: { ...DEFAULT_VIEW, showPolygon: false },
       selected: -1,
       hoverSegment: -1,
+      guides: [],
     };
     const derived = createDeriver()(/** @type {any} */ (state));
     const ctx = fakeContext();
@@ -105,7 +109,7 @@ describe('render', () => {
   it('rings the selected point and invites a click on an empty canvas', () => {
     const { calls } = draw({}, {}, { selected: 2 });
     expect(named(calls, 'arc').some((c) => c[1] === 200 && c[2] === 20 && c[3] === 10)).toBe(true);
-    const state = { doc: makeDoc([]), view: DEFAULT_VIEW, selected: -1, hoverSegment: -1 };
+    const state = { doc: makeDoc([]), view: DEFAULT_VIEW, selected: -1, hoverSegment: -1, guides: [] };
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
     expect(named(ctx.calls, 'fillText')[0][1]).toBe('canvas.empty');
@@ -117,6 +121,7 @@ describe('render', () => {
       view: DEFAULT_VIEW,
       selected: -1,
       hoverSegment: -1,
+      guides: [],
     };
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
@@ -137,9 +142,17 @@ describe('render', () => {
         ],
         { tension: 1 },
       ),
-      view: { ...DEFAULT_VIEW, showTangents: true, showHandles: true, showPhantoms: true, showSamples: true },
+      view: {
+        ...DEFAULT_VIEW,
+        showTangents: true,
+        showHandles: true,
+        showPhantoms: true,
+        showSamples: true,
+        showGrid: true,
+      },
       selected: 0,
       hoverSegment: 1,
+      guides: [{ axis: 'x', value: 5, from: { x: 5, y: 5 }, to: { x: 5, y: 5 } }],
     };
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
@@ -170,12 +183,96 @@ describe('dense markers', () => {
       [few, 50, 0],
       [many, 0, DENSE_MARKERS + 1],
     ]) {
-      const state = { doc: makeDoc(pts), view: { ...DEFAULT_VIEW, showPolygon: false }, selected: -1, hoverSegment: -1 };
+      const state = {
+        doc: makeDoc(pts),
+        view: { ...DEFAULT_VIEW, showPolygon: false },
+        selected: -1,
+        hoverSegment: -1,
+        guides: [],
+      };
       const ctx = fakeContext();
       render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
       expect(named(ctx.calls, 'arc')).toHaveLength(arcs);
       // one fillRect is the background
       expect(named(ctx.calls, 'fillRect')).toHaveLength(rects + 1);
     }
+  });
+});
+
+describe('the camera', () => {
+  const points = [
+    { x: 100, y: 100 },
+    { x: 200, y: 50 },
+    { x: 300, y: 120 },
+  ];
+  const camera = { x: 150, y: 100, zoom: 2 };
+  const drawAt = (view = {}, extra = {}) => {
+    const state = {
+      doc: makeDoc(points),
+      view: { ...DEFAULT_VIEW, ...view },
+      selected: 1,
+      hoverSegment: -1,
+      guides: [],
+      ...extra,
+    };
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), {
+      ...frame,
+      camera,
+    });
+    return ctx.calls;
+  };
+
+  it('builds the curve under the world transform and strokes it at its own width on screen', () => {
+    const calls = drawAt();
+    // screen = world · 2 + (200 − 150·2, 150 − 100·2) = world · 2 + (−100, −50)
+    expect(named(calls, 'transform')[0]).toEqual(['transform', 2, 0, 0, 2, -100, -50]);
+    const widths = named(calls, 'set lineWidth').map((c) => c[1]);
+    expect(widths).toContain(THEME.curveWidth);
+    expect(widths.every((w) => /** @type {number} */ (w) <= THEME.curveWidth + 4)).toBe(true);
+    // The stroke comes after the restore: the line width is not scaled by the zoom.
+    const i = calls.findIndex((c) => c[0] === 'bezierCurveTo');
+    const restore = calls.findIndex((c, k) => k > i && c[0] === 'restore');
+    const stroke = calls.findIndex((c, k) => k > i && c[0] === 'stroke');
+    expect(restore).toBeGreaterThan(i);
+    expect(stroke).toBeGreaterThan(restore);
+  });
+
+  it('draws the points where the camera puts them, at their own size', () => {
+    const arcs = named(drawAt(), 'arc');
+    expect(arcs.slice(0, 3).map((c) => [c[1], c[2], c[3]])).toEqual([
+      [100, 150, THEME.pointRadius],
+      [300, 50, THEME.pointRadius],
+      [500, 190, THEME.pointRadius],
+    ]);
+    // The selected point's ring, round p₁ on screen.
+    expect(arcs[3].slice(1, 4)).toEqual([300, 50, THEME.pointRadius + 4]);
+    const labels = named(drawAt({ showNumbers: true }), 'fillText');
+    expect(labels[1].slice(1)).toEqual(['p₁', 300 + THEME.pointRadius + 3, 50 - THEME.pointRadius - 3]);
+  });
+
+  it('draws the grid under everything and its rulers, only when asked', () => {
+    expect(named(drawAt(), 'fillText')).toEqual([]);
+    const calls = drawAt({ showGrid: true, showPolygon: false });
+    const firstCurve = calls.findIndex((c) => c[0] === 'bezierCurveTo');
+    const gridLines = calls.slice(0, firstCurve).filter((c) => c[0] === 'lineTo');
+    // At zoom 2 the grid is every 10 units (20 px). The canvas shows x ∈ [50, 250]: 21 lines;
+    // y ∈ [25, 175]: 30 … 170, 15 lines.
+    expect(gridLines).toHaveLength(21 + 15);
+    const labels = calls
+      .slice(0, firstCurve)
+      .filter((c) => c[0] === 'fillText')
+      .map((c) => c[1]);
+    // Every major line (50 units) is labelled, except one under the other ruler: x = 50 is at 0 px.
+    expect(labels).toEqual(['100', '150', '200', '250', '50', '100', '150']);
+  });
+
+  it('draws a snap guide from the point aligned with to the snapped one, dashed, on screen', () => {
+    const guides = [{ axis: 'x', value: 200, from: { x: 200, y: 50 }, to: { x: 200, y: 120 } }];
+    const calls = drawAt({}, { guides });
+    const dash = calls.findIndex((c) => c[0] === 'setLineDash' && JSON.stringify(c[1]) === JSON.stringify(THEME.guide.dash));
+    expect(dash).toBeGreaterThan(-1);
+    const from = calls.findIndex((c, k) => k > dash && c[0] === 'moveTo');
+    expect(calls.slice(from, from + 3)).toEqual([['moveTo', 300, 50], ['lineTo', 300, 190], ['stroke']]);
   });
 });
