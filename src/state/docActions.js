@@ -1,7 +1,7 @@
 import { CURVE_OPTION } from '../spline/index.js';
 import { checkOption, docPoint, validateDoc } from './document.js';
 import { LIMITS } from './limits.js';
-import { UserError, valueOf } from './userError.js';
+import { show, UserError, valueOf } from './userError.js';
 
 /**
  * @typedef {import('./document.js').Doc} Doc
@@ -21,8 +21,8 @@ const withDoc = (doc, patch) =>
  * @param {EditContext} ctx
  */
 export function createPointActions({ getState, edit }) {
-  return {
-    /** Appends a point at the end of the path and selects it. @param {number} x @param {number} y CSS px */
+  const actions = {
+    /** Appends a point at the end of the path and selects it. @param {number} x @param {number} y world units */
     addPoint(x, y) {
       roomForOneMore(getState().doc);
       const points = [...getState().doc.points, point(x, y)];
@@ -41,8 +41,9 @@ export function createPointActions({ getState, edit }) {
     /**
      * Moves one point. Inside a gesture (a drag) it changes the document without history;
      * otherwise it is one step, merged with other moves of the same point within a burst.
-     * @param {number} index @param {number} x @param {number} y
-     * @param {string} [mergeKey] defaults to 'move:' + index
+     * @param {number} index @param {number} x @param {number} y world units
+     * @param {string | null} [mergeKey] defaults to 'move:' + index; null: one step of its own,
+     *   never merged (a typed position)
      */
     movePoint(index, x, y, mergeKey = `move:${index}`) {
       checkIndex(index, getState().doc.points.length);
@@ -51,7 +52,25 @@ export function createPointActions({ getState, edit }) {
       const points = [...getState().doc.points];
       // The point keeps its own values (its τ) where it goes.
       points[index] = Object.freeze({ ...old, ...point(x, y) });
-      edit(withDoc(getState().doc, { points }), { kind: 'move', index }, mergeKey);
+      edit(withDoc(getState().doc, { points }), { kind: 'move', index }, mergeKey ?? undefined);
+    },
+
+    /**
+     * Puts one coordinate of a point where it was typed: one step of its own, never merged.
+     * @param {number} index @param {'x' | 'y'} axis @param {unknown} value world units
+     * @throws {UserError} when the value is not a finite number or is out of range (nothing changes)
+     */
+    placePoint(index, axis, value) {
+      checkIndex(index, getState().doc.points.length);
+      if (typeof value !== 'number' || !Number.isFinite(value)) {
+        throw new UserError(
+          'position.notNumber',
+          { point: index, axis, got: valueOf(value) },
+          `p${index}.${axis} must be a number, got ${show(value)}`,
+        );
+      }
+      const p = getState().doc.points[index];
+      actions.movePoint(index, axis === 'x' ? value : p.x, axis === 'y' ? value : p.y, null);
     },
 
     /**
@@ -92,6 +111,7 @@ export function createPointActions({ getState, edit }) {
       });
     },
   };
+  return actions;
 }
 
 /**

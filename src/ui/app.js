@@ -133,6 +133,8 @@ function panelHandlers({ actions, guarded, work, grain, files, switchLanguage })
     setOption: (/** @type {any} */ key, /** @type {unknown} */ value) => guarded(() => actions.setOption(key, value)),
     setPointOption: (/** @type {number} */ index, /** @type {string} */ key, /** @type {number | undefined} */ value) =>
       guarded(() => actions.setPointOption(index, key, value)),
+    setPosition: (/** @type {number} */ index, /** @type {'x' | 'y'} */ axis, /** @type {number | undefined} */ value) =>
+      guarded(() => actions.placePoint(index, axis, value)),
     setView: (/** @type {object} */ patch) => actions.setView(patch),
     undo: () => actions.undo(),
     redo: () => actions.redo(),

@@ -8,11 +8,12 @@ import { VIEW_OPTIONS } from '../state/viewOptions.js';
  * Adding an option to a table adds its control here by itself.
  *
  * `scope` says what a row edits: 'doc' (an undoable curve setting), 'view' (a display setting)
- * or 'knot' (the selected point's own value of a per-knot option).
+ * 'knot' (the selected point's own value of a per-knot option) or 'point' (the selected point's
+ * position).
  * @typedef {object} ControlRow
  * @property {string} key
- * @property {'doc' | 'view' | 'knot'} scope
- * @property {'slider' | 'select' | 'checkbox' | 'knot'} kind
+ * @property {'doc' | 'view' | 'knot' | 'point'} scope
+ * @property {'slider' | 'select' | 'checkbox' | 'knot' | 'position'} kind
  * @property {string} section 'curve', 'show', …
  * @property {number} order
  * @property {string} label i18n key
@@ -61,6 +62,15 @@ export const CONTROLS = Object.freeze([
       digits: r.control.digits,
     }),
   ),
+  // The selected point's x and y, just before its own values.
+  Object.freeze({
+    key: 'position',
+    scope: /** @type {const} */ ('point'),
+    kind: /** @type {const} */ ('position'),
+    section: 'curve',
+    order: Math.min(...KNOT_OPTIONS.map((r) => r.control.order)) + 4,
+    label: 'point.position',
+  }),
   ...VIEW_OPTIONS.map((r) =>
     Object.freeze({
       key: r.key,

@@ -26,6 +26,8 @@ export function errorText(t, err) {
       vars[name] = isValueDescription(v) ? formatValue(v, words) : /** @type {string | number} */ (v);
     }
     const params = e.params ?? {};
+    // A point given by its index is named as the canvas and the panel name it: p₃.
+    if (typeof params.point === 'number') vars.point = `p${subscript(params.point)}`;
     if (typeof params.name === 'string') vars.name = optionName(t, params.name, params.label);
     if (typeof params.values === 'string' && typeof params.name === 'string') {
       vars.values = valueNames(t, params.name, params.values.split('|'));

@@ -220,6 +220,9 @@ export const MESSAGES = Object.freeze({
     'view.fit': 'Fit',
     'view.fitHint': 'Show the whole path (F)',
     'view.hand': 'Hand: drag to pan (or hold H)',
+    'point.position': '{point}’s position',
+    'point.axis': '{axis} of {point}',
+    'error.position.notNumber': 'the {axis} of {point} must be a number, got {got}',
   },
   zh: {
     'app.title': 'Cardinal 路径工作室',
@@ -430,6 +433,9 @@ export const MESSAGES = Object.freeze({
     'view.fit': '适应',
     'view.fitHint': '显示整条路径（F）',
     'view.hand': '抓手：拖动以平移（或按住 H）',
+    'point.position': '{point} 的位置',
+    'point.axis': '{point} 的 {axis}',
+    'error.position.notNumber': '{point} 的 {axis} 必须是数字，得到的是 {got}',
   },
 });
 

@@ -4,12 +4,15 @@ import { controlsOf } from './controls.js';
 import { h } from './dom.js';
 import { explain } from './explain.js';
 import { fileSection } from './fileSection.js';
+import { positionField } from './positionField.js';
 
 /**
  * @typedef {object} PanelHandlers
  * @property {(key: string, value: unknown) => void} setOption a curve setting (undoable)
  * @property {(index: number, key: string, value: number | undefined) => void} setPointOption
  *   a point's own value (undoable); undefined: the point uses the curve's again
+ * @property {(index: number, axis: 'x' | 'y', value: number | undefined) => void} setPosition a
+ *   point's typed x or y, world units (one undoable edit); undefined: the field held no number
  * @property {(patch: Record<string, unknown>) => void} setView a display setting
  * @property {() => void} undo
  * @property {() => void} redo
@@ -207,7 +210,7 @@ function knotField(t, row, on, updaters) {
 }
 
 /** @type {Record<Row['kind'], (t: T, row: Row, on: PanelHandlers, updaters: Updater[]) => HTMLElement>} */
-const BUILDERS = { slider, select: choice, checkbox: toggle, knot: knotField };
+const BUILDERS = { slider, select: choice, checkbox: toggle, knot: knotField, position: positionField };
 
 /**
  * @param {T} t @param {PanelHandlers} on

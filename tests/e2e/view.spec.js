@@ -482,3 +482,55 @@ test.describe('grid and snapping', () => {
     expect((await state(page)).points[2]).toEqual({ x: 600, y: 420 });
   });
 });
+
+test.describe('numeric entry', () => {
+  test('the selected point’s x and y: Enter or leaving the field applies, as one undo step each', async ({ page }) => {
+    await openApp(page);
+    const before = (await state(page)).points;
+    await page.locator('#stage').focus();
+    await page.keyboard.press(']');
+    await page.keyboard.press(']');
+    await nextFrame(page);
+    await expect(page.locator('[data-position-field]')).toBeVisible();
+    await expect(page.locator('[data-position-field] .label-row')).toHaveText('p₁’s position');
+    await expect(page.locator('#ctl-point-x')).toHaveValue(String(Math.round(before[1].x * 100) / 100));
+    await page.locator('#ctl-point-x').fill('123.5');
+    await page.locator('#ctl-point-x').press('Enter');
+    expect((await state(page)).points[1]).toEqual({ x: 123.5, y: before[1].y });
+    await page.locator('#ctl-point-y').fill('-40');
+    await page.locator('#ctl-point-x').focus();
+    expect((await state(page)).points[1]).toEqual({ x: 123.5, y: -40 });
+    // (Ctrl+Z in a number field is the field's own undo: the Undo button.)
+    await nextFrame(page);
+    await page.click('[data-action=undo]');
+    expect((await state(page)).points[1]).toEqual({ x: 123.5, y: before[1].y });
+    await nextFrame(page);
+    await page.click('[data-action=undo]');
+    expect((await state(page)).points).toEqual(before);
+    // Dragging the point shows its new place in the fields.
+    await page.locator('#stage').focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await nextFrame(page);
+    await expect(page.locator('#ctl-point-x')).toHaveValue(String(Math.round((before[1].x + 10) * 100) / 100));
+  });
+
+  test('an invalid value is refused with a translated message, and the point stays', async ({ page }) => {
+    await openApp(page, '?lang=zh');
+    const before = (await state(page)).points;
+    await page.locator('#stage').focus();
+    await page.keyboard.press(']');
+    await nextFrame(page);
+    await page.locator('#ctl-point-x').fill('');
+    await page.locator('#ctl-point-x').press('Enter');
+    await expect(page.locator('#status')).toContainText('p₀ 的 x 必须是数字');
+    await page.locator('#ctl-point-y').fill('5000000');
+    await page.locator('#ctl-point-y').press('Enter');
+    await expect(page.locator('#status')).toContainText('5000000');
+    await nextFrame(page);
+    expect((await state(page)).points).toEqual(before);
+    expect((await state(page)).canUndo).toBe(false);
+    // The fields spring back to where the point is.
+    await expect(page.locator('#ctl-point-x')).toHaveValue(String(Math.round(before[0].x * 100) / 100));
+    await expect(page.locator('#ctl-point-y')).toHaveValue(String(Math.round(before[0].y * 100) / 100));
+  });
+});

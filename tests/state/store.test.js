@@ -143,3 +143,57 @@ describe('limits', () => {
     expect(store.getState()).toBe(before);
   });
 });
+
+describe('typed positions and the camera', () => {
+  it('a typed coordinate is one step of its own, even right after a drag of that point', () => {
+    const { store, a } = setup();
+    a.movePoint(1, 110, 5);
+    a.placePoint(1, 'x', 150);
+    a.placePoint(1, 'y', -20.5);
+    expect(store.getState().doc.points[1]).toEqual({ x: 150, y: -20.5 });
+    a.undo();
+    expect(store.getState().doc.points[1]).toEqual({ x: 150, y: 5 });
+    a.undo();
+    expect(store.getState().doc.points[1]).toEqual({ x: 110, y: 5 });
+    a.undo();
+    expect(store.getState().doc.points[1]).toEqual({ x: 100, y: 0 });
+  });
+
+  it.each([
+    [undefined, 'p1.x must be a number, got nothing'],
+    [NaN, 'p1.x must be a number, got NaN'],
+    ['12', 'p1.x must be a number, got "12"'],
+    [2e6, 'x is 2000000, outside ±1000000'],
+  ])('a typed %j is refused and the point stays', (value, message) => {
+    const { store, a } = setup();
+    const before = store.getState();
+    expect(() => a.placePoint(1, 'x', value)).toThrow(message);
+    expect(store.getState()).toBe(before);
+    expect(store.canUndo()).toBe(false);
+  });
+
+  it('the camera moves without an undo step, says so as a camera change, and ignores a no-op', () => {
+    const { store, a, changes } = setup();
+    a.setCamera({ x: 1, y: 2, zoom: 3 });
+    expect(store.getState().view.camera).toEqual({ x: 1, y: 2, zoom: 3 });
+    expect(Object.isFrozen(store.getState().view.camera)).toBe(true);
+    expect(changes.at(-1)).toEqual({ kind: 'camera' });
+    const n = changes.length;
+    a.setCamera({ x: 1, y: 2, zoom: 3 });
+    expect(changes).toHaveLength(n);
+    expect(store.canUndo()).toBe(false);
+  });
+
+  it('snap guides are shown and cleared as a UI change', () => {
+    const { store, a, changes } = setup();
+    const guide = { axis: /** @type {const} */ ('x'), value: 0, from: { x: 0, y: 0 }, to: { x: 0, y: 9 } };
+    a.showGuides([guide]);
+    expect(store.getState().guides).toEqual([guide]);
+    a.showGuides([]);
+    expect(store.getState().guides).toEqual([]);
+    const n = changes.length;
+    a.showGuides([]);
+    expect(changes).toHaveLength(n);
+    expect(changes.every((c) => c.kind === 'ui')).toBe(true);
+  });
+});
