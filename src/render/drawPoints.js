@@ -9,26 +9,29 @@ import { THEME } from './theme.js';
 export const DENSE_MARKERS = 2000;
 
 /**
- * The control points as handles; the selected one ringed.
+ * The control points as handles; the selected ones ringed.
  * @param {CanvasRenderingContext2D} ctx
  * @param {ReadonlyArray<{x: number, y: number}>} points
- * @param {number} selected index, −1 for none
+ * @param {ReadonlyArray<number>} selection the selected points' indices
  * @param {import('./lens.js').Lens} lens markers keep their size on screen at every zoom
  */
-export function drawControlPoints(ctx, points, selected, lens) {
+export function drawControlPoints(ctx, points, selection, lens) {
   const r = THEME.pointRadius;
   const { zoom, ox, oy } = lens;
   ctx.fillStyle = THEME.point;
   const x = (/** @type {number} */ i) => points[i].x * zoom + ox;
   const y = (/** @type {number} */ i) => points[i].y * zoom + oy;
   (points.length > DENSE_MARKERS ? fillSquares : fillCircles)(ctx, points.length, x, y, r);
-  if (selected >= 0 && selected < points.length) {
-    ctx.strokeStyle = THEME.pointSelected;
-    ctx.lineWidth = 2;
-    ctx.beginPath();
-    ctx.arc(x(selected), y(selected), r + 4, 0, 2 * Math.PI);
-    ctx.stroke();
+  if (selection.length === 0) return;
+  ctx.strokeStyle = THEME.pointSelected;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  for (const i of selection) {
+    if (i >= points.length) continue;
+    ctx.moveTo(x(i) + r + 4, y(i));
+    ctx.arc(x(i), y(i), r + 4, 0, 2 * Math.PI);
   }
+  ctx.stroke();
 }
 
 /**

@@ -9,6 +9,7 @@ import { carPose } from '../car/carPose.js';
 import { identityCamera } from '../view/camera.js';
 import { IDENTITY_LENS, lensOf } from './lens.js';
 import { drawGrid } from './drawGrid.js';
+import { drawSelectionBox } from './drawSelectionBox.js';
 import { drawSnapGuides } from './drawSnapGuides.js';
 
 /**
@@ -34,7 +35,7 @@ import { drawSnapGuides } from './drawSnapGuides.js';
  * @param {Frame} frame
  */
 export function render(ctx, state, derived, frame) {
-  const { view, doc, selected, hoverSegment } = state;
+  const { view, doc, hoverSegment } = state;
   const lens = frame.camera ? lensOf(frame.camera, frame.width, frame.height) : IDENTITY_LENS;
   ctx.fillStyle = THEME.background;
   ctx.fillRect(0, 0, frame.width, frame.height);
@@ -53,7 +54,8 @@ export function render(ctx, state, derived, frame) {
   if (view.showPhantoms) drawPhantoms(ctx, derived, lens);
   if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples, lens);
   if (state.guides.length > 0) drawSnapGuides(ctx, state.guides, lens);
-  drawControlPoints(ctx, doc.points, selected, lens);
+  drawControlPoints(ctx, doc.points, state.selection, lens);
+  if (state.box) drawSelectionBox(ctx, state.box, lens);
   if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
     drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size, lens);
   }

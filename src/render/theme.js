@@ -48,6 +48,8 @@ export const THEME = Object.freeze({
   }),
   /** A snapping guide: the thin line from the point aligned with to the snapped one. */
   guide: Object.freeze({ colour: '#e11d48', width: 1, dash: Object.freeze([4, 3]) }),
+  /** The selection box being drawn. */
+  box: Object.freeze({ fill: 'rgba(29, 78, 216, 0.08)', line: '#1d4ed8' }),
   /** Points with their own τ: a ring `ringGap` outside the point, and the value beside it. */
   ownValue: Object.freeze({ colour: '#b45309', ringGap: 7, ringWidth: 1.5, dash: Object.freeze([3, 2]) }),
 });

@@ -2,6 +2,8 @@ import { createCar } from '../car/carState.js';
 import { createCarActions } from './carActions.js';
 import { createDocActions, createPointActions } from './docActions.js';
 import { createHistory } from './history.js';
+import { createSelectionActions } from './selectionActions.js';
+import { createUiActions } from './uiActions.js';
 import { DEFAULT_VIEW } from './document.js';
 
 /**
@@ -11,10 +13,12 @@ import { DEFAULT_VIEW } from './document.js';
  * @typedef {object} State
  * @property {Doc} doc the curve: undoable
  * @property {View} view display settings
- * @property {number} selected index of the selected point, −1 for none
+ * @property {number} selected index of the selected point the panel shows, −1 for none
+ * @property {ReadonlyArray<number>} selection every selected point, ascending (with `selected`)
  * @property {number} hoverSegment segment under the pointer, −1 for none
  * @property {ReadonlyArray<import('../view/snap.js').Guide>} guides the alignment guides of a snap
  *   under way (a drag), world units; empty otherwise
+ * @property {import('../view/camera.js').Bounds | null} box a selection box being drawn, world units
  * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
  * @typedef {{ kind: 'move', index: number } | { kind: 'knot', index: number, key: string }
@@ -35,15 +39,33 @@ export { MERGE_WINDOW } from './history.js';
  */
 export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now = () => performance.now() }) {
   /** @type {State} */
-  let state = Object.freeze({ doc, view, selected: -1, hoverSegment: -1, guides: NO_GUIDES, car });
+  let state = Object.freeze({
+    doc,
+    view,
+    selected: -1,
+    selection: NO_SELECTION,
+    hoverSegment: -1,
+    guides: NO_GUIDES,
+    box: null,
+    car,
+  });
   /** @type {ReturnType<typeof createHistory<Doc>>} */
   const history = createHistory(now);
   /** @type {Set<(state: State, change: Change) => void>} */
   const listeners = new Set();
 
-  /** @param {Partial<State>} patch @param {Change} change */
+  /**
+   * @param {Partial<State>} patch a new `selected` without a `selection` selects that point alone
+   * @param {Change} change
+   */
   function set(patch, change) {
-    state = Object.freeze({ ...state, ...patch });
+    const selection = /** @type {ReadonlyArray<number>} */ (
+      'selection' in patch ? patch.selection : 'selected' in patch ? only(patch.selected ?? -1) : state.selection
+    );
+    const length = (patch.doc ?? state.doc).points.length;
+    // Indices past the end (after an undo removed points) are dropped.
+    const kept = selection.every((i) => i < length) ? selection : only(-1);
+    state = Object.freeze({ ...state, ...patch, selection: kept });
     for (const listener of listeners) listener(state, change);
   }
 
@@ -56,8 +78,18 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
   function edit(next, change, mergeKey, extra = {}) {
     if (next === state.doc) return;
     history.record(state.doc, mergeKey);
-    set({ doc: next, ...extra, selected: clampSelection(extra.selected ?? state.selected, next.points.length) }, change);
+    // A setting or a move keeps the selection; an edit that names its selection (an add, a
+    // delete, a paste) sets it.
+    const keep = !('selected' in extra) && !('selection' in extra) ? { selection: state.selection } : {};
+    set({ doc: next, ...keep, ...extra, selected: clampSelection(extra.selected ?? state.selected, next.points.length) }, change);
   }
+
+  /** The selection as far as it still exists in another document (after an undo). @param {Doc} doc */
+  const keptSelection = (doc) => {
+    const selection = state.selection.filter((i) => i < doc.points.length);
+    const selected = clampSelection(state.selected, doc.points.length);
+    return { selection, selected: selected >= 0 ? selected : (selection.at(-1) ?? -1) };
+  };
 
   const actions = {
     ...createPointActions({ getState: () => state, edit }),
@@ -74,8 +106,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
      */
     cancelGesture() {
       const start = history.cancel();
-      if (start !== null && start !== state.doc)
-        set({ doc: start, selected: clampSelection(state.selected, start.points.length) }, { kind: 'doc' });
+      if (start !== null && start !== state.doc) set({ doc: start, ...keptSelection(start) }, { kind: 'doc' });
     },
 
     /** @returns {boolean} whether a gesture (a drag) is under way */
@@ -86,37 +117,9 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       history.end(state.doc);
     },
 
-    /** @param {number} index −1 to deselect */
-    select(index) {
-      const i = clampSelection(index, state.doc.points.length);
-      if (i !== state.selected) set({ selected: i }, { kind: 'ui' });
-    },
+    ...createUiActions({ getState: () => state, set }),
 
-    /** @param {number} segment −1 for none */
-    hover(segment) {
-      if (segment !== state.hoverSegment) set({ hoverSegment: segment }, { kind: 'ui' });
-    },
-
-    /** Shows a snap's guides (none: []). @param {ReadonlyArray<import('../view/snap.js').Guide>} guides */
-    showGuides(guides) {
-      if (guides.length === 0 && state.guides.length === 0) return;
-      set({ guides: guides.length === 0 ? NO_GUIDES : Object.freeze([...guides]) }, { kind: 'ui' });
-    },
-
-    /** @param {Partial<View>} patch */
-    setView(patch) {
-      set({ view: Object.freeze({ ...state.view, ...patch }) }, { kind: 'view' });
-    },
-
-    /**
-     * Moves the view: a pan, a zoom or a fit. Not an edit (no undo step), but saved with the work.
-     * @param {Readonly<import('../view/camera.js').Camera> | null} camera checked by the caller
-     */
-    setCamera(camera) {
-      const now = state.view.camera;
-      if (camera === now || (camera && now && camera.x === now.x && camera.y === now.y && camera.zoom === now.zoom)) return;
-      set({ view: Object.freeze({ ...state.view, camera: camera && Object.freeze({ ...camera }) }) }, { kind: 'camera' });
-    },
+    ...createSelectionActions({ getState: () => state, edit, set }),
 
     ...createCarActions(() => state, set),
 
@@ -124,7 +127,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       actions.endGesture();
       const prev = history.undo(state.doc);
       if (!prev) return false;
-      set({ doc: prev, selected: clampSelection(state.selected, prev.points.length) }, { kind: 'doc', via: 'undo' });
+      set({ doc: prev, ...keptSelection(prev) }, { kind: 'doc', via: 'undo' });
       return true;
     },
 
@@ -132,7 +135,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       actions.endGesture();
       const next = history.redo(state.doc);
       if (!next) return false;
-      set({ doc: next, selected: clampSelection(state.selected, next.points.length) }, { kind: 'doc', via: 'redo' });
+      set({ doc: next, ...keptSelection(next) }, { kind: 'doc', via: 'redo' });
       return true;
     },
   };
@@ -152,6 +155,11 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
 
 /** @type {ReadonlyArray<import('../view/snap.js').Guide>} */
 const NO_GUIDES = Object.freeze([]);
+/** @type {ReadonlyArray<number>} */
+const NO_SELECTION = Object.freeze([]);
+
+/** The selection of one point, or none. @param {number} index @returns {ReadonlyArray<number>} */
+const only = (index) => (index >= 0 ? Object.freeze([index]) : NO_SELECTION);
 
 /** @param {number} index @param {number} length */
 function clampSelection(index, length) {

@@ -19,7 +19,7 @@ export function createAutomation({ store, work, links, car, camera }) {
   return Object.freeze({
     /** @returns {Record<string, unknown>} a plain, detached copy of the state */
     getState() {
-      const { doc, view, selected, hoverSegment } = store.getState();
+      const { doc, view, selected, selection, hoverSegment } = store.getState();
       const { format: _format, version: _version, view: shown, ...rest } = serialize(doc, view);
       const { camera: _saved, ...display } = shown;
       return structuredClone({
@@ -27,6 +27,7 @@ export function createAutomation({ store, work, links, car, camera }) {
         view: display,
         camera: { ...camera.current() },
         selected,
+        selection,
         hoverSegment,
         canUndo: store.canUndo(),
         canRedo: store.canRedo(),

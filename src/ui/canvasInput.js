@@ -1,10 +1,11 @@
+import { attachClipboard } from './clipboard.js';
 import { attachKeyboard } from './keyboard.js';
 import { attachPointerTool } from './pointerTool.js';
 import { attachViewing } from './viewing.js';
 
 /**
  * Everything a user does on the canvas, once it has a size: the first view (camera.start), the
- * view's gestures and toolbar, pointer editing and the keys. The view's gestures are attached
+ * view's gestures and toolbar, pointer editing, the keys, and copy and paste of points. The view's gestures are attached
  * first, so a press that pans is known before editing looks at it.
  * @param {HTMLCanvasElement} canvas
  * @param {object} deps
@@ -26,5 +27,6 @@ export function attachCanvasInput(canvas, { store, derived, camera, toCanvas, si
   const { gestures } = viewing;
   const pointer = attachPointerTool(canvas, { store, derived, toCanvas, bounds: size, camera, gestures, notify: refused, win });
   attachKeyboard(canvas, store, refused, { ...pointer, derived, togglePlay, camera, gestures });
+  attachClipboard(canvas.ownerDocument, { store, camera, refused });
   return viewing;
 }

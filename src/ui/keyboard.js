@@ -45,7 +45,7 @@ export function attachKeyboard(canvas, store, notify, tools) {
   canvas.addEventListener('keydown', (e) => canvasKey(e, keys));
   page.addEventListener('keydown', (e) => {
     if (e.key === ' ') playKey(e, keys);
-    else if (!viewKey(e, keys)) undoKey(e, keys);
+    else if (!viewKey(e, keys) && !selectAllKey(e, keys)) undoKey(e, keys);
   });
   page.addEventListener('keyup', (e) => {
     if (e.key === 'h' || e.key === 'H') keys.gestures.holdHand(false);
@@ -82,7 +82,7 @@ function canvasKey(e, keys) {
   if (e.ctrlKey || e.metaKey || e.altKey) return;
   const { store, notify, dragging, cancelDrag } = keys;
   const { actions } = store;
-  const { doc, selected } = store.getState();
+  const { doc, selected, selection } = store.getState();
   const n = doc.points.length;
   const step = stepKey(e.key);
   if (step !== null) {
@@ -104,11 +104,16 @@ function canvasKey(e, keys) {
   try {
     if (adds) addAfter(selected, keys);
     else if (selected < 0) return;
-    else if (e.key === 'Delete' || e.key === 'Backspace') actions.deletePoint(selected);
-    else {
+    else if (e.key === 'Delete' || e.key === 'Backspace') {
+      if (selection.length > 1) actions.deleteSelection();
+      else actions.deletePoint(selected);
+    } else {
       const [dx, dy] = /** @type {[number, number]} */ (arrow(e.key)).map((v) => v * (e.shiftKey ? 10 : 1));
       const p = doc.points[selected];
-      actions.movePoint(selected, p.x + dx, p.y + dy, `nudge:${selected}`);
+      if (selection.length > 1) {
+        const places = selection.map((i) => ({ x: doc.points[i].x + dx, y: doc.points[i].y + dy }));
+        actions.moveSelection(places, `nudge:${selection.join(',')}`);
+      } else actions.movePoint(selected, p.x + dx, p.y + dy, `nudge:${selected}`);
     }
   } catch (err) {
     notify(err);
@@ -144,6 +149,18 @@ function addAfter(selected, { camera, store, derived }) {
   const x = Math.min(Math.max(last.x + (last.x - prev.x) * d, seen.x), seen.x + seen.width);
   const y = Math.min(Math.max(last.y + (last.y - prev.y) * d, seen.y), seen.y + seen.height);
   actions.insertPoint(n, x, y);
+}
+
+/**
+ * Ctrl/Cmd+A selects every point, anywhere but in a field (where it selects the text).
+ * @param {KeyboardEvent} e @param {Keys} keys @returns {boolean} whether it acted
+ */
+function selectAllKey(e, { store, dragging }) {
+  if (!(e.ctrlKey || e.metaKey) || e.altKey || e.shiftKey || e.key.toLowerCase() !== 'a') return false;
+  if (TYPING.includes(/** @type {HTMLElement} */ (e.target)?.tagName)) return false;
+  e.preventDefault();
+  if (!dragging()) store.actions.selectAll();
+  return true;
 }
 
 /** Undo and redo, anywhere but in a text or number field (which has its own). @param {KeyboardEvent} e @param {Keys} keys */

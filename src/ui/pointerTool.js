@@ -1,6 +1,9 @@
 import { createAutoScroll } from './autoScroll.js';
+import { hitPoint } from './hitTest.js';
+import { begin, target, worldRadius } from './pointerAim.js';
+import { createPointDrag } from './pointDrag.js';
+import { createSelectionBox } from './selectionBox.js';
 import { createSnapping } from './snapping.js';
-import { HIT_RADIUS, hitPoint, nearestOnCurve } from './hitTest.js';
 
 /** A second click on the point the first click of a double-click added comes within this (ms). */
 const DOUBLE_CLICK_MS = 600;
@@ -26,7 +29,7 @@ const DOUBLE_CLICK_MS = 600;
  */
 export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, camera, gestures, notify, win }) {
   const { actions } = store;
-  /** @type {{ id: number, index: number, adding: boolean, dx: number, dy: number } | null} */
+  /** @type {{ id: number, move?: ReturnType<typeof createPointDrag>, box?: ReturnType<typeof createSelectionBox> } | null} */
   let drag = null;
   const snapping = createSnapping(store, camera);
   /** Ctrl or Cmd held at the last pointer event: snapping is suspended. */
@@ -37,16 +40,12 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   /** The point the last press added, so that the double-click it begins does not delete it. */
   let added = { index: -1, time: -Infinity };
 
-  /** @param {PointerEvent} e */
-  const radiusOf = (e) => worldRadius(e.pointerType, camera);
-
-  /** Moves the dragged point to where the pointer holds it, at a canvas point. @param {{x: number, y: number}} at */
+  /** Moves what the drag holds to a canvas point (the box's corner, or the points). @param {{x: number, y: number}} at */
   function dragTo(at) {
-    if (!drag) return;
-    const w = camera.toWorld(at);
-    const p = snapping.place({ x: w.x + drag.dx, y: w.y + drag.dy }, drag.index, drag.adding, free);
+    if (drag?.box) drag.box.to(at);
+    if (!drag?.move) return;
     try {
-      actions.movePoint(drag.index, p.x, p.y);
+      drag.move.to(at, free);
     } catch (err) {
       notify(err);
     }
@@ -60,13 +59,20 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     if (e.button !== 0 || drag || gestures.takes(e)) return;
     canvas.focus({ preventScroll: true });
     free = e.ctrlKey || e.metaKey;
-    const place = (/** @type {{x: number, y: number}} */ p) => snapping.place(p, -1, true, free);
-    const pressed = begin(store, derived, camera.toWorld(toCanvas(e)), radiusOf(e), notify, place);
-    if (!pressed) return;
-    const { aim, index, grab } = pressed;
-    if (aim.kind !== 'point') added = { index, time: e.timeStamp };
-    drag = { id: e.pointerId, index, adding: aim.kind === 'append', ...grab };
+    const s = toCanvas(e);
+    const p = camera.toWorld(s);
+    const aim = target(store, derived, p, worldRadius(e.pointerType, camera));
     capture(canvas, e.pointerId);
+    if (e.shiftKey && aim.kind !== 'point') {
+      // Shift+drag on empty canvas (or the curve): a selection box, never an edit.
+      drag = { id: e.pointerId, box: createSelectionBox(store, camera, s) };
+      return;
+    }
+    const place = (/** @type {{x: number, y: number}} */ q) => snapping.place(q, -1, true, free);
+    const pressed = begin(store, aim, p, { toggle: e.shiftKey, notify, place });
+    if (!pressed) return;
+    if (aim.kind !== 'point') added = { index: pressed.index, time: e.timeStamp };
+    drag = { id: e.pointerId, move: createPointDrag(store, camera, snapping, pressed, aim.kind === 'append') };
   });
 
   canvas.addEventListener('pointermove', (e) => {
@@ -78,39 +84,37 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
       // point stays at the edge and the view scrolls along, so it is never dropped out of reach.
       scroll.follow(s);
       performance.measure('cps:drag-input', { start, end: performance.now() });
-      return;
     }
-    if (drag || e.pointerType === 'touch' || gestures.takes(e)) return;
-    const aim = target(store, derived, camera.toWorld(s), radiusOf(e));
-    actions.hover(aim.kind === 'insert' ? aim.near.segment : -1);
   });
+  attachHover(canvas, { store, derived, camera, toCanvas, idle: (e) => !drag && !gestures.takes(e) });
 
-  /** A pinch or a lost pointer: the drag's edit is undone and leaves no step. */
-  function cancelDrag() {
-    if (!drag) return;
-    if (canvas.hasPointerCapture(drag.id)) canvas.releasePointerCapture(drag.id);
+  /**
+   * Ends the drag: a box selects what it holds, an edit ends as one step; cancelled (a pinch, a
+   * lost pointer, Escape), the box selects nothing and the edit is undone, leaving no step.
+   * @param {boolean} cancelled @param {{x: number, y: number}} at canvas CSS px where it ended
+   */
+  function stop(cancelled, at) {
+    const ended = drag;
+    if (!ended) return;
     drag = null;
     scroll.stop();
     snapping.clear();
-    added = { index: -1, time: -Infinity };
-    actions.cancelGesture();
+    if (canvas.hasPointerCapture(ended.id)) canvas.releasePointerCapture(ended.id);
+    if (ended.box) cancelled ? ended.box.cancel() : ended.box.finish(at);
+    else if (cancelled) actions.cancelGesture();
+    else actions.endGesture();
   }
-
+  const cancelDrag = () => {
+    if (drag) added = { index: -1, time: -Infinity };
+    stop(true, { x: 0, y: 0 });
+  };
   /** @param {PointerEvent} e */
   const end = (e) => {
     touches.delete(e.pointerId);
-    if (!drag || e.pointerId !== drag.id) return;
-    drag = null;
-    scroll.stop();
-    snapping.clear();
-    actions.endGesture();
-    if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
+    if (drag && e.pointerId === drag.id) stop(false, toCanvas(e));
   };
   for (const type of /** @type {const} */ (['pointerup', 'pointercancel', 'lostpointercapture']))
     canvas.addEventListener(type, end);
-  canvas.addEventListener('pointerleave', () => {
-    if (!drag) actions.hover(-1);
-  });
 
   attachRemoveTool(
     canvas,
@@ -123,6 +127,27 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
 }
 
 /**
+ * The insert highlight: the segment a click would insert into, under a mouse or pen at rest.
+ * @param {HTMLCanvasElement} canvas
+ * @param {object} deps
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {() => import('../state/derive.js').Derived} deps.derived
+ * @param {import('./viewCamera.js').ViewCamera} deps.camera
+ * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
+ * @param {(e: PointerEvent) => boolean} deps.idle no drag, pan or pinch is under way
+ */
+function attachHover(canvas, { store, derived, camera, toCanvas, idle }) {
+  canvas.addEventListener('pointermove', (e) => {
+    if (e.pointerType === 'touch' || !idle(e)) return;
+    const aim = target(store, derived, camera.toWorld(toCanvas(e)), worldRadius(e.pointerType, camera));
+    store.actions.hover(aim.kind === 'insert' ? aim.near.segment : -1);
+  });
+  canvas.addEventListener('pointerleave', (e) => {
+    if (idle(e)) store.actions.hover(-1);
+  });
+}
+
+/**
  * Counts a touch down; true when it is the second finger on the canvas (a pinch begins).
  * @param {Set<number>} touches ids of the touches down @param {PointerEvent} e
  */
@@ -130,34 +155,6 @@ function secondTouch(touches, e) {
   if (e.pointerType !== 'touch') return false;
   touches.add(e.pointerId);
   return touches.size > 1;
-}
-
-/**
- * Begins a press's gesture and does what it aims at; a refused edit ends the gesture and says why.
- * @param {import('../state/store.js').Store} store @param {() => import('../state/derive.js').Derived} derived
- * @param {{x: number, y: number}} p world units @param {number} radius world units
- * @param {(error: unknown) => void} notify
- * @param {(p: {x: number, y: number}) => {x: number, y: number}} place where an appended point goes (snapping)
- * @returns {{ aim: Aim, index: number, grab: { dx: number, dy: number } } | null}
- */
-function begin(store, derived, p, radius, notify, place) {
-  try {
-    store.actions.beginGesture();
-    const aim = target(store, derived, p, radius);
-    return { aim, ...press(store, aim, aim.kind === 'append' ? place(p) : p) };
-  } catch (err) {
-    store.actions.endGesture();
-    notify(err);
-    return null;
-  }
-}
-
-/**
- * The hit radius of a kind of pointer in world units: the same on screen at every zoom.
- * @param {string} pointerType mouse | pen | touch @param {{ current: () => { zoom: number } }} camera
- */
-function worldRadius(pointerType, camera) {
-  return (HIT_RADIUS[/** @type {'mouse' | 'pen' | 'touch'} */ (pointerType)] ?? HIT_RADIUS.mouse) / camera.current().zoom;
 }
 
 /** @param {HTMLCanvasElement} canvas @param {number} id */
@@ -197,44 +194,4 @@ function attachRemoveTool(canvas, store, aimOf, justAdded) {
     store.actions.deletePoint(hit);
     e.preventDefault();
   });
-}
-
-/** @typedef {{ kind: 'point', index: number } | { kind: 'insert', near: NonNullable<ReturnType<typeof nearestOnCurve>> } | { kind: 'append' }} Aim */
-
-/**
- * What a press at p would do: grab a point, insert into a segment, or append. The same radius
- * decides the hover highlight, so what is highlighted is what a click does.
- * @param {import('../state/store.js').Store} store
- * @param {() => import('../state/derive.js').Derived} derived
- * @param {{x: number, y: number}} p world units @param {number} radius world units
- * @returns {Aim}
- */
-function target(store, derived, p, radius) {
-  const { doc, selected } = store.getState();
-  const hit = hitPoint(doc.points, p.x, p.y, radius, selected);
-  if (hit >= 0) return { kind: 'point', index: hit };
-  const near = nearestOnCurve(derived(), p.x, p.y);
-  if (near && near.distance <= radius) return { kind: 'insert', near };
-  return { kind: 'append' };
-}
-
-/**
- * Does what a press aims at, inside the gesture already begun: selects, inserts or appends.
- * @param {import('../state/store.js').Store} store @param {Aim} aim @param {{x: number, y: number}} p
- * @returns {{ index: number, grab: { dx: number, dy: number } }} the point the drag moves, and
- *   where the pointer holds it
- */
-function press(store, aim, p) {
-  const { actions } = store;
-  if (aim.kind === 'point') {
-    const q = store.getState().doc.points[aim.index];
-    actions.select(aim.index);
-    return { index: aim.index, grab: { dx: q.x - p.x, dy: q.y - p.y } };
-  }
-  if (aim.kind === 'insert') {
-    actions.insertPoint(aim.near.segment + 1, aim.near.x, aim.near.y);
-    return { index: aim.near.segment + 1, grab: { dx: aim.near.x - p.x, dy: aim.near.y - p.y } };
-  }
-  actions.addPoint(p.x, p.y);
-  return { index: store.getState().doc.points.length - 1, grab: { dx: 0, dy: 0 } };
 }

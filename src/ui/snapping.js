@@ -20,9 +20,10 @@ export function createSnapping(store, camera) {
      * @param {number} index the point (−1: one about to be appended)
      * @param {boolean} adding it is being added (its direction from the previous point snaps)
      * @param {boolean} suspended Ctrl or Cmd is held
+     * @param {ReadonlySet<number>} [moving] points that move with it (not lined up with); index alone by default
      * @returns {{x: number, y: number}} world units
      */
-    place(p, index, adding, suspended) {
+    place(p, index, adding, suspended, moving) {
       const { view, doc } = store.getState();
       if (!view.snap || suspended) {
         store.actions.showGuides([]);
@@ -34,7 +35,7 @@ export function createSnapping(store, camera) {
       const snapped = snapPoint(p, {
         grid: view.showGrid ? gridStep(zoom) : null,
         from: adding && previous >= 0 ? points[previous] : null,
-        others: index < 0 ? points : points.filter((_, i) => i !== index),
+        others: index < 0 ? points : points.filter((_, i) => (moving ? !moving.has(i) : i !== index)),
         reach: SNAP_PX / zoom,
       });
       store.actions.showGuides(snapped.guides);

@@ -534,3 +534,118 @@ test.describe('numeric entry', () => {
     await expect(page.locator('#ctl-point-y')).toHaveValue(String(Math.round(before[0].y * 100) / 100));
   });
 });
+
+test.describe('several points at once', () => {
+  const SIX = [
+    { x: 100, y: 300 },
+    { x: 220, y: 150 },
+    { x: 340, y: 320 },
+    { x: 460, y: 160 },
+    { x: 580, y: 330 },
+    { x: 700, y: 170 },
+  ];
+
+  test('Shift+click selects several; dragging one moves them all, as one undo step', async ({ page }) => {
+    await openApp(page);
+    await set(page, { points: SIX });
+    for (const i of [1, 3]) {
+      const at = await toPage(page, SIX[i]);
+      await page.keyboard.down('Shift');
+      await page.mouse.click(at.x, at.y);
+      await page.keyboard.up('Shift');
+    }
+    expect((await state(page)).selected).toBe(3);
+    const from = await toPage(page, SIX[3]);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x + 30, from.y + 20, { steps: 4 });
+    await page.mouse.up();
+    const moved = (await state(page)).points;
+    expect(moved[1]).toEqual({ x: 250, y: 170 });
+    expect(moved[3]).toEqual({ x: 490, y: 180 });
+    expect(moved[2]).toEqual(SIX[2]);
+    await page.keyboard.press('Control+z');
+    expect((await state(page)).points).toEqual(SIX);
+  });
+
+  test('Shift+drag on empty canvas draws a box; arrows nudge and Delete removes the selection, one step each', async ({
+    page,
+  }) => {
+    await openApp(page);
+    await set(page, { points: SIX });
+    const a = await toPage(page, { x: 300, y: 100 });
+    const b = await toPage(page, { x: 620, y: 360 });
+    await page.keyboard.down('Shift');
+    await page.mouse.move(a.x, a.y);
+    await page.mouse.down();
+    await page.mouse.move(b.x, b.y, { steps: 5 });
+    await page.mouse.up();
+    await page.keyboard.up('Shift');
+    // The box added no point: it selected p₂, p₃ and p₄ (what the nudge below moves).
+    expect((await state(page)).points).toEqual(SIX);
+    await page.locator('#stage').focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.keyboard.press('ArrowDown');
+    const nudged = (await state(page)).points;
+    for (const i of [2, 3, 4]) expect(nudged[i]).toEqual({ x: SIX[i].x + 10, y: SIX[i].y + 1 });
+    expect(nudged[1]).toEqual(SIX[1]);
+    await page.keyboard.press('Delete');
+    expect((await state(page)).points).toEqual([SIX[0], SIX[1], SIX[5]]);
+    await page.keyboard.press('Control+z');
+    expect((await state(page)).points).toEqual(nudged);
+    // Ctrl+A then Escape.
+    await page.keyboard.press('Control+a');
+    await page.keyboard.press('Delete');
+    expect((await state(page)).points).toEqual([]);
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Escape');
+    await page.keyboard.press('Delete');
+    expect((await state(page)).points).toHaveLength(6);
+  });
+
+  test('copy in one tab, paste in another: the same JSON as the file export, inserted after the selection and visible', async ({
+    browser,
+  }) => {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    const one = await context.newPage();
+    await openApp(one);
+    await set(one, { points: SIX });
+    await one.locator('#stage').focus();
+    await one.keyboard.press(']');
+    await one.keyboard.press(']');
+    await one.keyboard.down('Shift');
+    const third = await toPage(one, SIX[2]);
+    await one.mouse.click(third.x, third.y);
+    await one.keyboard.up('Shift');
+    await one.keyboard.press('Control+c');
+    const copied = await one.evaluate(() => navigator.clipboard.readText());
+    const json = JSON.parse(copied);
+    expect(json).toMatchObject({ format: 'cardinal-path-studio', version: 4, points: [SIX[1], SIX[2]] });
+
+    const two = await context.newPage();
+    await openApp(two);
+    const before = (await state(two)).points;
+    await two.locator('#stage').focus();
+    await two.keyboard.press('Home');
+    await two.keyboard.press('Control+v');
+    await expect.poll(async () => (await state(two)).points.length).toBe(before.length + 2);
+    const after = await state(two);
+    expect(after.points[0]).toEqual(before[0]);
+    // Inserted after p₀, the selection, offset by 24 px on screen at 100 %.
+    expect(after.points[1]).toEqual({ x: SIX[1].x + 24, y: SIX[1].y + 24 });
+    expect(after.points[2]).toEqual({ x: SIX[2].x + 24, y: SIX[2].y + 24 });
+    expect(after.selected).toBe(2);
+    expect(after.selection).toEqual([1, 2]);
+    expect(await allOnScreen(two)).toBe(true);
+    await two.keyboard.press('Control+z');
+    expect((await state(two)).points).toEqual(before);
+    // Pasting something else is refused, saying so, and changes nothing.
+    await two.evaluate(() => navigator.clipboard.writeText('not points'));
+    await two.locator('#stage').focus();
+    await two.keyboard.press('Control+v');
+    await expect(two.locator('#status')).toContainText('not valid JSON');
+    expect((await state(two)).points).toEqual(before);
+    await context.close();
+  });
+});

@@ -54,7 +54,7 @@ describe.each(Object.entries(cases))('%s', (_, points) => {
     const doc = makeDoc(points, { tension, closed, ends, alpha });
     const view = { ...DEFAULT_VIEW, showSamples: true, showTangents: true, showHandles: true, showPhantoms: true, compare: true };
     let car = { ...createCar({ speed: 1000, loop: 'pingpong' }), playing: true };
-    const state = { doc, view, selected: 1, hoverSegment: 0, guides: [], car };
+    const state = { doc, view, selected: 1, hoverSegment: 0, guides: [], selection: [1], box: null, car };
     const derived = createDeriver()(/** @type {any} */ (state));
     for (let i = 0; i < 300; i++) {
       car = advance(car, 1 / 30, derived.path, { grain: doc.grain });
@@ -77,7 +77,16 @@ describe.each(Object.entries(cases))('%s', (_, points) => {
 describe('the car picture', () => {
   it('is drawn only once loaded, rotated about its centre', () => {
     const doc = makeDoc(cases.collinear);
-    const state = { doc, view: DEFAULT_VIEW, selected: -1, hoverSegment: -1, guides: [], car: createCar({ size: 48 }) };
+    const state = {
+      doc,
+      view: DEFAULT_VIEW,
+      selected: -1,
+      hoverSegment: -1,
+      guides: [],
+      selection: [],
+      box: null,
+      car: createCar({ size: 48 }),
+    };
     const derived = createDeriver()(/** @type {any} */ (state));
     const frame = (img) => ({ width: 800, height: 600, t: (k) => k, carImage: img });
     const loading = fakeContext();

@@ -21,6 +21,8 @@ function draw(view = {}, docSettings = {}, extra = {}) {
     selected: -1,
     hoverSegment: -1,
     guides: [],
+    selection: [],
+    box: null,
     ...extra,
   };
   const derived = createDeriver()(state);
@@ -72,6 +74,8 @@ describe('render', () => {
       selected: -1,
       hoverSegment: -1,
       guides: [],
+      selection: [],
+      box: null,
       car: { fraction: 0, direction: 1, heading: 0, size: 48 },
     };
     const ctx = fakeContext();
@@ -98,6 +102,8 @@ describe('render', () => {
       selected: -1,
       hoverSegment: -1,
       guides: [],
+      selection: [],
+      box: null,
     };
     const derived = createDeriver()(/** @type {any} */ (state));
     const ctx = fakeContext();
@@ -107,9 +113,9 @@ describe('render', () => {
   });
 
   it('rings the selected point and invites a click on an empty canvas', () => {
-    const { calls } = draw({}, {}, { selected: 2 });
+    const { calls } = draw({}, {}, { selected: 2, selection: [2] });
     expect(named(calls, 'arc').some((c) => c[1] === 200 && c[2] === 20 && c[3] === 10)).toBe(true);
-    const state = { doc: makeDoc([]), view: DEFAULT_VIEW, selected: -1, hoverSegment: -1, guides: [] };
+    const state = { doc: makeDoc([]), view: DEFAULT_VIEW, selected: -1, hoverSegment: -1, guides: [], selection: [], box: null };
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
     expect(named(ctx.calls, 'fillText')[0][1]).toBe('canvas.empty');
@@ -122,6 +128,8 @@ describe('render', () => {
       selected: -1,
       hoverSegment: -1,
       guides: [],
+      selection: [],
+      box: null,
     };
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
@@ -153,6 +161,8 @@ describe('render', () => {
       selected: 0,
       hoverSegment: 1,
       guides: [{ axis: 'x', value: 5, from: { x: 5, y: 5 }, to: { x: 5, y: 5 } }],
+      selection: [0, 1],
+      box: { minX: 5, minY: 5, maxX: 5, maxY: 5 },
     };
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
@@ -189,6 +199,8 @@ describe('dense markers', () => {
         selected: -1,
         hoverSegment: -1,
         guides: [],
+        selection: [],
+        box: null,
       };
       const ctx = fakeContext();
       render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), frame);
@@ -213,6 +225,8 @@ describe('the camera', () => {
       selected: 1,
       hoverSegment: -1,
       guides: [],
+      selection: [1],
+      box: null,
       ...extra,
     };
     const ctx = fakeContext();

@@ -1,0 +1,70 @@
+import { exportJson } from '../export/exportJson.js';
+import { importJson } from '../export/importJson.js';
+import { pointBounds, showsWhole } from '../view/camera.js';
+
+/** Pasted points land this far (CSS px on screen) down and right of the copies, so both show. */
+const PASTE_OFFSET = 24;
+/** Elements where copy and paste are the text's: the points are left alone there. */
+const TEXT = Object.freeze(['INPUT', 'TEXTAREA', 'SELECT']);
+
+/**
+ * Copy and paste of the selected points (Ctrl/Cmd+C, V) through the system clipboard, so they go
+ * between tabs: the clipboard holds the same JSON as the file export (the selected points, the
+ * curve's settings and the view), and pasting reads it as an import would, refusing anything
+ * else with a message and changing nothing. Pasted points go in after the selection, offset so
+ * they are seen (moved into view when they would not be), and become the selection; one undo step.
+ * @param {Document} page
+ * @param {object} deps
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {import('./viewCamera.js').ViewCamera} deps.camera
+ * @param {(error: unknown) => void} deps.refused says why a paste was refused
+ */
+export function attachClipboard(page, { store, camera, refused }) {
+  const inText = () => TEXT.includes(/** @type {HTMLElement | null} */ (page.activeElement)?.tagName ?? '');
+
+  page.addEventListener('copy', (e) => {
+    const { doc, view, selection } = store.getState();
+    if (inText() || selection.length === 0 || !e.clipboardData) return;
+    const points = selection.map((i) => doc.points[i]);
+    e.clipboardData.setData('text/plain', exportJson({ doc: { ...doc, points }, view }).text);
+    e.preventDefault();
+  });
+
+  page.addEventListener('paste', (e) => {
+    if (inText() || !e.clipboardData) return;
+    const text = e.clipboardData.getData('text/plain');
+    if (text === '') return;
+    e.preventDefault();
+    importJson(new Blob([text]))
+      .then(({ doc }) => paste(store, camera, doc.points))
+      .catch(refused);
+  });
+}
+
+/**
+ * Inserts copies of points after the selection (at the end when none), offset, in view.
+ * @param {import('../state/store.js').Store} store @param {import('./viewCamera.js').ViewCamera} camera
+ * @param {ReadonlyArray<import('../state/document.js').DocPoint>} points world units
+ */
+function paste(store, camera, points) {
+  if (points.length === 0) return;
+  const { selection, doc } = store.getState();
+  const zoom = camera.current().zoom;
+  let dx = PASTE_OFFSET / zoom;
+  let dy = PASTE_OFFSET / zoom;
+  const box = /** @type {import('../view/camera.js').Bounds} */ (pointBounds(points));
+  const moved = { minX: box.minX + dx, minY: box.minY + dy, maxX: box.maxX + dx, maxY: box.maxY + dy };
+  const size = { width: camera.visible().width * zoom, height: camera.visible().height * zoom };
+  if (!showsWhole(camera.current(), size, moved)) {
+    // From far away (another tab's view): centred on this view instead.
+    const c = camera.current();
+    dx = c.x - (box.minX + box.maxX) / 2;
+    dy = c.y - (box.minY + box.maxY) / 2;
+  }
+  const at = selection.length > 0 ? /** @type {number} */ (selection.at(-1)) + 1 : doc.points.length;
+  store.actions.insertPoints(
+    at,
+    points.map((p) => ({ ...p, x: p.x + dx, y: p.y + dy })),
+  );
+  camera.fitIfHidden();
+}
