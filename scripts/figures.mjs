@@ -66,6 +66,11 @@ try {
   await page.clock.runFor(50);
   await page.screenshot({ path: join(out, 'screenshot.png') });
   written.push('screenshot.png');
+  // The other figures are the canvas: the view's buttons in its corner are the page's, not the
+  // curve's. (Hidden through the CSSOM, which the page's Content-Security-Policy allows.)
+  await page.evaluate(() => {
+    /** @type {HTMLElement} */ (document.querySelector('.view-tools')).style.display = 'none';
+  });
 
   for (const tension of [0, 0.2, 0.5, 0.8, 1]) {
     await show({ tension });

@@ -24,10 +24,10 @@ export function strokeSamples(ctx, samples, lens) {
   const count = samples.length / 2;
   for (let first = 0; first + 1 < count; first += CHUNK) {
     const last = Math.min(count - 1, first + CHUNK);
-    worldPath(ctx, lens, () => {
+    worldPath(ctx, lens, (rx, ry) => {
       ctx.beginPath();
-      ctx.moveTo(samples[2 * first], samples[2 * first + 1]);
-      for (let i = first + 1; i <= last; i++) ctx.lineTo(samples[2 * i], samples[2 * i + 1]);
+      ctx.moveTo(samples[2 * first] - rx, samples[2 * first + 1] - ry);
+      for (let i = first + 1; i <= last; i++) ctx.lineTo(samples[2 * i] - rx, samples[2 * i + 1] - ry);
     });
     ctx.stroke();
   }
@@ -41,12 +41,12 @@ export function strokeBezier(ctx, b, closed, lens) {
   const segments = b.length / 8;
   for (let first = 0; first < segments; first += CHUNK) {
     const last = Math.min(segments, first + CHUNK);
-    worldPath(ctx, lens, () => {
+    worldPath(ctx, lens, (rx, ry) => {
       ctx.beginPath();
-      ctx.moveTo(b[8 * first], b[8 * first + 1]);
+      ctx.moveTo(b[8 * first] - rx, b[8 * first + 1] - ry);
       for (let k = first; k < last; k++) {
         const i = 8 * k;
-        ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+        ctx.bezierCurveTo(b[i + 2] - rx, b[i + 3] - ry, b[i + 4] - rx, b[i + 5] - ry, b[i + 6] - rx, b[i + 7] - ry);
       }
       if (closed && segments <= CHUNK) ctx.closePath();
     });
@@ -65,10 +65,10 @@ export function drawSegmentHighlight(ctx, b, k, lens) {
   ctx.strokeStyle = THEME.hover;
   ctx.lineWidth = THEME.curveWidth + 4;
   ctx.globalAlpha = 0.45;
-  worldPath(ctx, lens, () => {
+  worldPath(ctx, lens, (rx, ry) => {
     ctx.beginPath();
-    ctx.moveTo(b[i], b[i + 1]);
-    ctx.bezierCurveTo(b[i + 2], b[i + 3], b[i + 4], b[i + 5], b[i + 6], b[i + 7]);
+    ctx.moveTo(b[i] - rx, b[i + 1] - ry);
+    ctx.bezierCurveTo(b[i + 2] - rx, b[i + 3] - ry, b[i + 4] - rx, b[i + 5] - ry, b[i + 6] - rx, b[i + 7] - ry);
   });
   ctx.stroke();
   ctx.globalAlpha = 1;

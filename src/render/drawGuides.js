@@ -18,10 +18,10 @@ export function drawPolygon(ctx, points, closed, lens) {
   const n = points.length;
   const edges = closed && n >= 3 ? n : n - 1;
   for (let first = 0; first < edges; first += CHUNK) {
-    worldPath(ctx, lens, () => {
+    worldPath(ctx, lens, (rx, ry) => {
       ctx.beginPath();
-      ctx.moveTo(points[first].x, points[first].y);
-      for (let i = first + 1; i <= Math.min(edges, first + CHUNK); i++) ctx.lineTo(points[i % n].x, points[i % n].y);
+      ctx.moveTo(points[first].x - rx, points[first].y - ry);
+      for (let i = first + 1; i <= Math.min(edges, first + CHUNK); i++) ctx.lineTo(points[i % n].x - rx, points[i % n].y - ry);
     });
     ctx.stroke();
   }
@@ -82,13 +82,13 @@ export function drawHandles(ctx, b, lens) {
   ctx.strokeStyle = THEME.handle;
   ctx.fillStyle = THEME.handle;
   ctx.lineWidth = 1;
-  worldPath(ctx, lens, () => {
+  worldPath(ctx, lens, (rx, ry) => {
     ctx.beginPath();
     for (let i = 0; i < b.length; i += 8) {
-      ctx.moveTo(b[i], b[i + 1]);
-      ctx.lineTo(b[i + 2], b[i + 3]);
-      ctx.moveTo(b[i + 6], b[i + 7]);
-      ctx.lineTo(b[i + 4], b[i + 5]);
+      ctx.moveTo(b[i] - rx, b[i + 1] - ry);
+      ctx.lineTo(b[i + 2] - rx, b[i + 3] - ry);
+      ctx.moveTo(b[i + 6] - rx, b[i + 7] - ry);
+      ctx.lineTo(b[i + 4] - rx, b[i + 5] - ry);
     }
   });
   ctx.stroke();

@@ -116,7 +116,7 @@ const carSettings = (car) =>
   Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (car)[r.key]]));
 
 /** What the work needs of the camera. @param {import('./viewCamera.js').ViewCamera} camera */
-const pick = ({ visible, fitIfHidden }) => ({ visible, fitIfHidden });
+const pick = ({ unzoomed, fitIfHidden }) => ({ unzoomed, fitIfHidden });
 
 /**
  * What the panel's controls do: each a store action or a piece of work, refusals shown.

@@ -23,7 +23,7 @@ export function createAutoScroll({ win, size, pan, dragTo }) {
     const { dx, dy } = overshoot(pointer, size());
     if (dx === 0 && dy === 0) return;
     // The world moves against the pointer's direction: past the right edge, it flows left.
-    pan(-scrollStep(dx), -scrollStep(dy));
+    pan(0 - scrollStep(dx), 0 - scrollStep(dy));
     dragTo(clampToCanvas(pointer, size()));
     frame = win.requestAnimationFrame(step);
   };

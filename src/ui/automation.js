@@ -43,16 +43,21 @@ export function createAutomation({ store, work, links, car, camera }) {
      */
     setState(partial) {
       if (!partial || typeof partial !== 'object') throw new TypeError('setState expects an object');
-      const { view, car, camera: cam, ...docPart } = /** @type {Record<string, unknown>} */ (partial);
+      const { view: viewPart, car, camera: topCamera, ...docPart } = /** @type {Record<string, unknown>} */ (partial);
+      // A camera inside `view` is checked as strictly as one beside it (validateView would drop a bad one).
+      const { camera: viewCamera, ...view } = /** @type {Record<string, unknown>} */ (viewPart ?? {});
+      const cam = topCamera ?? viewCamera;
       const { playing, fraction, ...carSettings } = /** @type {Record<string, unknown>} */ (car ?? {});
       // Validate everything before changing anything.
       validateCarSettings(carSettings);
-      const nextCamera = cam === undefined ? null : checkCamera(cam);
+      // null (a view copied with no camera in it) leaves the view where it is.
+      const nextCamera = cam === undefined || cam === null ? null : checkCamera(cam);
       if (fraction !== undefined && (typeof fraction !== 'number' || !(fraction >= 0 && fraction <= 1))) {
         throw new Error(`car.fraction must be a number in [0, 1], got ${show(fraction)}`);
       }
       if (Object.keys(docPart).length > 0) store.actions.loadDoc({ ...store.getState().doc, ...docPart });
-      if (view && typeof view === 'object') store.actions.setView(validateView({ ...store.getState().view, ...view }));
+      if (viewPart && typeof viewPart === 'object')
+        store.actions.setView(validateView({ ...store.getState().view, ...view, camera: store.getState().view.camera }));
       if (nextCamera) store.actions.setCamera(nextCamera);
       if (Object.keys(carSettings).length > 0) store.actions.setCar(carSettings);
       if (fraction !== undefined) store.actions.scrubCar(/** @type {number} */ (fraction));

@@ -30,7 +30,7 @@ export const SAVE_INTERVAL = 300;
  *   shows another tab's newer work here (this tab had nothing unsaved)
  * @param {(conflict: Conflict) => void} deps.onConflict a save met another tab's newer save
  * @param {() => number} [deps.now] the clock, ms since 1970
- * @returns {{ saveNow: () => boolean, markChanged: () => void, tab: string }} saveNow: whether
+ * @returns {{ saveNow: () => boolean, markChanged: (viewOnly?: boolean) => void, tab: string }} saveNow: whether
  *   the work in this tab is now the saved work (false: storage failed)
  */
 export function startAutosave({ store, storage, recent, win, page, extra, onFailure, adopt, onConflict, now = Date.now }) {
@@ -39,6 +39,8 @@ export function startAutosave({ store, storage, recent, win, page, extra, onFail
   let timer = 0;
   let failing = false;
   let dirty = false;
+  /** Something other than the view moved since the last save: the work itself changed. */
+  let workDirty = false;
   let adopting = false;
   let changedAt = 0;
 
@@ -49,8 +51,10 @@ export function startAutosave({ store, storage, recent, win, page, extra, onFail
     const result = storage.save(doc, view, extra(), meta);
     if (!result.ok && !failing) onFailure(result.code);
     failing = !result.ok;
-    if (result.ok) seen = meta.revision;
-    else dirty = true;
+    if (result.ok) {
+      seen = meta.revision;
+      workDirty = false;
+    } else dirty = true;
     return result.ok;
   }
 
@@ -61,6 +65,12 @@ export function startAutosave({ store, storage, recent, win, page, extra, onFail
     dirty = false;
     const stored = storage.meta();
     if (stored.revision === seen || stored.tab === tab) return write(stored.revision);
+    // Only this tab's view moved (a pan, a zoom): another tab's save is newer work, and a view is
+    // no reason to overwrite it or to count a conflict. This tab shows theirs at its own view.
+    if (!workDirty) {
+      follow(stored.revision);
+      return true;
+    }
     // Another tab saved since this one last did, and both changed: nobody's work is dropped.
     const theirs = storage.load();
     const { doc, view } = store.getState();
@@ -80,6 +90,14 @@ export function startAutosave({ store, storage, recent, win, page, extra, onFail
     return ok;
   }
 
+  /** Shows the saved work of revision `revision` (another tab's) here, when it reads. @param {number} revision */
+  function follow(revision) {
+    const theirs = storage.load();
+    if (theirs.status !== 'ok') return;
+    seen = revision;
+    show(theirs.doc, theirs.view);
+  }
+
   /** Shows another tab's work here without counting it as this tab's change. @param {import('../state/document.js').Doc} doc @param {import('../state/document.js').View} view */
   function show(doc, view) {
     adopting = true;
@@ -90,27 +108,35 @@ export function startAutosave({ store, storage, recent, win, page, extra, onFail
     }
   }
 
-  const markChanged = () => {
+  /** @param {boolean} [viewOnly] only the camera moved: saved, but not an edit to weigh against another tab's */
+  const markChanged = (viewOnly = false) => {
     dirty = true;
-    changedAt = now();
+    if (!viewOnly) {
+      workDirty = true;
+      changedAt = now();
+    }
     if (!timer) timer = win.setTimeout(saveNow, SAVE_INTERVAL);
   };
   store.subscribe((_, change) => {
-    // The car's motion and the selection are not work to keep; its settings are.
-    if (!adopting && change.kind !== 'ui' && change.kind !== 'car') markChanged();
+    // The car's motion and the selection are not work to keep; its settings are, and the view.
+    if (!adopting && change.kind !== 'ui' && change.kind !== 'car') markChanged(change.kind === 'camera');
   });
+  saveOnLeaving(win, page, saveNow);
+  win.addEventListener('storage', (e) => {
+    if (e.key !== META_KEY || e.newValue === null || workDirty) return;
+    const stored = storage.meta();
+    if (stored.revision !== seen) follow(stored.revision);
+  });
+  return { saveNow, markChanged, tab };
+}
+
+/**
+ * Leaving the page or hiding it (a tab switch, a phone's home button) saves at once.
+ * @param {Window} win @param {Document} page @param {() => void} saveNow
+ */
+function saveOnLeaving(win, page, saveNow) {
   win.addEventListener('pagehide', saveNow);
   page.addEventListener('visibilitychange', () => {
     if (page.visibilityState === 'hidden') saveNow();
   });
-  win.addEventListener('storage', (e) => {
-    if (e.key !== META_KEY || e.newValue === null || dirty) return;
-    const stored = storage.meta();
-    if (stored.revision === seen) return;
-    const theirs = storage.load();
-    if (theirs.status !== 'ok') return;
-    seen = stored.revision;
-    show(theirs.doc, theirs.view);
-  });
-  return { saveNow, markChanged, tab };
 }

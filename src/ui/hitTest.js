@@ -1,13 +1,13 @@
 import { pointOnSegment } from '../spline/index.js';
 
-/** Hit radius in CSS px: the visible handle (plus a little) for a mouse or pen, a fingertip for touch. */
+/** Hit radius in CSS px on screen: the visible handle (plus a little) for a mouse or pen, a fingertip for touch. The pointer tool divides it by the zoom. */
 export const HIT_RADIUS = Object.freeze({ mouse: 9, pen: 9, touch: 22 });
 
 /**
  * The control point under (x, y): the nearest within `radius`, except that the selected point
  * wins whenever it is within reach (so a selected point can always be grabbed again).
  * @param {ReadonlyArray<{x: number, y: number}>} points
- * @param {number} x CSS px @param {number} y CSS px @param {number} radius CSS px
+ * @param {number} x @param {number} y @param {number} radius world units (any one unit for all three)
  * @param {number} selected index, −1 for none
  * @returns {number} index, −1 when none is in reach
  */
@@ -33,7 +33,7 @@ export function hitPoint(points, x, y, radius, selected = -1) {
  * The nearest place on the curve to (x, y): first the nearest chord of the sample polyline,
  * then a golden-section search on the exact segment around it.
  * @param {import('../state/derive.js').Derived} derived
- * @param {number} x @param {number} y CSS px
+ * @param {number} x @param {number} y world units
  * @returns {{ segment: number, u: number, x: number, y: number, distance: number } | null}
  *   null when the curve has no segment
  */

@@ -22,7 +22,8 @@ const DOUBLE_CLICK_MS = 600;
  * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
  * @param {() => { width: number, height: number }} deps.bounds the canvas's size, CSS px
  * @param {import('./viewCamera.js').ViewCamera} deps.camera
- * @param {{ takes: (e: PointerEvent) => boolean }} deps.gestures presses that pan or zoom, not edit
+ * @param {{ takes: (e: PointerEvent) => boolean, hand: () => boolean, busy: () => boolean }} deps.gestures
+ *   presses that pan or zoom, not edit; whether the hand is on; whether a pan or pinch is under way
  * @param {(error: unknown) => void} deps.notify shows a refused edit (limits)
  * @param {Pick<Window, 'requestAnimationFrame' | 'cancelAnimationFrame'>} deps.win for the auto-scroll
  * @returns {{ dragging: () => boolean, cancelDrag: () => void }} cancelDrag: the drag's edit is undone
@@ -58,7 +59,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     }
     if (e.button !== 0 || drag || gestures.takes(e)) return;
     canvas.focus({ preventScroll: true });
-    free = e.ctrlKey || e.metaKey;
+    free = freeOf(e);
     const s = toCanvas(e);
     const p = camera.toWorld(s);
     const aim = target(store, derived, p, worldRadius(e.pointerType, camera));
@@ -79,14 +80,16 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     const s = toCanvas(e);
     if (drag && e.pointerId === drag.id) {
       const start = performance.now();
-      free = e.ctrlKey || e.metaKey;
+      free = freeOf(e);
       // Pointer capture follows the pointer off the canvas (under the panel, off the window): the
       // point stays at the edge and the view scrolls along, so it is never dropped out of reach.
       scroll.follow(s);
       performance.measure('cps:drag-input', { start, end: performance.now() });
     }
   });
-  attachHover(canvas, { store, derived, camera, toCanvas, idle: (e) => !drag && !gestures.takes(e) });
+  // With the hand on, or while the view pans or pinches, nothing on the canvas is an edit.
+  const idle = () => !drag && !gestures.hand() && !gestures.busy();
+  attachHover(canvas, { store, derived, camera, toCanvas, idle });
 
   /**
    * Ends the drag: a box selects what it holds, an edit ends as one step; cancelled (a pinch, a
@@ -110,7 +113,8 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   };
   /** @param {PointerEvent} e */
   const end = (e) => {
-    touches.delete(e.pointerId);
+    // A finger stays down when only its capture is lost (cancelDrag releases it for a pinch).
+    if (e.type !== 'lostpointercapture') touches.delete(e.pointerId);
     if (drag && e.pointerId === drag.id) stop(false, toCanvas(e));
   };
   for (const type of /** @type {const} */ (['pointerup', 'pointercancel', 'lostpointercapture']))
@@ -119,7 +123,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   attachRemoveTool(
     canvas,
     store,
-    (e) => ({ at: camera.toWorld(toCanvas(e)), radius: worldRadius('mouse', camera) }),
+    (e) => (idle() ? { at: camera.toWorld(toCanvas(e)), radius: worldRadius('mouse', camera) } : null),
     (index, time) => index >= 0 && index === added.index && time - added.time < DOUBLE_CLICK_MS,
   );
 
@@ -134,18 +138,21 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
  * @param {() => import('../state/derive.js').Derived} deps.derived
  * @param {import('./viewCamera.js').ViewCamera} deps.camera
  * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
- * @param {(e: PointerEvent) => boolean} deps.idle no drag, pan or pinch is under way
+ * @param {() => boolean} deps.idle no drag, pan or pinch is under way, and the hand is off
  */
 function attachHover(canvas, { store, derived, camera, toCanvas, idle }) {
   canvas.addEventListener('pointermove', (e) => {
-    if (e.pointerType === 'touch' || !idle(e)) return;
+    if (e.pointerType === 'touch' || !idle()) return;
     const aim = target(store, derived, camera.toWorld(toCanvas(e)), worldRadius(e.pointerType, camera));
     store.actions.hover(aim.kind === 'insert' ? aim.near.segment : -1);
   });
-  canvas.addEventListener('pointerleave', (e) => {
-    if (idle(e)) store.actions.hover(-1);
-  });
+  canvas.addEventListener('pointerleave', () => store.actions.hover(-1));
 }
+
+/** Ctrl or Cmd suspends snapping; on a Mac only Cmd, where Ctrl+click is the context menu. */
+const MAC = typeof navigator !== 'undefined' && /Mac|iPhone|iPad/.test(navigator.platform);
+/** @param {PointerEvent} e */
+const freeOf = (e) => e.metaKey || (e.ctrlKey && !MAC);
 
 /**
  * Counts a touch down; true when it is the second finger on the canvas (a pinch begins).
@@ -172,15 +179,17 @@ function capture(canvas, id) {
  * point (its first click's), as one step: it does not also delete the point it has just made.
  * @param {HTMLCanvasElement} canvas
  * @param {import('../state/store.js').Store} store
- * @param {(e: MouseEvent) => { at: {x: number, y: number}, radius: number }} aimOf where a click is
- *   and how near it must be, world units
+ * @param {(e: MouseEvent) => { at: {x: number, y: number}, radius: number } | null} aimOf where a
+ *   click is and how near it must be, world units; null while clicks do not edit (the hand is on)
  * @param {(index: number, time: number) => boolean} justAdded whether point `index` was added by
  *   the press that began this double-click (event time `time`, ms)
  */
 function attachRemoveTool(canvas, store, aimOf, justAdded) {
   /** @param {MouseEvent} e */
   const hitAt = (e) => {
-    const { at, radius } = aimOf(e);
+    const aim = aimOf(e);
+    if (!aim) return -1;
+    const { at, radius } = aim;
     const { doc, selected } = store.getState();
     return hitPoint(doc.points, at.x, at.y, radius, selected);
   };

@@ -35,7 +35,8 @@ export function createSnapping(store, camera) {
       const snapped = snapPoint(p, {
         grid: view.showGrid ? gridStep(zoom) : null,
         from: adding && previous >= 0 ? points[previous] : null,
-        others: index < 0 ? points : points.filter((_, i) => (moving ? !moving.has(i) : i !== index)),
+        others: points,
+        skip: moving ?? new Set([index]),
         reach: SNAP_PX / zoom,
       });
       store.actions.showGuides(snapped.guides);

@@ -9,6 +9,7 @@ import {
   toScreen,
   toWorld,
   visibleWorld,
+  ZOOM,
   zoomAbout,
 } from '../view/camera.js';
 
@@ -35,10 +36,13 @@ export function createViewCamera({ store, size, derived }) {
   /** @param {import('../view/camera.js').Camera} c */
   const set = (c) => store.actions.setCamera(keepInLimits(c));
 
-  /** The box holding the points and the curve, world units; null without points. */
+  /**
+   * The box holding the points and the curve (its samples: the Bézier handles would make it too
+   * big), world units; null without points.
+   */
   function extent() {
     const { points } = store.getState().doc;
-    return growBounds(pointBounds(points), derived().bezier);
+    return growBounds(pointBounds(points), derived().samples);
   }
 
   const camera = {
@@ -53,19 +57,30 @@ export function createViewCamera({ store, size, derived }) {
     zoomAt: (at, factor) => set(zoomAbout(current(), size(), at, factor)),
     /** Zooms about the canvas's centre. @param {number} factor > 0 */
     zoomBy: (factor) => camera.zoomAt({ x: size().width / 2, y: size().height / 2 }, factor),
-    /** Back to 1×, about the centre. */
-    resetZoom: () => camera.zoomBy(1 / current().zoom),
+    /** Back to exactly 1×, about the centre (z · (1/z) is not always 1 in floating point). */
+    resetZoom: () => set({ ...current(), zoom: 1 }),
     /** Moves the world with a drag of (dx, dy) CSS px. @param {number} dx @param {number} dy */
     panBy: (dx, dy) => set(panBy(current(), dx, dy)),
-    /** Shows the whole path, centred (a new canvas's camera when there is none). */
+    /**
+     * Fit (F, the button): the whole path, centred, as large as it goes; a lone point is centred
+     * at the zoom there is; no point at all gives a new canvas's view.
+     */
     fit() {
       const box = extent();
-      set(box ? fitCamera(box, size(), FIT_MARGIN) : identityCamera(size()));
+      if (!box) set(identityCamera(size()));
+      else if (box.minX === box.maxX && box.minY === box.maxY) set({ x: box.minX, y: box.minY, zoom: current().zoom });
+      else set(fitCamera(box, size(), FIT_MARGIN, ZOOM.max));
     },
-    /** Fits when the path would not be whole on screen; otherwise leaves the view alone. */
+    /** Fits, at most at 1×, when the path would not be whole on screen; otherwise leaves the view alone. */
     fitIfHidden() {
       const box = extent();
-      if (box && !showsWhole(current(), size(), box, WHOLE_MARGIN)) camera.fit();
+      if (box && !showsWhole(current(), size(), box, WHOLE_MARGIN)) set(fitCamera(box, size(), FIT_MARGIN));
+    },
+    /** The canvas's size at 1×, centred where the view is: where an example is laid out. */
+    unzoomed() {
+      const { width, height } = size();
+      const c = current();
+      return { x: c.x - width / 2, y: c.y - height / 2, width, height };
     },
     /**
      * The first view, once the canvas has a size: the saved camera when the work was saved on a

@@ -2,8 +2,11 @@
 const WHEEL_RATE = 0.002;
 /** Trackpad pinch (Ctrl+wheel in Chrome and Firefox) sends small deltas: a faster rate. */
 const PINCH_RATE = 0.01;
-/** A wheel "line" and "page" in px (deltaMode 1 and 2). */
+/** A wheel "line" in px (deltaMode 1), and a "page" (deltaMode 2) as a few lines. */
 const LINE_PX = 16;
+const PAGE_PX = 400;
+/** One wheel event zooms by at most e^0.5 ≈ 1.65: a mouse notch with Ctrl held must not jump 2.7×. */
+const MAX_STEP = 0.5;
 
 /**
  * Moving the view with the habits people have: the wheel and a trackpad pinch zoom about the
@@ -37,6 +40,7 @@ export function attachViewGestures(canvas, { camera, toCanvas, onHand = () => {}
         // Two fingers: a pinch, which pans too; a one-finger hand pan gives way to it.
         pinch = pinchOf(touches);
         for (const id of touches.keys()) panning.delete(id);
+        if (panning.size === 0) canvas.classList.remove('panning');
         return;
       }
     }
@@ -71,15 +75,21 @@ export function attachViewGestures(canvas, { camera, toCanvas, onHand = () => {}
     }
   });
 
-  /** @param {PointerEvent} e */
+  /** A pointer went up or away: its pan ends, and a finger lifted ends the pinch. @param {PointerEvent} e */
   const end = (e) => {
     touches.delete(e.pointerId);
     if (touches.size < 2) pinch = null;
+    endPan(e);
+  };
+  /** @param {PointerEvent} e */
+  const endPan = (e) => {
     if (panning.delete(e.pointerId) && panning.size === 0) canvas.classList.remove('panning');
   };
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
-  canvas.addEventListener('lostpointercapture', end);
+  // Lost capture ends a pan but not a finger: the editor releases the first finger's capture
+  // when the second lands, and the pinch goes on with both.
+  canvas.addEventListener('lostpointercapture', endPan);
   // The middle button's auto-scroll and paste (Linux) would fight the pan.
   canvas.addEventListener('auxclick', (e) => {
     if (e.button === 1) e.preventDefault();
@@ -121,10 +131,11 @@ export function attachViewGestures(canvas, { camera, toCanvas, onHand = () => {}
  */
 function onWheel(e, camera, toCanvas) {
   e.preventDefault();
-  const px = e.deltaMode === 1 ? LINE_PX : e.deltaMode === 2 ? 400 : 1;
+  const px = e.deltaMode === 1 ? LINE_PX : e.deltaMode === 2 ? PAGE_PX : 1;
   const delta = e.deltaY * px;
   if (delta === 0) return;
-  camera.zoomAt(toCanvas(e), Math.exp(-delta * (e.ctrlKey ? PINCH_RATE : WHEEL_RATE)));
+  const step = Math.max(-MAX_STEP, Math.min(MAX_STEP, -delta * (e.ctrlKey ? PINCH_RATE : WHEEL_RATE)));
+  camera.zoomAt(toCanvas(e), Math.exp(step));
 }
 
 /** The two touches' midpoint and distance. @param {Map<number, {x: number, y: number}>} touches */

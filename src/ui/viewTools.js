@@ -12,7 +12,8 @@ import { ZOOM_STEP } from './viewCamera.js';
  * @param {{ toggleHand: () => void, hand: () => boolean }} deps.gestures
  */
 export function createViewTools(host, { store, camera, gestures }) {
-  const bar = h('div', { class: 'view-tools', role: 'toolbar' });
+  // A labelled group, not a toolbar: a toolbar promises arrow-key movement between its buttons.
+  const bar = h('div', { class: 'view-tools', role: 'group' });
   host.append(bar);
   /** @type {(key: string, vars?: Record<string, string | number>) => string} */
   let t = (k) => k;
@@ -41,9 +42,9 @@ export function createViewTools(host, { store, camera, gestures }) {
     handButton?.setAttribute('aria-pressed', String(gestures.hand()));
   }
 
-  store.subscribe((_, change) => {
-    if (change.kind === 'camera') update();
-  });
+  // Every change: a camera also arrives with a whole view (a Recent entry, an import); update
+  // only writes what differs.
+  store.subscribe(() => update());
 
   return {
     /** Builds the buttons in a language. @param {(key: string, vars?: Record<string, string | number>) => string} translate */

@@ -27,8 +27,8 @@ export function exampleDoc(name, { x = 0, y = 0, width, height }) {
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
  * @param {(text: string) => void} deps.notify
  * @param {() => void} deps.onRecentChange the Recent list changed (redraw its panel)
- * @param {() => { x: number, y: number, width: number, height: number }} deps.visible the world
- *   on screen, where an example is laid out
+ * @param {() => { x: number, y: number, width: number, height: number }} deps.unzoomed where an
+ *   example is laid out: the canvas's size at 1×, centred on the view (world units)
  * @param {() => void} deps.fitIfHidden fits the view to the path when it is not whole on screen
  *   (after a link, an example, an import or a Recent entry replaced the work)
  * @param {(ms: number) => string} [deps.recentDate] a Recent entry's date, for the message that reopening it shows
@@ -39,7 +39,7 @@ export function createWork({
   t,
   notify,
   onRecentChange,
-  visible,
+  unzoomed,
   fitIfHidden,
   recentDate = (ms) => new Date(ms).toLocaleString(),
 }) {
@@ -99,7 +99,7 @@ export function createWork({
     },
     /** Replaces the points with an example's, keeping the other settings. @param {string} name */
     loadExample(name) {
-      const next = exampleDoc(name, visible());
+      const next = exampleDoc(name, unzoomed());
       replace(validateDoc({ ...store.getState().doc, points: next.points, closed: next.closed }), 'example');
     },
     /**
@@ -108,10 +108,13 @@ export function createWork({
      * @param {import('../state/document.js').View} view
      */
     adopt(doc, view) {
-      actions.loadDoc(doc);
+      // The same work (the other tab only moved its view, or saved what this one shows) is no
+      // replacement: no undo step, the redo steps and the selection stay.
+      const same = sameDoc(doc, store.getState().doc);
+      if (!same) actions.loadDoc(doc);
       // This window's view stays its own: the other tab's camera was for its window.
       actions.setView({ ...view, camera: store.getState().view.camera });
-      notify(t('status.adopted'));
+      if (!same) notify(t('status.adopted'));
     },
     /**
      * A save met another tab's newer save: the page says which work is current; the other one

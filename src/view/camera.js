@@ -79,16 +79,18 @@ export function pointBounds(points) {
 
 /**
  * The camera that shows `bounds` whole and centred, `margin` screen px from the edges, at the
- * largest zoom that does (never above 1× for a small path: a lone point is not blown up).
+ * largest zoom that does, up to `maxZoom` (1 by default: a path brought in is shown at most at
+ * its natural size; Fit on demand passes ZOOM.max). A box with no extent keeps maxZoom.
  * @param {Bounds} bounds @param {Size} size @param {number} [margin] CSS px, ≥ 0
+ * @param {number} [maxZoom] the largest zoom to choose
  * @returns {Camera}
  */
-export function fitCamera(bounds, size, margin = 40) {
+export function fitCamera(bounds, size, margin = 40, maxZoom = 1) {
   const w = Math.max(1, size.width - 2 * margin);
   const h = Math.max(1, size.height - 2 * margin);
   const spanX = bounds.maxX - bounds.minX;
   const spanY = bounds.maxY - bounds.minY;
-  const zoom = clampZoom(Math.min(1, spanX > 0 ? w / spanX : Infinity, spanY > 0 ? h / spanY : Infinity));
+  const zoom = clampZoom(Math.min(maxZoom, spanX > 0 ? w / spanX : Infinity, spanY > 0 ? h / spanY : Infinity));
   return { x: (bounds.minX + bounds.maxX) / 2, y: (bounds.minY + bounds.maxY) / 2, zoom };
 }
 

@@ -14,7 +14,8 @@
  * @typedef {'none' | 'grid' | 'angle' | 'align' | 'grid+align'} SnapKind which rules set the
  *   coordinates: 'grid+align' means one axis from a point, the other from the grid
  * @typedef {{ grid: number | null, from: Point | null, others: ReadonlyArray<Point>, reach: number,
- *   angleStep?: number }} SnapContext
+ *   angleStep?: number, skip?: ReadonlySet<number> }} SnapContext skip: indices of `others` not
+ *   to align with (the points being dragged), so a caller need not copy a long list on every move
  * @typedef {{ x: number, y: number, guides: Guide[], kind: SnapKind }} Snapped
  */
 
@@ -77,13 +78,13 @@ export function snapAlign(p, others, reach) {
  * @returns {Snapped}
  */
 export function snapPoint(p, context) {
-  const { grid, from, others, reach } = context;
+  const { grid, from, others, reach, skip } = context;
   if (from) {
     const a = angleSnap(p, from, context.angleStep ?? DEFAULT_ANGLE_STEP);
     return a ? { x: a.x, y: a.y, guides: [], kind: 'angle' } : { x: p.x, y: p.y, guides: [], kind: 'none' };
   }
-  const ix = nearestOnAxis(p, others, reach, 'x');
-  const iy = nearestOnAxis(p, others, reach, 'y');
+  const ix = nearestOnAxis(p, others, reach, 'x', skip);
+  const iy = nearestOnAxis(p, others, reach, 'y', skip);
   const gridOn = grid != null && positive(grid);
   const g = gridOn ? snapToGrid(p, grid) : p;
   const x = ix < 0 ? g.x : others[ix].x;
@@ -134,13 +135,15 @@ function unitAt(deg) {
 /**
  * The index of the other point nearest p on one axis, within reach; the lower index on a tie.
  * @param {Point} p @param {ReadonlyArray<Point>} others @param {number} reach
- * @param {'x' | 'y'} axis @returns {number} -1 for none
+ * @param {'x' | 'y'} axis @param {ReadonlySet<number>} [skip] indices to pass over
+ * @returns {number} -1 for none
  */
-function nearestOnAxis(p, others, reach, axis) {
+function nearestOnAxis(p, others, reach, axis, skip) {
   if (!(reach > 0) || !others) return -1;
   let best = -1;
   let bestD = Infinity;
   for (let i = 0; i < others.length; i++) {
+    if (skip?.has(i)) continue;
     const o = others[i];
     const d = Math.abs(o[axis] - p[axis]);
     // A point with a non-finite coordinate would put NaN in a guide; strict <: an equal

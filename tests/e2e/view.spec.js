@@ -62,7 +62,9 @@ test.describe('zoom', () => {
     const back2 = await toScreen(page, under2);
     expect(Math.abs(back2.x - at2.x)).toBeLessThanOrEqual(1);
     expect(Math.abs(back2.y - at2.y)).toBeLessThanOrEqual(1);
-    await expect(page.locator('[data-action="view.zoomReset"]')).toHaveText(/%$/);
+    await nextFrame(page);
+    const percent = Math.round((await camera(page)).zoom * 100);
+    await expect(page.locator('[data-action="view.zoomReset"]')).toHaveText(`${percent} %`);
     expect((await state(page)).canUndo).toBe(false);
   });
 
@@ -211,18 +213,58 @@ test.describe('fit', () => {
     expect(await allOnScreen(page)).toBe(false);
     await page.click('[data-action="view.fit"]');
     expect(await allOnScreen(page, 30)).toBe(true);
-    // Fit is a view change, not an edit: Undo undoes the points, not the fit.
-    expect(await page.evaluate(() => /** @type {any} */ (window).cardinal.fit())).toBeUndefined();
+    // Fit is a view change, not an edit: Undo undoes the points and leaves the view alone.
+    const fitted = await camera(page);
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.undo());
+    expect((await state(page)).points).not.toEqual(FAR);
+    expect(await camera(page)).toEqual(fitted);
+    // On demand, Fit also zooms in: a small path fills the view.
+    await set(page, {
+      points: [
+        { x: 10, y: 10 },
+        { x: 30, y: 20 },
+      ],
+    });
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.fit());
+    expect((await camera(page)).zoom).toBeGreaterThan(10);
+    expect(await allOnScreen(page, 30)).toBe(true);
   });
 
-  test('loading an example while zoomed in lays it out in the view', async ({ page }) => {
+  test('an example loaded far away and zoomed in is laid out where the view is, at its natural size, and shown whole', async ({
+    page,
+  }) => {
     await openApp(page);
     await set(page, { camera: { x: 5000, y: -3000, zoom: 4 } });
     await page.selectOption('#ctl-example', 'loop');
     await page.click('[data-action="example.load"]');
     await nextFrame(page);
     expect(await allOnScreen(page)).toBe(true);
-    expect((await camera(page)).zoom).toBe(4);
+    const c = await camera(page);
+    expect(c.zoom).toBeLessThanOrEqual(1);
+    expect(Math.abs(c.x - 5000)).toBeLessThan(200);
+    expect(Math.abs(c.y + 3000)).toBeLessThan(200);
+    // At 100 % it is laid out to fill the view, as on a fresh page.
+    await page.keyboard.press('0');
+    await page.evaluate(() => /** @type {any} */ (window).cardinal.loadExample('road'));
+    expect((await camera(page)).zoom).toBe(1);
+    expect(await allOnScreen(page)).toBe(true);
+  });
+
+  test('the zoom shown follows a camera that comes with a view (setState, Recent, an import)', async ({ page }) => {
+    await openApp(page);
+    await set(page, { view: { camera: { x: 1, y: 2, zoom: 2.5 } } });
+    await nextFrame(page);
+    await expect(page.locator('[data-action="view.zoomReset"]')).toHaveText('250 %');
+    const error = await page.evaluate(() => {
+      try {
+        /** @type {any} */ (window).cardinal.setState({ view: { camera: { x: 1, y: 2, zoom: 900 } } });
+        return '';
+      } catch (e) {
+        return String(/** @type {Error} */ (e).message);
+      }
+    });
+    expect(error).toBe('camera.zoom must be in [0.05, 50], got 900');
+    expect((await camera(page)).zoom).toBe(2.5);
   });
 
   test('importing a file and opening a share link fit a path that would not be whole', async ({ page }) => {
@@ -367,10 +409,12 @@ test('a point dragged past the canvas edge scrolls the view along and stays on s
   expect(shown.x).toBeLessThanOrEqual(box.width + 1);
   expect(shown.y).toBeLessThanOrEqual(box.height + 1);
   await page.mouse.up();
+  const released = await state(page);
   await page.clock.runFor(500);
   const after = await state(page);
-  expect(after.camera).toEqual((await state(page)).camera);
-  expect(after.points[3]).toEqual(during.points[3]);
+  // Released, the view stops scrolling and the point stays where it was dropped.
+  expect(after.camera).toEqual(released.camera);
+  expect(after.points[3]).toEqual(released.points[3]);
   // The whole drag, scroll and all, is one undo step.
   await page.keyboard.press('Control+z');
   expect((await state(page)).points).toEqual(before.points);
@@ -386,8 +430,11 @@ test('two fingers pinch about their midpoint and pan with it (CDP touch), adding
   /** @param {string} type @param {{x: number, y: number, id: number}[]} points canvas CSS px */
   const touch = (type, points) =>
     cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p) => ({ ...p, x: box.x + p.x, y: box.y + p.y })) });
+  // The first finger lands on empty canvas and moves a little (an edit begins), then the second.
+  await touch('touchStart', [{ x: 340, y: 300, id: 1 }]);
+  await touch('touchMove', [{ x: 350, y: 300, id: 1 }]);
+  await nextFrame(page);
   const under = await toWorld(page, { x: 400, y: 300 });
-  await touch('touchStart', [{ x: 350, y: 300, id: 1 }]);
   await touch('touchStart', [
     { x: 350, y: 300, id: 1 },
     { x: 450, y: 300, id: 2 },
@@ -648,4 +695,29 @@ test.describe('several points at once', () => {
     expect((await state(two)).points).toEqual(before);
     await context.close();
   });
+});
+
+test('with the hand on, a double-click or right-click deletes nothing and the curve is not highlighted', async ({ page }) => {
+  await openApp(page);
+  const before = (await state(page)).points;
+  await page.click('[data-action="view.hand"]');
+  const at = await toPage(page, before[2]);
+  await page.mouse.dblclick(at.x, at.y);
+  await page.mouse.click(at.x, at.y, { button: 'right' });
+  expect((await state(page)).points).toEqual(before);
+  // The middle of segment 1, on the curve: highlighted without the hand, not with it.
+  const mid = await page.evaluate(async () => {
+    const { createDeriver } = await import('/src/state/derive.js');
+    const { makeDoc } = await import('/src/state/document.js');
+    const { pointOnSegment } = await import('/src/spline/index.js');
+    const s = /** @type {any} */ (window).cardinal.getState();
+    const d = createDeriver()({ doc: makeDoc(s.points), view: { compare: false }, selected: -1, hoverSegment: -1 });
+    return pointOnSegment(d.spline.coeffs, 1, 0.5);
+  });
+  const m = await toPage(page, mid);
+  await page.mouse.move(m.x, m.y);
+  expect((await state(page)).hoverSegment).toBe(-1);
+  await page.click('[data-action="view.hand"]');
+  await page.mouse.move(m.x + 1, m.y);
+  expect((await state(page)).hoverSegment).toBe(1);
 });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { exportSvg } from '../../src/export/exportSvg.js';
+import { THEME } from '../../src/render/theme.js';
 import { makeDoc } from '../../src/state/document.js';
 
 const points = [
@@ -62,5 +63,22 @@ describe('exportSvg', () => {
     const one = exportSvg({ doc: makeDoc([{ x: 5, y: 5 }]), width: 100, height: 100 }).text;
     expect(paths(one)).toEqual(['M5,5']);
     expect(one.match(/<circle /g)).toHaveLength(1);
+  });
+});
+
+describe('exportSvg and the camera', () => {
+  it('shows what the canvas shows: the viewBox is the world on screen, line and points keep their size', () => {
+    const far = [
+      { x: -2000, y: 100 },
+      { x: 3000, y: 900 },
+    ];
+    const camera = { x: 500, y: 500, zoom: 0.1 };
+    const { text } = exportSvg({ doc: makeDoc(far), view: { camera }, width: 400, height: 300 });
+    // 400 × 300 px at 0.1× is 4000 × 3000 units around (500, 500).
+    expect(text).toContain('width="400" height="300" viewBox="-1500 -1000 4000 3000"');
+    expect(text).toContain('vector-effect="non-scaling-stroke"');
+    expect(text).toContain(`r="${THEME.pointRadius / 0.1}"`);
+    const plain = exportSvg({ doc: makeDoc(far), width: 400, height: 300 }).text;
+    expect(plain).toContain('viewBox="0 0 400 300"');
   });
 });

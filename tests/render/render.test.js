@@ -239,8 +239,10 @@ describe('the camera', () => {
 
   it('builds the curve under the world transform and strokes it at its own width on screen', () => {
     const calls = drawAt();
-    // screen = world · 2 + (200 − 150·2, 150 − 100·2) = world · 2 + (−100, −50)
-    expect(named(calls, 'transform')[0]).toEqual(['transform', 2, 0, 0, 2, -100, -50]);
+    // screen = (world − centre) · 2 + canvas centre: paths are built relative to the camera's
+    // centre (150, 100), small numbers wherever the view is, and moved to the canvas's (200, 150).
+    expect(named(calls, 'transform')[0]).toEqual(['transform', 2, 0, 0, 2, 200, 150]);
+    expect(named(calls, 'moveTo').some((c) => c[1] === 100 - 150 && c[2] === 100 - 100)).toBe(true);
     const widths = named(calls, 'set lineWidth').map((c) => c[1]);
     expect(widths).toContain(THEME.curveWidth);
     expect(widths.every((w) => /** @type {number} */ (w) <= THEME.curveWidth + 4)).toBe(true);
@@ -289,4 +291,28 @@ describe('the camera', () => {
     const from = calls.findIndex((c, k) => k > dash && c[0] === 'moveTo');
     expect(calls.slice(from, from + 3)).toEqual([['moveTo', 300, 50], ['lineTo', 300, 190], ['stroke']]);
   });
+});
+
+it('keeps a far-away curve on its points at 50× (paths are built relative to the view, in doubles)', () => {
+  const far = [
+    { x: 999000.3, y: -999000.7 },
+    { x: 999010.1, y: -998990.2 },
+    { x: 999020.9, y: -999000.4 },
+  ];
+  const state = {
+    doc: makeDoc(far),
+    view: { ...DEFAULT_VIEW },
+    selected: -1,
+    hoverSegment: -1,
+    guides: [],
+    selection: [],
+    box: null,
+  };
+  const ctx = fakeContext();
+  const camera = { x: 999010, y: -998995, zoom: 50 };
+  render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), { ...frame, camera });
+  const start = named(ctx.calls, 'moveTo').find((c) => Math.abs(/** @type {number} */ (c[1])) < 100);
+  // p₀ relative to the centre: small, exact to 1e-9 (a float32 of 999000.3 is off by 0.02).
+  expect(start?.[1]).toBeCloseTo(999000.3 - 999010, 9);
+  expect(start?.[2]).toBeCloseTo(-999000.7 + 998995, 9);
 });

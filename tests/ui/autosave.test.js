@@ -53,10 +53,11 @@ function tab(mem, { failing = false, clock = { now: 1000 } } = {}) {
     page: /** @type {any} */ (page),
     extra: () => ({ lang: 'en' }),
     onFailure: (r) => events.failures.push(r),
+    // As work.adopt does: the other tab's work, at this tab's own view.
     adopt: (d, v) => {
       events.adopted.push(d);
       store.actions.loadDoc(d);
-      store.actions.setView(v);
+      store.actions.setView({ ...v, camera: store.getState().view.camera });
     },
     onConflict: (c) => events.conflicts.push(c),
     now: () => clock.now,
@@ -165,6 +166,40 @@ describe('autosave', () => {
     b.hide();
     expect(JSON.parse(mem.getItem('cardinal-path-studio'))).toMatchObject({ tension: 0.2, grain: 8 });
     expect(b.events.conflicts).toEqual(['mineKept']);
+  });
+
+  it('a pan or a zoom is saved, but never counts against another tab’s edit', () => {
+    vi.useFakeTimers();
+    const mem = memoryStorage();
+    const clock = { now: 1000 };
+    const a = tab(mem, { clock });
+    const b = tab(mem, { clock });
+    a.store.actions.setOption('tension', 0.3);
+    a.hide();
+    // b only pans, after a's edit: a's edit stays the current work; no conflict, nothing to Recent.
+    clock.now = 2000;
+    b.store.actions.setCamera({ x: 5, y: 6, zoom: 2 });
+    b.hide();
+    expect(JSON.parse(mem.getItem('cardinal-path-studio')).tension).toBe(0.3);
+    expect(b.events.conflicts).toEqual([]);
+    expect(b.recent.list()).toEqual([]);
+    expect(b.store.getState().doc.tension).toBe(0.3);
+    expect(b.store.getState().view.camera).toEqual({ x: 5, y: 6, zoom: 2 });
+    // A tab that only panned still follows another tab's save.
+    b.store.actions.setCamera({ x: 7, y: 6, zoom: 2 });
+    a.store.actions.setOption('tension', 0.4);
+    a.hide();
+    b.told();
+    expect(b.store.getState().doc.tension).toBe(0.4);
+    // With nothing else to save, its own pan is saved.
+    clock.now = 3000;
+    b.store.actions.setCamera({ x: 9, y: 6, zoom: 2 });
+    b.hide();
+    expect(JSON.parse(mem.getItem('cardinal-path-studio'))).toMatchObject({
+      tension: 0.4,
+      view: { camera: { x: 9, y: 6, zoom: 2 } },
+    });
+    expect(a.events.conflicts).toEqual([]);
   });
 
   it('reports a failing save once, and saveNow says the work is not saved', () => {

@@ -272,3 +272,18 @@ describe('snapPoint', () => {
     );
   });
 });
+
+describe('snapPoint skips the points being dragged', () => {
+  it('never aligns with a skipped point, but still with the others', () => {
+    const others = [
+      { x: 100, y: 0 },
+      { x: 50, y: 200 },
+    ];
+    const p = { x: 101, y: 199 };
+    const all = snapPoint(p, { grid: null, from: null, others, reach: 5 });
+    expect([all.x, all.y]).toEqual([100, 200]);
+    const some = snapPoint(p, { grid: null, from: null, others, reach: 5, skip: new Set([0]) });
+    expect([some.x, some.y]).toEqual([101, 200]);
+    expect(some.guides.map((g) => g.axis)).toEqual(['y']);
+  });
+});

@@ -1,0 +1,118 @@
+import { expect, nextFrame, openApp, state, test } from './fixtures.js';
+
+// Small screens: a path shared from a 1920 × 1080 window opens whole on a phone, the closed
+// drawer covers none of it, pinch and two-finger pan work, and every control can be reached.
+
+const WIDE = [
+  { x: 120, y: 140 },
+  { x: 700, y: 980 },
+  { x: 1250, y: 90 },
+  { x: 1820, y: 900 },
+];
+
+/** A share link made in a 1920 × 1080 window. @param {import('@playwright/test').Browser} browser */
+async function wideLink(browser) {
+  const context = await browser.newContext({ viewport: { width: 1920, height: 1080 } });
+  const page = await context.newPage();
+  await openApp(page);
+  const link = await page.evaluate((points) => {
+    const c = /** @type {any} */ (window).cardinal;
+    c.setState({ points });
+    return c.shareLink();
+  }, WIDE);
+  await context.close();
+  return new URL(link).hash;
+}
+
+for (const phone of [
+  { width: 390, height: 844, dpr: 3 },
+  { width: 360, height: 640, dpr: 2 },
+]) {
+  test(`at ${phone.width} × ${phone.height}: a link from a 1920 × 1080 window opens whole; pinch, pan and every control work`, async ({
+    browser,
+  }) => {
+    const hash = await wideLink(browser);
+    const context = await browser.newContext({
+      viewport: { width: phone.width, height: phone.height },
+      deviceScaleFactor: phone.dpr,
+      isMobile: true,
+      hasTouch: true,
+    });
+    const page = await context.newPage();
+    await openApp(page, `?lang=en${hash}`);
+    expect((await state(page)).points).toEqual(WIDE);
+    const box = await page.locator('#stage').boundingBox();
+    if (!box) throw new Error('no canvas');
+    /** Every point on the canvas, inside its edges and clear of the view's buttons. */
+    const shown = () =>
+      page.evaluate(() => {
+        const c = /** @type {any} */ (window).cardinal;
+        const el = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+        const tools = /** @type {HTMLElement} */ (document.querySelector('.view-tools')).getBoundingClientRect();
+        const r = el.getBoundingClientRect();
+        return c.getState().points.map((/** @type {{x: number, y: number}} */ p) => {
+          const s = c.toScreen(p);
+          const under = s.x + r.left >= tools.left && s.y + r.top >= tools.top;
+          return s.x >= 0 && s.y >= 0 && s.x <= el.clientWidth && s.y <= el.clientHeight && !under;
+        });
+      });
+    expect(await shown()).toEqual(WIDE.map(() => true));
+    // The closed drawer covers none of the canvas.
+    const panel = await page.locator('#panel').boundingBox();
+    expect(
+      !panel || panel.y >= box.y + box.height || panel.x >= box.x + box.width || !(await page.locator('#panel').isVisible()),
+    ).toBe(true);
+    await expect(page).toHaveScreenshot(`phone-${phone.width}x${phone.height}.png`);
+
+    // Two fingers: spread to zoom in about their midpoint, then move together to pan.
+    const cdp = await context.newCDPSession(page);
+    /** @param {string} type @param {{x: number, y: number, id: number}[]} points */
+    const touch = (type, points) =>
+      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p) => ({ ...p, x: box.x + p.x, y: box.y + p.y })) });
+    const before = (await state(page)).camera;
+    const mid = { x: phone.width / 2, y: phone.height / 2 };
+    await touch('touchStart', [{ x: mid.x - 40, y: mid.y, id: 1 }]);
+    await touch('touchStart', [
+      { x: mid.x - 40, y: mid.y, id: 1 },
+      { x: mid.x + 40, y: mid.y, id: 2 },
+    ]);
+    await touch('touchMove', [
+      { x: mid.x - 80, y: mid.y, id: 1 },
+      { x: mid.x + 80, y: mid.y, id: 2 },
+    ]);
+    await touch('touchMove', [
+      { x: mid.x - 50, y: mid.y + 30, id: 1 },
+      { x: mid.x + 110, y: mid.y + 30, id: 2 },
+    ]);
+    await touch('touchEnd', []);
+    await nextFrame(page);
+    const after = await state(page);
+    expect(after.camera.zoom).toBeCloseTo(before.zoom * 2, 6);
+    expect(after.points).toEqual(WIDE);
+    // Fit brings it back whole.
+    await page.locator('[data-action="view.fit"]').tap();
+    expect(await shown()).toEqual(WIDE.map(() => true));
+
+    // Every control in the opened drawer can be scrolled to and lies within the screen's width.
+    await page.locator('#panel-toggle').tap();
+    await page.waitForTimeout(300); // the sheet slides in on real time
+    const reach = await page.evaluate(() => {
+      const out = [];
+      for (const el of document.querySelectorAll('#panel button, #panel input, #panel select, #panel summary')) {
+        const h = /** @type {HTMLElement} */ (el);
+        if (h.closest('[hidden]') || (h.closest('details:not([open])') && h.tagName !== 'SUMMARY')) continue;
+        h.scrollIntoView({ block: 'center' });
+        const r = h.getBoundingClientRect();
+        if (r.width === 0 && r.height === 0) continue;
+        if (r.left < 0 || r.right > window.innerWidth + 0.5 || r.top < 0 || r.bottom > window.innerHeight + 0.5) {
+          out.push(
+            `${h.tagName}#${h.id || h.getAttribute('data-action') || h.getAttribute('data-key') || h.textContent?.slice(0, 20)}`,
+          );
+        }
+      }
+      return out;
+    });
+    expect(reach).toEqual([]);
+    await context.close();
+  });
+}

@@ -1,0 +1,124 @@
+import { describe, expect, it } from 'vitest';
+import { createDeriver } from '../../src/state/derive.js';
+import { makeDoc } from '../../src/state/document.js';
+import { createStore } from '../../src/state/store.js';
+import { clampToCanvas, createAutoScroll, overshoot } from '../../src/ui/autoScroll.js';
+import { createViewCamera } from '../../src/ui/viewCamera.js';
+import { formatZoom } from '../../src/ui/viewTools.js';
+
+const setup = (points, size = { width: 400, height: 300 }) => {
+  const store = createStore({ doc: makeDoc(points) });
+  const deriver = createDeriver();
+  const camera = createViewCamera({ store, size: () => size, derived: () => deriver(store.getState()) });
+  return { store, camera, size };
+};
+const inside = [
+  { x: 50, y: 50 },
+  { x: 200, y: 120 },
+  { x: 350, y: 250 },
+];
+const far = [
+  { x: -500, y: 50 },
+  { x: 2000, y: 900 },
+];
+
+describe('the first view', () => {
+  it('is world = canvas px when the path is on it', () => {
+    const { store, camera } = setup(inside);
+    camera.start(null);
+    expect(store.getState().view.camera).toEqual({ x: 200, y: 150, zoom: 1 });
+  });
+
+  it('fits a path that would not be whole, never above 1×', () => {
+    const { store, camera, size } = setup(far);
+    camera.start(null);
+    const c = /** @type {any} */ (store.getState().view.camera);
+    expect(c.zoom).toBeLessThan(0.2);
+    for (const p of far) {
+      const s = camera.toScreen(p);
+      expect(s.x).toBeGreaterThanOrEqual(0);
+      expect(s.x).toBeLessThanOrEqual(size.width);
+      expect(s.y).toBeGreaterThanOrEqual(0);
+      expect(s.y).toBeLessThanOrEqual(size.height);
+    }
+  });
+
+  it('keeps a saved camera on the window size it was saved on, even with the path partly off it', () => {
+    const { store, camera } = setup(far);
+    store.actions.setCamera({ x: 0, y: 0, zoom: 3 });
+    camera.start({ width: 400, height: 300 });
+    expect(store.getState().view.camera).toEqual({ x: 0, y: 0, zoom: 3 });
+    camera.start({ width: 1920, height: 1080 });
+    expect(/** @type {any} */ (store.getState().view.camera).zoom).toBeLessThan(0.2);
+  });
+
+  it('zooms about the centre and back to exactly 1×', () => {
+    const { store, camera } = setup(inside);
+    camera.start(null);
+    camera.zoomBy(1.25);
+    camera.zoomBy(1.25);
+    camera.resetZoom();
+    expect(store.getState().view.camera).toEqual({ x: 200, y: 150, zoom: 1 });
+    for (const z of [49, 0.07, 3.3]) {
+      store.actions.setCamera({ x: 10, y: 20, zoom: z });
+      camera.resetZoom();
+      expect(/** @type {any} */ (store.getState().view.camera).zoom).toBe(1);
+    }
+  });
+});
+
+describe('auto-scroll', () => {
+  const size = { width: 100, height: 50 };
+  it('measures how far past each edge a point is, and clamps it onto the canvas', () => {
+    expect(overshoot({ x: 50, y: 25 }, size)).toEqual({ dx: 0, dy: 0 });
+    expect(overshoot({ x: -7, y: 60 }, size)).toEqual({ dx: -7, dy: 10 });
+    expect(overshoot({ x: 130, y: -1 }, size)).toEqual({ dx: 30, dy: -1 });
+    expect(clampToCanvas({ x: 130, y: -1 }, size)).toEqual({ x: 100, y: 0 });
+    expect(clampToCanvas({ x: 20, y: 30 }, size)).toEqual({ x: 20, y: 30 });
+  });
+
+  it('scrolls while the pointer stays out, against its direction, and stops when it comes back or the drag ends', () => {
+    /** @type {FrameRequestCallback[]} */
+    const frames = [];
+    const pans = [];
+    const drags = [];
+    const scroll = createAutoScroll({
+      win: /** @type {any} */ ({ requestAnimationFrame: (f) => frames.push(f), cancelAnimationFrame: () => frames.splice(0) }),
+      size: () => size,
+      pan: (dx, dy) => pans.push([dx, dy]),
+      dragTo: (p) => drags.push(p),
+    });
+    scroll.follow({ x: 140, y: 25 });
+    expect(drags.at(-1)).toEqual({ x: 100, y: 25 });
+    expect(frames).toHaveLength(1);
+    frames.shift()?.(0);
+    frames.shift()?.(16);
+    // 40 px past the right edge: 10 px a frame, the world flowing left.
+    expect(pans).toEqual([
+      [-10, 0],
+      [-10, 0],
+    ]);
+    scroll.follow({ x: 50, y: 25 });
+    frames.shift()?.(32);
+    expect(pans).toHaveLength(2);
+    expect(frames).toHaveLength(0);
+    scroll.follow({ x: -500, y: 25 });
+    frames.shift()?.(48);
+    expect(pans.at(-1)).toEqual([16, 0]);
+    scroll.stop();
+    expect(frames).toHaveLength(0);
+  });
+});
+
+describe('the zoom as a percentage', () => {
+  it.each([
+    [1, '100'],
+    [2.718281828, '272'],
+    [0.1, '10'],
+    [0.05, '5.0'],
+    [0.0625, '6.3'],
+    [50, '5000'],
+  ])('%d is %s %', (zoom, text) => {
+    expect(formatZoom(zoom)).toBe(text);
+  });
+});
