@@ -1,13 +1,25 @@
-// npm run bench:ui: frame times in headless Chromium at 1280×720 while a point is dragged,
-// with 1 000 and 10 000 control points at grain 20. Per frame it reports the main-thread work
-// (the pointer handler plus the app's frame callback, from the page's User Timing entries)
-// and the interval between animation frames; medians and 95th percentiles.
+// npm run bench:ui: frame times in headless Chromium at 1280×720 while a point is dragged, with
+// 1 000 and 10 000 control points at grain 20, while a point is dragged at zoom 4, and while a
+// 20 000-point path is panned at zoom 0.1. Per frame it reports the main-thread work (the
+// pointer handler plus the app's frame callback, from the page's User Timing entries) and the
+// interval between animation frames; medians and 95th percentiles.
 import os from 'node:os';
 import { chromium } from '@playwright/test';
 import { createServer } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from '../scripts/findChromium.mjs';
 
 const MOVES = 240;
+/**
+ * The rows: how many points, the path's size (1: the canvas; 10: ten canvases wide, for the
+ * zoomed-out pan), the zoom, and what the pointer does (drag the middle point, or pan with the
+ * middle button).
+ */
+const ROWS = [
+  { label: 'drag', n: 1000, scale: 1, zoom: 1, gesture: 'drag' },
+  { label: 'drag', n: 10000, scale: 1, zoom: 1, gesture: 'drag' },
+  { label: 'drag at zoom 4', n: 1000, scale: 1, zoom: 4, gesture: 'drag' },
+  { label: 'pan at zoom 0.1', n: 20000, scale: 10, zoom: 0.1, gesture: 'pan' },
+];
 const server = await createServer({ server: { port: 0, host: '127.0.0.1' }, logLevel: 'error' });
 await server.listen();
 const url = server.resolvedUrls?.local[0] ?? 'http://127.0.0.1:5173/';
@@ -21,61 +33,69 @@ const quantile = (values, q) => {
   return s[Math.min(s.length - 1, Math.floor(q * s.length))];
 };
 
-for (const n of [1000, 10000]) {
+/**
+ * One row, in the page: the path, the camera (centred on the middle point), then MOVES pointer
+ * moves, one per animation frame.
+ * @param {{ n: number, scale: number, zoom: number, gesture: string, moves: number }} row
+ */
+async function inPage({ n, scale, zoom, gesture, moves }) {
+  const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+  const w = c.clientWidth * scale,
+    h = c.clientHeight * scale;
+  // A Lissajous figure: n points spread over the path's box.
+  const points = Array.from({ length: n }, (_, i) => {
+    const t = (i / n) * 2 * Math.PI;
+    return { x: w / 2 + (w / 2 - 30) * Math.sin(3 * t), y: h / 2 + (h / 2 - 30) * Math.sin(4 * t + 0.5) };
+  });
+  const cardinal = /** @type {any} */ (window).cardinal;
+  const k = Math.floor(n / 2);
+  const camera =
+    zoom === 1 ? undefined : { x: gesture === 'pan' ? w / 2 : points[k].x, y: gesture === 'pan' ? h / 2 : points[k].y, zoom };
+  cardinal.setState({ points, grain: 20, view: globalThis.__benchView ?? {}, ...(camera ? { camera } : {}) });
+  const frame = () => new Promise((r) => requestAnimationFrame(r));
+  await frame();
+  await frame();
+  const rect = c.getBoundingClientRect();
+  const p = gesture === 'pan' ? { x: rect.width / 2, y: rect.height / 2 } : cardinal.toScreen(points[k]);
+  const button = gesture === 'pan' ? 1 : 0;
+  const ev = (type, x, y) =>
+    new PointerEvent(type, {
+      clientX: rect.left + x,
+      clientY: rect.top + y,
+      pointerId: 7,
+      pointerType: 'mouse',
+      button: type === 'pointermove' ? -1 : button,
+      buttons: button === 1 ? 4 : 1,
+      bubbles: true,
+      isPrimary: true,
+    });
+  c.dispatchEvent(ev('pointerdown', p.x, p.y));
+  performance.clearMeasures();
+  const intervals = [];
+  let last = await frame();
+  for (let i = 1; i <= moves; i++) {
+    c.dispatchEvent(ev('pointermove', p.x + 40 * Math.sin(i / 10), p.y + 40 * Math.cos(i / 13)));
+    const now = /** @type {number} */ (await frame());
+    intervals.push(now - last);
+    last = now;
+  }
+  c.dispatchEvent(ev('pointerup', p.x, p.y));
+  const input = performance.getEntriesByName('cps:drag-input').map((e) => e.duration);
+  const frames = performance.getEntriesByName('cps:frame').map((e) => e.duration);
+  const work = frames.map((f, i) => f + (input[i] ?? 0));
+  return { work, intervals, count: frames.length, moved: cardinal.getState().camera };
+}
+
+for (const row of ROWS) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
   if (process.env.BENCH_VIEW) await page.addInitScript((v) => (globalThis.__benchView = JSON.parse(v)), process.env.BENCH_VIEW);
   await page.goto(url + '?lang=en');
   await page.waitForFunction(() => 'cardinal' in window);
-  const result = await page.evaluate(
-    async ({ n, moves }) => {
-      const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
-      const w = c.clientWidth,
-        h = c.clientHeight;
-      // A Lissajous figure: n points spread over the canvas, every one on screen.
-      const points = Array.from({ length: n }, (_, i) => {
-        const t = (i / n) * 2 * Math.PI;
-        return { x: w / 2 + (w / 2 - 30) * Math.sin(3 * t), y: h / 2 + (h / 2 - 30) * Math.sin(4 * t + 0.5) };
-      });
-      const cardinal = /** @type {any} */ (window).cardinal;
-      cardinal.setState({ points, grain: 20, view: globalThis.__benchView ?? {} });
-      const frame = () => new Promise((r) => requestAnimationFrame(r));
-      await frame();
-      await frame();
-      const k = Math.floor(n / 2);
-      const rect = c.getBoundingClientRect();
-      const p = points[k];
-      const ev = (type, x, y) =>
-        new PointerEvent(type, {
-          clientX: rect.left + x,
-          clientY: rect.top + y,
-          pointerId: 7,
-          pointerType: 'mouse',
-          button: 0,
-          buttons: 1,
-          bubbles: true,
-          isPrimary: true,
-        });
-      c.dispatchEvent(ev('pointerdown', p.x, p.y));
-      performance.clearMeasures();
-      const intervals = [];
-      let last = await frame();
-      for (let i = 1; i <= moves; i++) {
-        c.dispatchEvent(ev('pointermove', p.x + 40 * Math.sin(i / 10), p.y + 40 * Math.cos(i / 13)));
-        const now = /** @type {number} */ (await frame());
-        intervals.push(now - last);
-        last = now;
-      }
-      c.dispatchEvent(ev('pointerup', p.x, p.y));
-      const input = performance.getEntriesByName('cps:drag-input').map((e) => e.duration);
-      const frames = performance.getEntriesByName('cps:frame').map((e) => e.duration);
-      const work = frames.map((f, i) => f + (input[i] ?? 0));
-      return { work, intervals, moved: cardinal.getState().points.length === n, count: frames.length };
-    },
-    { n, moves: MOVES },
-  );
+  const result = await page.evaluate(inPage, { ...row, moves: MOVES });
   const fmt = (v) => v.toFixed(2).padStart(6);
+  const name = `${String(row.n).padStart(6)} points, grain 20, ${row.label}:`.padEnd(42);
   console.log(
-    `${String(n).padStart(6)} points, grain 20: frame work p50 ${fmt(quantile(result.work, 0.5))} ms, p95 ${fmt(quantile(result.work, 0.95))} ms` +
+    `${name} frame work p50 ${fmt(quantile(result.work, 0.5))} ms, p95 ${fmt(quantile(result.work, 0.95))} ms` +
       ` | rAF interval p50 ${fmt(quantile(result.intervals, 0.5))} ms, p95 ${fmt(quantile(result.intervals, 0.95))} ms (${result.count} frames)`,
   );
   await page.close();

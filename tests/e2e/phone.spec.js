@@ -84,18 +84,22 @@ for (const phone of [
       { x: mid.x - 50, y: mid.y + 30, id: 1 },
       { x: mid.x + 110, y: mid.y + 30, id: 2 },
     ]);
+    // Fingers lift one at a time.
+    await touch('touchEnd', [{ x: mid.x - 50, y: mid.y + 30, id: 1 }]);
     await touch('touchEnd', []);
     await nextFrame(page);
     const after = await state(page);
     expect(after.camera.zoom).toBeCloseTo(before.zoom * 2, 6);
     expect(after.points).toEqual(WIDE);
     // Fit brings it back whole.
-    await page.locator('[data-action="view.fit"]').tap();
+    // (A click: after CDP's touch events, Playwright's tap is not turned into a click here.)
+    await page.locator('[data-action="view.fit"]').click();
     expect(await shown()).toEqual(WIDE.map(() => true));
 
     // Every control in the opened drawer can be scrolled to and lies within the screen's width.
-    await page.locator('#panel-toggle').tap();
-    await page.waitForTimeout(300); // the sheet slides in on real time
+    await page.locator('#panel-toggle').click();
+    await expect(page.locator('#panel-toggle')).toHaveAttribute('aria-expanded', 'true');
+    await page.waitForTimeout(400); // the sheet slides in on real time
     const reach = await page.evaluate(() => {
       const out = [];
       for (const el of document.querySelectorAll('#panel button, #panel input, #panel select, #panel summary')) {
