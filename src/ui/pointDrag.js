@@ -2,13 +2,15 @@
  * How a drag moves points: the grabbed point follows the pointer (snapped), and when it belongs
  * to a selection of several, the others move by the same amount from where they started. The
  * whole drag is one gesture, so one undo step.
- * @param {import('../state/store.js').Store} store
- * @param {{ toWorld: (s: {x: number, y: number}) => {x: number, y: number} }} camera
- * @param {ReturnType<typeof import('./snapping.js').createSnapping>} snapping
+ * @param {object} deps
+ * @param {import('../state/store.js').Store} deps.store
+ * @param {{ toWorld: (s: {x: number, y: number}) => {x: number, y: number} }} deps.camera
+ * @param {ReturnType<typeof import('./snapping.js').createSnapping>} deps.snapping
+ * @param {(error: unknown) => void} deps.notify says why a move was refused (the point stays)
  * @param {import('./pointerAim.js').Pressed} pressed
  * @param {boolean} adding the press appended the point (its direction snaps)
  */
-export function createPointDrag(store, camera, snapping, pressed, adding) {
+export function createPointDrag({ store, camera, snapping, notify }, pressed, adding) {
   const { index, grab, group } = pressed;
   const { selection, doc } = store.getState();
   const members = group ? selection : [index];
@@ -25,13 +27,14 @@ export function createPointDrag(store, camera, snapping, pressed, adding) {
     to(at, free) {
       const w = camera.toWorld(at);
       const p = snapping.place({ x: w.x + grab.dx, y: w.y + grab.dy }, index, adding, free, moving);
-      if (!group) {
-        store.actions.movePoint(index, p.x, p.y);
-        return;
-      }
       const dx = p.x - starts[k].x;
       const dy = p.y - starts[k].y;
-      store.actions.moveSelection(starts.map((s) => ({ x: s.x + dx, y: s.y + dy })));
+      try {
+        if (group) store.actions.moveSelection(starts.map((s) => ({ x: s.x + dx, y: s.y + dy })));
+        else store.actions.movePoint(index, p.x, p.y);
+      } catch (err) {
+        notify(err);
+      }
     },
   };
 }

@@ -35,6 +35,8 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   const snapping = createSnapping(store, camera);
   /** Ctrl or Cmd held at the last pointer event: snapping is suspended. */
   let free = false;
+  /** Where the dragging pointer last was (canvas CSS px): a modifier pressed mid-drag re-places the point there. */
+  let last = { x: 0, y: 0 };
   const scroll = createAutoScroll({ win, size: bounds, pan: camera.panBy, dragTo });
   /** Touch pointers on the canvas: a second one makes the gesture a pinch, not an edit. */
   const touches = new Set();
@@ -44,12 +46,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   /** Moves what the drag holds to a canvas point (the box's corner, or the points). @param {{x: number, y: number}} at */
   function dragTo(at) {
     if (drag?.box) drag.box.to(at);
-    if (!drag?.move) return;
-    try {
-      drag.move.to(at, free);
-    } catch (err) {
-      notify(err);
-    }
+    else drag?.move?.to(at, free);
   }
 
   canvas.addEventListener('pointerdown', (e) => {
@@ -73,7 +70,7 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     const pressed = begin(store, aim, p, { toggle: e.shiftKey, notify, place });
     if (!pressed) return;
     if (aim.kind !== 'point') added = { index: pressed.index, time: e.timeStamp };
-    drag = { id: e.pointerId, move: createPointDrag(store, camera, snapping, pressed, aim.kind === 'append') };
+    drag = { id: e.pointerId, move: createPointDrag({ store, camera, snapping, notify }, pressed, aim.kind === 'append') };
   });
 
   canvas.addEventListener('pointermove', (e) => {
@@ -81,11 +78,17 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     if (drag && e.pointerId === drag.id) {
       const start = performance.now();
       free = freeOf(e);
+      last = s;
       // Pointer capture follows the pointer off the canvas (under the panel, off the window): the
       // point stays at the edge and the view scrolls along, so it is never dropped out of reach.
       scroll.follow(s);
       performance.measure('cps:drag-input', { start, end: performance.now() });
     }
+  });
+  onModifier(canvas.ownerDocument, (e) => {
+    if (!drag?.move) return;
+    free = freeOf(e);
+    scroll.follow(last);
   });
   // With the hand on, or while the view pans or pinches, nothing on the canvas is an edit.
   const idle = () => !drag && !gestures.hand() && !gestures.busy();
@@ -120,12 +123,9 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   for (const type of /** @type {const} */ (['pointerup', 'pointercancel', 'lostpointercapture']))
     canvas.addEventListener(type, end);
 
-  attachRemoveTool(
-    canvas,
-    store,
-    (e) => (idle() ? { at: camera.toWorld(toCanvas(e)), radius: worldRadius('mouse', camera) } : null),
-    (index, time) => index >= 0 && index === added.index && time - added.time < DOUBLE_CLICK_MS,
-  );
+  const aimOf = (/** @type {MouseEvent} */ e) =>
+    idle() ? { at: camera.toWorld(toCanvas(e)), radius: worldRadius('mouse', camera) } : null;
+  attachRemoveTool(canvas, store, aimOf, (i, time) => i >= 0 && i === added.index && time - added.time < DOUBLE_CLICK_MS);
 
   return { dragging: () => drag !== null, cancelDrag };
 }
@@ -149,9 +149,21 @@ function attachHover(canvas, { store, derived, camera, toCanvas, idle }) {
   canvas.addEventListener('pointerleave', () => store.actions.hover(-1));
 }
 
+/**
+ * Ctrl or Cmd pressed or let go (the pointer need not move for snapping to stop or start).
+ * @param {Document} page @param {(e: KeyboardEvent) => void} changed
+ */
+function onModifier(page, changed) {
+  for (const type of /** @type {const} */ (['keydown', 'keyup'])) {
+    page.addEventListener(type, (e) => {
+      if (e.key === 'Control' || e.key === 'Meta') changed(e);
+    });
+  }
+}
+
 /** Ctrl or Cmd suspends snapping; on a Mac only Cmd, where Ctrl+click is the context menu. */
 const MAC = typeof navigator !== 'undefined' && /Mac|iPhone|iPad/.test(navigator.platform);
-/** @param {PointerEvent} e */
+/** @param {MouseEvent | KeyboardEvent} e */
 const freeOf = (e) => e.metaKey || (e.ctrlKey && !MAC);
 
 /**

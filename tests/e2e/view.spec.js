@@ -517,6 +517,8 @@ test.describe('grid and snapping', () => {
     await page.mouse.move(from.x - 395, from.y + 30, { steps: 6 });
     expect((await state(page)).points[2]).toEqual({ x: 200, y: 450 });
     await page.keyboard.down('Control');
+    // Ctrl alone, the pointer still: the point lets go of the alignment at once.
+    expect((await state(page)).points[2].x).toBeCloseTo(205, 6);
     await page.mouse.move(from.x - 394, from.y + 31);
     const free = (await state(page)).points[2];
     expect(free.x).toBeCloseTo(206, 6);
