@@ -7,6 +7,7 @@ import os from 'node:os';
 
 import { buildSpline, createPath, sampleSpline } from '../src/spline/index.js';
 import { time } from './time.mjs';
+import { benchTiming } from './timing.bench.mjs';
 import { cardinalSplineJs, d3Flattened, hornerCeiling, labPort, threeGetPoints, toVectors } from './competitors.mjs';
 
 if (process.argv.includes('--compare')) {
@@ -104,6 +105,8 @@ function makeWalk(n) {
     return { x, y };
   });
 }
+
+benchTiming(createPath(walk), bigN);
 
 // Bytes per sample: the output buffer (Float64 x, y) and the heap growth of one allocating call.
 const big = makePoints(bigN);

@@ -1,5 +1,6 @@
 import { adaptiveLength, gaussLength } from './arcLength.js';
 import { buildSpline } from './buildSpline.js';
+import { curvatureNear } from './curvature.js';
 import { STRIDE } from './coefficients.js';
 import { speedAt, xAt, yAt } from './evaluate.js';
 import { headingAt } from './heading.js';
@@ -33,6 +34,9 @@ const CHECK_TOL = 3e-7;
  * @property {(distance: number, out?: PathPoint) => PathPoint} pointAt
  *   the point at a distance ∈ [0, length] from the start (clamped), O(log n)
  * @property {(segment: number, u: number) => number} distanceAt arc length from the start to (segment, u)
+ * @property {(distance: number) => number} curvatureAt signed curvature κ (1/px, positive turning
+ *   clockwise on screen) at a distance from the start, finite everywhere: where |P′| vanishes,
+ *   the limit from the side the car arrives on; 0 on a path with no segment
  */
 
 /**
@@ -68,6 +72,7 @@ export function createPathFromSpline(spline) {
     floor: 1e-15 * extent + 1e-300,
     pointAt: (distance, out) => pointAt(path, distance, out),
     distanceAt: (segment, u) => distanceAt(path, segment, u),
+    curvatureAt: (distance) => curvatureAt(path, distance),
   };
   for (let k = 0; k < spline.segments; k++) measureSegment(path, k);
   accumulate(path, 0);
@@ -212,4 +217,12 @@ function distanceAt(path, segment, u) {
   const i = k * PIECES + j;
   const ua = j / PIECES;
   return path.table[i] + (t > ua ? lengthWithin(path, i, ua, t) : 0);
+}
+
+/** @param {Path} path @param {number} distance */
+function curvatureAt(path, distance) {
+  if (path.spline.segments === 0) return 0;
+  const p = pointAt(path, distance);
+  // The floor in px per unit u: a segment's |P′| below 1e-9 of the drawing's extent is no direction.
+  return curvatureNear(path.spline.coeffs, STRIDE * p.segment, p.u, path.floor * 1e6);
 }

@@ -1,0 +1,260 @@
+import { STRIDE } from '../spline/stride.js';
+import { curvatureNear } from '../spline/curvature.js';
+import { speedAt as paramSpeed } from '../spline/evaluate.js';
+import { positive } from './constantTiming.js';
+import { createCursor } from './cursor.js';
+
+/** Samples over the whole path: dense for a short path, ≥ 2 a quarter segment for a long one. */
+const SAMPLES_TOTAL = 65536;
+/** The tightest radius the limits count (px): a cusp slows the car to √(maxLateral · this), not to 0. */
+const MIN_RADIUS = 1e-3;
+/** Which limit holds the speed at a sample. */
+export const LIMITS = Object.freeze(['speed', 'lateral', 'accel', 'decel']);
+
+/**
+ * The fastest motion within physical limits — the standard time-optimal velocity profile: the
+ * speed bound at every sample (maxSpeed, and √(maxLateral / |κ|) with κ the largest curvature
+ * around it), then a forward pass that accelerates at most maxAccel and a backward pass that
+ * brakes at most maxDecel. Between samples the acceleration is constant, so v² is linear in
+ * distance and time, distance and speed have closed forms. An open path starts and ends at
+ * rest; a closed one is periodic (both passes start at the slowest sample and go round once).
+ * @param {import('../spline/createPath.js').Path} path
+ * @param {{ maxSpeed: number, maxLateral: number, maxAccel: number, maxDecel: number }} profile
+ *   px/s, px/s², px/s², px/s², all > 0
+ * @returns {import('./createTiming.js').Timing & { limitAt: (distance: number) => string }}
+ */
+export function limitsTiming(path, profile) {
+  const { maxSpeed, maxLateral, maxAccel, maxDecel } = profile;
+  for (const key of /** @type {const} */ (['maxSpeed', 'maxLateral', 'maxAccel', 'maxDecel'])) positive(profile[key], key);
+  // 1/√|κ| above this is a turn so gentle that maxSpeed holds there: no need to look closer.
+  const { s, kappa } = sample(path, maxSpeed / Math.sqrt(maxLateral));
+  const m = s.length - 1;
+  if (!(path.length > 0) || m < 1)
+    return { duration: 0, distanceAt: () => 0, timeAt: () => 0, speedAt: () => 0, limitAt: () => 'speed' };
+  const v = new Float64Array(m + 1);
+  const bind = new Uint8Array(m + 1);
+  for (let i = 0; i <= m; i++) {
+    const lateral = Math.sqrt(maxLateral / Math.max(kappa[i], 0));
+    v[i] = Math.min(maxSpeed, lateral);
+    bind[i] = lateral < maxSpeed ? 1 : 0;
+  }
+  const closed = path.spline.closed;
+  if (!closed) v[0] = v[m] = 0;
+  passes(s, v, bind, maxAccel, maxDecel, closed);
+  return profileFrom(s, v, bind, path.length);
+}
+
+/**
+ * Samples of the path on a grid of u (SAMPLES_TOTAL over the path, at least 2 a quarter
+ * segment): distance s[i] and |κ| there. Distances come from Simpson's rule on |P′| per step,
+ * scaled so each quarter segment ends where the path's own table says it does. Where |κ| has a
+ * local maximum on the grid and the turn is tight enough to matter, the true peak is found
+ * (golden section) and the samples around it take its curvature, so the speed bound holds
+ * between samples too, even at a cusp narrower than a step.
+ * @param {import('../spline/createPath.js').Path} path
+ * @param {number} gentle 1/√|κ| above this: a turn so gentle that the speed limit holds there
+ */
+function sample(path, gentle) {
+  const { coeffs, segments } = path.spline;
+  const q = Math.max(2, Math.ceil(SAMPLES_TOTAL / Math.max(1, segments * 4)));
+  const perSegment = 4 * q;
+  const s = new Float64Array(segments * perSegment + 1);
+  const kappa = new Float64Array(segments * perSegment + 1);
+  const floor = path.floor * 1e6;
+  const h = 1 / perSegment;
+  const tight = 1 / (gentle * gentle);
+  for (let k = 0; k < segments; k++) {
+    const o = STRIDE * k;
+    const base = k * perSegment;
+    let before = paramSpeed(coeffs, o, 0);
+    // A segment's start is the previous one's end: the larger curvature of the two holds there.
+    kappa[base] = Math.max(kappa[base], bend(coeffs, o, 0, floor));
+    for (let j = 0; j < perSegment; j++) {
+      const u = j * h;
+      const after = paramSpeed(coeffs, o, u + h);
+      s[base + j + 1] = s[base + j] + ((before + 4 * paramSpeed(coeffs, o, u + h / 2) + after) * h) / 6;
+      before = after;
+      kappa[base + j + 1] = bend(coeffs, o, u + h, floor);
+    }
+    for (let j = 0; j <= perSegment; j++) {
+      const a = kappa[base + j];
+      const left = j > 0 ? kappa[base + j - 1] : 0;
+      const right = j < perSegment ? kappa[base + j + 1] : 0;
+      if (a < tight || left > a || right > a) continue;
+      // A local maximum on the grid: the true peak is within a step either side.
+      const peak = peakBend(coeffs, o, Math.max(0, (j - 1) * h), Math.min(1, (j + 1) * h), floor);
+      const side = peak.u < j * h ? Math.max(0, j - 1) : Math.min(perSegment, j + 1);
+      kappa[base + side] = Math.max(kappa[base + side], peak.k);
+      kappa[base + j] = Math.max(a, peak.k);
+    }
+    widen(coeffs, o, kappa, base, perSegment, tight, floor);
+    rescale(path, s, base, q);
+  }
+  return { s, kappa };
+}
+
+/** |κ| changing by more than this between neighbouring samples, relative, is steep. */
+const STEEP = 0.005;
+
+/**
+ * Where a tight turn's |κ| changes steeply between samples, each sample takes the largest |κ| of
+ * the steps either side (ends and middles): v² is linear between samples and the bound
+ * maxLateral/|κ| is not, so a chord between two bounded samples could cross the bound there.
+ * Elsewhere the change is too small for that to matter (and the samples keep their own |κ|).
+ * @param {Float64Array} coeffs @param {number} o @param {Float64Array} kappa
+ * @param {number} base @param {number} count samples in the segment @param {number} tight |κ| that matters
+ * @param {number} floor
+ */
+function widen(coeffs, o, kappa, base, count, tight, floor) {
+  const h = 1 / count;
+  const own = kappa.slice(base, base + count + 1);
+  for (let j = 0; j <= count; j++) {
+    const a = own[j];
+    if (a < tight) continue;
+    const left = j > 0 ? own[j - 1] : a;
+    const right = j < count ? own[j + 1] : a;
+    if (Math.abs(left - a) <= STEEP * a && Math.abs(right - a) <= STEEP * a) continue;
+    let most = Math.max(a, left, right);
+    if (j > 0) most = Math.max(most, bend(coeffs, o, (j - 0.5) * h, floor));
+    if (j < count) most = Math.max(most, bend(coeffs, o, (j + 0.5) * h, floor));
+    kappa[base + j] = Math.max(kappa[base + j], most);
+  }
+}
+
+/** |κ| at u, bounded by the tightest radius counted. @param {Float64Array} coeffs @param {number} o @param {number} u @param {number} floor */
+function bend(coeffs, o, u, floor) {
+  return Math.min(1 / MIN_RADIUS, Math.abs(curvatureNear(coeffs, o, u, floor)));
+}
+
+/**
+ * The largest |κ| on [a, b], by golden-section search (|κ| is unimodal near a grid maximum).
+ * @param {Float64Array} coeffs @param {number} o @param {number} a @param {number} b u
+ * @param {number} floor @returns {{ u: number, k: number }}
+ */
+function peakBend(coeffs, o, a, b, floor) {
+  const phi = (Math.sqrt(5) - 1) / 2;
+  let lo = a;
+  let hi = b;
+  let x1 = hi - phi * (hi - lo);
+  let x2 = lo + phi * (hi - lo);
+  let f1 = bend(coeffs, o, x1, floor);
+  let f2 = bend(coeffs, o, x2, floor);
+  // 24 steps close the bracket to 0.618²⁴ ≈ 1e-5 of two grid steps.
+  for (let i = 0; i < 24; i++) {
+    if (f1 > f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - phi * (hi - lo);
+      f1 = bend(coeffs, o, x1, floor);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + phi * (hi - lo);
+      f2 = bend(coeffs, o, x2, floor);
+    }
+  }
+  return f1 > f2 ? { u: x1, k: f1 } : { u: x2, k: f2 };
+}
+
+/**
+ * Makes a segment's sample distances absolute, each quarter scaled to span exactly the path's
+ * measured quarter (its Gauss–Legendre length, which Simpson's steps only approximate).
+ * @param {import('../spline/createPath.js').Path} path @param {Float64Array} s
+ * @param {number} base the segment's first sample @param {number} q samples a quarter
+ */
+function rescale(path, s, base, q) {
+  const k = base / (4 * q);
+  // The quarters' bounds before any is moved (each quarter's end is the next one's start).
+  const bounds = [s[base], s[base + q], s[base + 2 * q], s[base + 3 * q], s[base + 4 * q]];
+  for (let j = 0; j < 4; j++) {
+    const i = 4 * k + j;
+    const from = bounds[j];
+    const sum = bounds[j + 1] - from;
+    const scale = sum > 0 ? path.pieces[i] / sum : 0;
+    const last = j === 3 ? 4 * q : (j + 1) * q - 1;
+    for (let m = j * q; m <= last; m++) s[base + m] = path.table[i] + (s[base + m] - from) * scale;
+  }
+}
+
+/**
+ * The forward (accelerating) and backward (braking) passes, in place: v[i+1] ≤ √(v[i]² + 2aΔ),
+ * v[i] ≤ √(v[i+1]² + 2dΔ). On a closed path both start at the slowest sample and go round.
+ * @param {Float64Array} s @param {Float64Array} v @param {Uint8Array} bind
+ * @param {number} accel @param {number} decel @param {boolean} closed
+ */
+function passes(s, v, bind, accel, decel, closed) {
+  const m = s.length - 1;
+  if (closed) v[m] = v[0] = Math.min(v[0], v[m]);
+  let start = 0;
+  if (closed) for (let i = 1; i < m; i++) if (v[i] < v[start]) start = i;
+  const step = (/** @type {number} */ i) => s[i + 1] - s[i];
+  for (let n = 0; n < m; n++) {
+    const i = (start + n) % m;
+    const reach = Math.sqrt(v[i] * v[i] + 2 * accel * step(i));
+    if (reach < v[i + 1]) {
+      v[i + 1] = reach;
+      bind[i + 1] = 2;
+    }
+    if (closed && i + 1 === m) v[0] = v[m];
+  }
+  for (let n = 0; n < m; n++) {
+    const i = (start - 1 - n + 2 * m) % m;
+    const reach = Math.sqrt(v[i + 1] * v[i + 1] + 2 * decel * step(i));
+    if (reach < v[i]) {
+      v[i] = reach;
+      bind[i] = 3;
+    }
+    if (closed && i === 0) v[m] = v[0];
+  }
+}
+
+/**
+ * Time, distance and speed over the samples, with constant acceleration between them.
+ * @param {Float64Array} s @param {Float64Array} v @param {Uint8Array} bind @param {number} length
+ * @returns {import('./createTiming.js').Timing & { limitAt: (distance: number) => string }}
+ */
+function profileFrom(s, v, bind, length) {
+  const m = s.length - 1;
+  const t = new Float64Array(m + 1);
+  for (let i = 0; i < m; i++) {
+    const delta = s[i + 1] - s[i];
+    t[i + 1] = t[i] + (delta > 0 ? (2 * delta) / (v[i] + v[i + 1]) : 0);
+  }
+  const byTime = createCursor(t);
+  const byDistance = createCursor(s);
+  /** Constant acceleration on interval i, px/s². @param {number} i */
+  const accelOf = (i) => {
+    const delta = s[i + 1] - s[i];
+    return delta > 0 ? (v[i + 1] * v[i + 1] - v[i] * v[i]) / (2 * delta) : 0;
+  };
+  const clampD = (/** @type {number} */ d) => Math.min(length, Math.max(0, d));
+  return {
+    duration: t[m],
+    distanceAt(time) {
+      const tt = Math.min(t[m], Math.max(0, time));
+      const i = byTime(tt);
+      const tau = tt - t[i];
+      return clampD(Math.min(s[i + 1], s[i] + v[i] * tau + (accelOf(i) * tau * tau) / 2));
+    },
+    timeAt(distance) {
+      const d = clampD(distance);
+      const i = byDistance(d);
+      const x = d - s[i];
+      const a = accelOf(i);
+      const root = Math.sqrt(Math.max(0, v[i] * v[i] + 2 * a * x));
+      return t[i] + (x > 0 ? (2 * x) / (v[i] + root) : 0);
+    },
+    speedAt(distance) {
+      const d = clampD(distance);
+      const i = byDistance(d);
+      return Math.sqrt(Math.max(0, v[i] * v[i] + 2 * accelOf(i) * (d - s[i])));
+    },
+    limitAt(distance) {
+      const d = clampD(distance);
+      const i = byDistance(d);
+      return LIMITS[bind[d - s[i] < s[i + 1] - d ? i : i + 1]];
+    },
+  };
+}
