@@ -1,13 +1,12 @@
 import { STRIDE } from '../spline/stride.js';
 import { curvatureNear } from '../spline/curvature.js';
-import { speedAt as paramSpeed } from '../spline/evaluate.js';
 import { positive } from './constantTiming.js';
 import { createCursor } from './cursor.js';
 
 /** Samples over the whole path: dense for a short path, ≥ 2 a quarter segment for a long one. */
 const SAMPLES_TOTAL = 65536;
-/** The tightest radius the limits count (px): a cusp slows the car to √(maxLateral · this), not to 0. */
-const MIN_RADIUS = 1e-3;
+/** The tightest radius counted (px), so that a cusp (κ → ∞) still has a finite, tiny speed bound. */
+const MIN_RADIUS = 1e-9;
 /** Which limit holds the speed at a sample. */
 export const LIMITS = Object.freeze(['speed', 'lateral', 'accel', 'decel']);
 
@@ -46,8 +45,8 @@ export function limitsTiming(path, profile) {
 
 /**
  * Samples of the path on a grid of u (SAMPLES_TOTAL over the path, at least 2 a quarter
- * segment): distance s[i] and |κ| there. Distances come from Simpson's rule on |P′| per step,
- * scaled so each quarter segment ends where the path's own table says it does. Where |κ| has a
+ * segment): distance s[i] and |κ| there. Distances are the path's own (distanceAt), so the
+ * curvature of a sample is the curvature where pointAt puts its distance. Where |κ| has a
  * local maximum on the grid and the turn is tight enough to matter, the true peak is found
  * (golden section) and the samples around it take its curvature, so the speed bound holds
  * between samples too, even at a cusp narrower than a step.
@@ -60,37 +59,60 @@ function sample(path, gentle) {
   const perSegment = 4 * q;
   const s = new Float64Array(segments * perSegment + 1);
   const kappa = new Float64Array(segments * perSegment + 1);
+  const speed = new Float64Array(perSegment + 1);
   const floor = path.floor * 1e6;
   const h = 1 / perSegment;
   const tight = 1 / (gentle * gentle);
   for (let k = 0; k < segments; k++) {
     const o = STRIDE * k;
     const base = k * perSegment;
-    let before = paramSpeed(coeffs, o, 0);
-    // A segment's start is the previous one's end: the larger curvature of the two holds there.
-    kappa[base] = Math.max(kappa[base], bend(coeffs, o, 0, floor));
-    for (let j = 0; j < perSegment; j++) {
-      const u = j * h;
-      const after = paramSpeed(coeffs, o, u + h);
-      s[base + j + 1] = s[base + j] + ((before + 4 * paramSpeed(coeffs, o, u + h / 2) + after) * h) / 6;
-      before = after;
-      kappa[base + j + 1] = bend(coeffs, o, u + h, floor);
-    }
+    gridBends(coeffs, o, h, floor, speed, kappa, base);
+    // The path's own distances, so that a sample's curvature is where pointAt puts that distance.
+    for (let j = 1; j < perSegment; j++) s[base + j] = path.distanceAt(k, j * h);
+    s[base + perSegment] = k + 1 < segments ? path.distanceAt(k + 1, 0) : path.length;
     for (let j = 0; j <= perSegment; j++) {
       const a = kappa[base + j];
       const left = j > 0 ? kappa[base + j - 1] : 0;
       const right = j < perSegment ? kappa[base + j + 1] : 0;
-      if (a < tight || left > a || right > a) continue;
       // A local maximum on the grid: the true peak is within a step either side.
+      if (a < tight || left > a || right > a) continue;
       const peak = peakBend(coeffs, o, Math.max(0, (j - 1) * h), Math.min(1, (j + 1) * h), floor);
       const side = peak.u < j * h ? Math.max(0, j - 1) : Math.min(perSegment, j + 1);
       kappa[base + side] = Math.max(kappa[base + side], peak.k);
       kappa[base + j] = Math.max(a, peak.k);
     }
     widen(coeffs, o, kappa, base, perSegment, tight, floor);
-    rescale(path, s, base, q);
   }
   return { s, kappa };
+}
+
+/**
+ * |P′| and |κ| on a segment's grid, u = j·h, with the derivatives written out (this is the
+ * hot loop of the limits profile). The first sample is shared with the previous segment's last:
+ * the larger |κ| of the two holds there.
+ * @param {Float64Array} coeffs @param {number} o @param {number} h @param {number} floor
+ * @param {Float64Array} speed out, |P′| at the grid points @param {Float64Array} kappa out
+ * @param {number} base the segment's first sample in kappa
+ */
+function gridBends(coeffs, o, h, floor, speed, kappa, base) {
+  const ax = coeffs[o],
+    bx = coeffs[o + 1],
+    cx = coeffs[o + 2];
+  const ay = coeffs[o + 4],
+    by = coeffs[o + 5],
+    cy = coeffs[o + 6];
+  for (let j = 0; j < speed.length; j++) {
+    const u = j * h;
+    const dx = (3 * ax * u + 2 * bx) * u + cx;
+    const dy = (3 * ay * u + 2 * by) * u + cy;
+    const v = Math.sqrt(dx * dx + dy * dy);
+    speed[j] = v;
+    const k =
+      v > floor
+        ? Math.min(1 / MIN_RADIUS, Math.abs(dx * (6 * ay * u + 2 * by) - dy * (6 * ax * u + 2 * bx)) / (v * v * v))
+        : bend(coeffs, o, u, floor);
+    kappa[base + j] = j === 0 ? Math.max(kappa[base], k) : k;
+  }
 }
 
 /** |κ| changing by more than this between neighbouring samples, relative, is steep. */
@@ -156,26 +178,6 @@ function peakBend(coeffs, o, a, b, floor) {
     }
   }
   return f1 > f2 ? { u: x1, k: f1 } : { u: x2, k: f2 };
-}
-
-/**
- * Makes a segment's sample distances absolute, each quarter scaled to span exactly the path's
- * measured quarter (its Gauss–Legendre length, which Simpson's steps only approximate).
- * @param {import('../spline/createPath.js').Path} path @param {Float64Array} s
- * @param {number} base the segment's first sample @param {number} q samples a quarter
- */
-function rescale(path, s, base, q) {
-  const k = base / (4 * q);
-  // The quarters' bounds before any is moved (each quarter's end is the next one's start).
-  const bounds = [s[base], s[base + q], s[base + 2 * q], s[base + 3 * q], s[base + 4 * q]];
-  for (let j = 0; j < 4; j++) {
-    const i = 4 * k + j;
-    const from = bounds[j];
-    const sum = bounds[j + 1] - from;
-    const scale = sum > 0 ? path.pieces[i] / sum : 0;
-    const last = j === 3 ? 4 * q : (j + 1) * q - 1;
-    for (let m = j * q; m <= last; m++) s[base + m] = path.table[i] + (s[base + m] - from) * scale;
-  }
 }
 
 /**

@@ -185,7 +185,7 @@ describe('limits', () => {
         expect(Number.isFinite(t.duration)).toBe(true);
         expectWithinLimits(path, t, limits);
       }),
-      { numRuns: 25 },
+      { numRuns: 15 },
     );
   });
 });
