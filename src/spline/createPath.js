@@ -29,6 +29,8 @@ const CHECK_TOL = 3e-7;
  * @property {import('./buildSpline.js').Spline} spline the curve it measures
  * @property {Float64Array} pieces arc length of each quarter [j/4, (j+1)/4] of every segment
  * @property {Uint8Array} refined 1 where a quarter needed adaptive refinement (near a cusp)
+ * @property {Float64Array} tolerance the tolerance a refined quarter was measured to (0 elsewhere):
+ *   lengths within it are measured to the same, so the whole quarter is exactly its table length
  * @property {Float64Array} table cumulative length at the start of every quarter, and the total
  * @property {number} floor lengths below this are rounding noise for this drawing
  * @property {(distance: number, out?: PathPoint) => PathPoint} pointAt
@@ -66,6 +68,7 @@ export function createPathFromSpline(spline) {
     spline,
     pieces: new Float64Array(count),
     refined: new Uint8Array(count),
+    tolerance: new Float64Array(count),
     table: new Float64Array(count + 1),
     // Without a floor, a segment 1e-158 across squares its speed into subnormals and the
     // refinement never converges.
@@ -119,6 +122,7 @@ function measureSegment(path, k) {
     if (!ok) {
       pieces[q] = adaptiveLength(coeffs, o, a, a + 0.25, tol / 4, pieces[q]);
       pieces[q + 1] = adaptiveLength(coeffs, o, a + 0.25, a + 0.5, tol / 4, pieces[q + 1]);
+      path.tolerance[q] = path.tolerance[q + 1] = tol / 4;
     }
   }
 }
@@ -131,7 +135,10 @@ function lengthWithin(path, i, ua, u) {
   const o = STRIDE * ((i / PIECES) | 0);
   const { coeffs } = path.spline;
   if (!path.refined[i]) return gaussLength(coeffs, o, ua, u);
-  return adaptiveLength(coeffs, o, ua, u, Math.max(CHECK_TOL * path.pieces[i], path.floor));
+  // To the tolerance the quarter itself was measured to: the whole quarter then comes out as its
+  // table length exactly. (With a tolerance of its own it stopped up to 1e-4 of the quarter
+  // short near a cusp: pointAt stood still there, and distances disagreed with the table.)
+  return adaptiveLength(coeffs, o, ua, u, path.tolerance[i]);
 }
 
 /**

@@ -192,3 +192,32 @@ describe('createPath', () => {
     expect(() => createPath(road).pointAt(NaN)).toThrow('distance must be a number, got NaN');
   });
 });
+
+describe('refined quarters end where the table says', () => {
+  it('distanceAt at a refined quarter’s end equals the table, and pointAt never stalls there', () => {
+    // A closed path whose tight turns make createPath refine quarters; before lengths within a
+    // quarter were scaled to its table length, segment 0 ended 0.007 px short of it.
+    const path = createPath(
+      [
+        { x: 606, y: 501 },
+        { x: 19, y: 580 },
+        { x: 771, y: 706 },
+      ],
+      { closed: true },
+    );
+    let checked = 0;
+    for (let i = 0; i < path.refined.length; i++) {
+      if (!path.refined[i]) continue;
+      checked++;
+      const k = Math.floor(i / 4);
+      const ub = ((i % 4) + 1) / 4;
+      expect(Math.abs(path.distanceAt(k, ub) - path.table[i + 1])).toBeLessThan(1e-9 * path.length);
+      // Just before the quarter's end the point still moves: no stretch where the car stands still.
+      const end = path.table[i + 1];
+      const a = path.pointAt(end - 1e-3);
+      const b = path.pointAt(end - 1e-6);
+      expect(Math.hypot(b.x - a.x, b.y - a.y)).toBeGreaterThan(0.5e-3);
+    }
+    expect(checked).toBeGreaterThan(0);
+  });
+});
