@@ -8,9 +8,6 @@
  * bx = 3(x2 − x1) − cx, ax = 1 − cx − bx; Y likewise.
  */
 
-/** x is solved to within this: the spec's precision for an easing a CSS export must reproduce. */
-export const X_TOLERANCE = 1e-7;
-
 /**
  * @param {number} x1 ∈ [0, 1] @param {number} y1 any finite number
  * @param {number} x2 ∈ [0, 1] @param {number} y2 any finite number
@@ -32,26 +29,25 @@ export function cubicBezier(x1, y1, x2, y2) {
   const startSlope = x1 > 0 ? y1 / x1 : x2 > 0 ? y2 / x2 : 0;
   const endSlope = x2 < 1 ? (y2 - 1) / (x2 - 1) : x1 < 1 ? (y1 - 1) / (x1 - 1) : 0;
 
-  /** The parameter s ∈ [0, 1] with X(s) = x: Newton's method, bisection when it strays. @param {number} x */
+  /**
+   * The parameter s ∈ [0, 1] with X(s) = x, to the last bits of s (far inside the spec's 1e-7 in
+   * x: where X′ is near 0 — a vertical tangent — a tiny error in x is a large one in y). Newton
+   * steps inside a bisection bracket, which X's monotonicity on [0, 1] keeps valid.
+   * @param {number} x
+   */
   function solve(x) {
-    let s = x;
-    for (let i = 0; i < 8; i++) {
-      const err = X(s) - x;
-      if (Math.abs(err) < X_TOLERANCE / 10) return s;
-      const d = dX(s);
-      if (Math.abs(d) < 1e-9) break;
-      s -= err / d;
-    }
-    // X is monotone on [0, 1] (x1, x2 ∈ [0, 1]): bisection always converges.
     let lo = 0;
     let hi = 1;
-    s = x;
-    for (let i = 0; i < 60; i++) {
+    let s = x;
+    for (let i = 0; i < 100; i++) {
       const err = X(s) - x;
-      if (Math.abs(err) < X_TOLERANCE / 10) break;
+      if (err === 0) return s;
       if (err > 0) hi = s;
       else lo = s;
-      s = (lo + hi) / 2;
+      if (hi - lo < 1e-15) break;
+      const d = dX(s);
+      const next = d > 0 ? s - err / d : NaN;
+      s = next > lo && next < hi ? next : (lo + hi) / 2;
     }
     return s;
   }

@@ -17,7 +17,12 @@ export const NAMED_EASINGS = Object.freeze({
   'ease-in': 'cubic-bezier(0.42, 0, 1, 1)',
   'ease-out': 'cubic-bezier(0, 0, 0.58, 1)',
   'ease-in-out': 'cubic-bezier(0.42, 0, 0.58, 1)',
+  'step-start': 'steps(1, jump-start)',
+  'step-end': 'steps(1, jump-end)',
 });
+
+/** A CSS <number>: no hex, no "Infinity", an optional exponent. */
+const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
 /** steps()' positions, and how many jumps each makes out of n steps. */
 const STEP_POSITIONS = Object.freeze({
@@ -116,7 +121,7 @@ function linearStops(args) {
     if (pcts.length === 0) points.push({ y, x: null });
     for (const p of pcts) points.push({ y, x: number(p.slice(0, -1), `linear() stop ${i + 1} input`) / 100 });
   });
-  if (points.length < 2) throw new RangeError(`easing: linear() needs at least 2 stops, got ${points.length}`);
+  if (args.length < 2) throw new RangeError(`easing: linear() needs at least 2 stops, got ${args.length}`);
   const xs = canonicalInputs(points.map((p) => p.x));
   const ys = points.map((p) => p.y);
   /** The last piece [i, i+1] with xs[i] ≤ x (the first one before the start). @param {number} x */
@@ -166,7 +171,7 @@ function canonicalInputs(given) {
 
 /** @param {string} text @param {string} name */
 function number(text, name) {
-  const v = text === '' ? NaN : Number(text);
+  const v = NUMBER.test(text) ? Number(text) : NaN;
   if (!Number.isFinite(v)) throw new TypeError(`easing: ${name} must be a finite number, got ${text === '' ? 'nothing' : text}`);
   return v;
 }

@@ -43,7 +43,7 @@ export function keysTiming(path, { speeds }) {
     timeAt(distance) {
       const s = clampD(distance);
       const i = byDistance(s);
-      return t[i] + timeIn(s - d[i], v[i], slope(i));
+      return t[i] + timeIn(s - d[i], v[i], v[i + 1], d[i + 1] - d[i]);
     },
     speedAt(distance) {
       const s = clampD(distance);
@@ -58,11 +58,14 @@ export function keysTiming(path, { speeds }) {
  * Δ·ln(b/a)/(b − a) = Δ/((a + b)/2) · atanh(r)/r with r = (b − a)/(b + a), which stays exact
  * as b → a (the series 1 + r²/3 + r⁴/5 where r is tiny).
  * @param {number} delta px, ≥ 0 @param {number} a px/s, > 0 @param {number} b px/s, > 0
+ * @returns {number} s
  */
 export function stretchTime(delta, a, b) {
   if (!(delta > 0)) return 0;
   const r = (b - a) / (b + a);
-  const ratio = Math.abs(r) < 1e-4 ? 1 + (r * r) / 3 + (r * r * r * r) / 5 : Math.atanh(r) / r;
+  // atanh(r)/r = ln(b/a)/(2r): the logarithm of the ratio itself stays exact as r → ±1 (a speed
+  // near 0), where atanh of a rounded r would not; the series where r is tiny.
+  const ratio = Math.abs(r) < 1e-4 ? 1 + (r * r) / 3 + (r * r * r * r) / 5 : Math.log(b / a) / (2 * r);
   return (delta / ((a + b) / 2)) * ratio;
 }
 
@@ -72,10 +75,19 @@ function distanceIn(tau, a, k) {
   return Math.abs(x) < 1e-9 ? a * tau * (1 + x / 2) : (a * Math.expm1(x)) / k;
 }
 
-/** Time to cover s px from a speed a rising by k px/s per px: log1p(ks/a)/k. @param {number} s @param {number} a @param {number} k */
-function timeIn(s, a, k) {
+/**
+ * Time to cover s px of a stretch Δ long whose speed goes linearly from a to b: ln(v/a)/k with
+ * k = (b − a)/Δ and v the speed reached, taken from the nearer end (near b, v = b − k(Δ − s):
+ * a + ks would cancel when b is near 0, and so would log1p(ks/a)).
+ * @param {number} s px into the stretch @param {number} a @param {number} b px/s @param {number} delta px
+ */
+function timeIn(s, a, b, delta) {
+  if (!(delta > 0)) return 0;
+  const k = (b - a) / delta;
   const x = (k * s) / a;
-  return Math.abs(x) < 1e-9 ? (s / a) * (1 - x / 2) : Math.log1p(x) / k;
+  if (Math.abs(x) < 1e-9) return (s / a) * (1 - x / 2);
+  const reached = 2 * s > delta ? b - k * (delta - s) : a + k * s;
+  return Math.log(reached / a) / k;
 }
 
 /** A path of no length: no time, no distance, the car stays. @param {number} speed */

@@ -68,14 +68,16 @@ function sample(path, gentle) {
     const base = k * perSegment;
     gridBends(coeffs, o, h, floor, speed, kappa, base);
     // The path's own distances, so that a sample's curvature is where pointAt puts that distance.
-    for (let j = 1; j < perSegment; j++) s[base + j] = path.distanceAt(k, j * h);
-    s[base + perSegment] = k + 1 < segments ? path.distanceAt(k + 1, 0) : path.length;
+    // (Kept from going back: a refined quarter's adaptive partial lengths wobble by ~1e-8 of it.)
+    for (let j = 1; j < perSegment; j++) s[base + j] = Math.max(s[base + j - 1], path.distanceAt(k, j * h));
+    s[base + perSegment] = Math.max(s[base + perSegment - 1], k + 1 < segments ? path.distanceAt(k + 1, 0) : path.length);
     for (let j = 0; j <= perSegment; j++) {
       const a = kappa[base + j];
       const left = j > 0 ? kappa[base + j - 1] : 0;
       const right = j < perSegment ? kappa[base + j + 1] : 0;
-      // A local maximum on the grid: the true peak is within a step either side.
-      if (a < tight || left > a || right > a) continue;
+      // A local maximum on the grid: the true peak is within a step either side. Searched even
+      // where the grid's own value is gentle: a hairpin narrower than a step hides between samples.
+      if (left > a || right > a) continue;
       const peak = peakBend(coeffs, o, Math.max(0, (j - 1) * h), Math.min(1, (j + 1) * h), floor);
       const side = peak.u < j * h ? Math.max(0, j - 1) : Math.min(perSegment, j + 1);
       kappa[base + side] = Math.max(kappa[base + side], peak.k);

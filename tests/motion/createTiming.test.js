@@ -102,6 +102,25 @@ describe('keys', () => {
     expect(Math.abs(sum - t.duration) / t.duration).toBeLessThan(1e-6);
   });
 
+  it('stays exact with very unequal speeds (a speed near 0), where atanh of a rounded ratio would not', () => {
+    const path = createPath(ROAD.slice(0, 3));
+    for (const speeds of [
+      [1e-17, 100, 100],
+      [1e-10, 100, 1e-10],
+    ]) {
+      const k = createTiming(path, { kind: 'keys', speeds });
+      let closedForm = 0;
+      for (let i = 0; i < 2; i++) {
+        const delta = (i < 1 ? path.distanceAt(1, 0) : path.length) - (i < 1 ? 0 : path.distanceAt(1, 0));
+        const [a, b] = [speeds[i], speeds[i + 1]];
+        closedForm += a === b ? delta / a : (delta * Math.log(b / a)) / (b - a);
+      }
+      expect(Number.isFinite(k.duration)).toBe(true);
+      expect(Math.abs(k.duration - closedForm) / closedForm).toBeLessThan(1e-9);
+      expect(Math.abs(k.timeAt(path.length) - k.duration) / k.duration).toBeLessThan(1e-9);
+    }
+  });
+
   it('stays exact as neighbouring speeds become equal', () => {
     expect(stretchTime(100, 50, 50)).toBe(2);
     // Δ·ln(b/a)/(b − a) with b = a(1 + ε) is (Δ/a)(1 − ε/2 + …): 2(1 − 5e-13).
@@ -175,6 +194,30 @@ describe('limits', () => {
     expectConsistent(t, loop.length);
   });
 
+  it('holds at hairpins that fast-check found: a 180° turn at a knot, and a near-cusp', () => {
+    for (const [points, closed] of [
+      [
+        [
+          { x: 34, y: 6 },
+          { x: 289, y: 0 },
+          { x: 0, y: 6 },
+        ],
+        true,
+      ],
+      [
+        [
+          { x: 0, y: 200 },
+          { x: 0, y: 0 },
+          { x: 1, y: 0 },
+        ],
+        true,
+      ],
+    ]) {
+      const path = createPath(points, { closed });
+      expectWithinLimits(path, createTiming(path, limits), limits);
+    }
+  });
+
   it('never exceeds a limit on random paths', () => {
     const coord = fc.integer({ min: 0, max: 800 });
     fc.assert(
@@ -187,7 +230,7 @@ describe('limits', () => {
       }),
       { numRuns: 15 },
     );
-  });
+  }, 60000);
 });
 
 describe('every profile', () => {

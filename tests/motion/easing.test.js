@@ -66,6 +66,18 @@ describe('CSS easing functions (CSS Easing Level 2)', () => {
     );
   });
 
+  it('is exact near a vertical tangent, where a small error in x is a large one in y', () => {
+    const e = cubicBezier(0, 0.9, 0, 1);
+    for (const x of [1e-8, 2e-8, 1e-6, 1e-3]) expect(e.at(x)).toBeCloseTo(reference(0, 0.9, 0, 1, x), 9);
+    // And monotone there.
+    expect(e.at(2e-8)).toBeGreaterThan(e.at(1e-8));
+  });
+
+  it('step-start and step-end are steps(1, jump-start) and steps(1, jump-end)', () => {
+    expect([0, 0.5, 1].map((x) => parseEasing('step-start').at(x))).toEqual([1, 1, 1]);
+    expect([0, 0.5, 1].map((x) => parseEasing('step-end').at(x))).toEqual([0, 0, 1]);
+  });
+
   it('its slope is the derivative, and the curve extends along its end tangents outside [0, 1]', () => {
     const e = cubicBezier(0.3, 1.6, 0.7, -0.5);
     for (const x of [0.2, 0.5, 0.8]) {
@@ -115,6 +127,9 @@ describe('CSS easing functions (CSS Easing Level 2)', () => {
     ['steps(1, jump-none)', RangeError, 'easing: steps count must be a whole number ≥ 2 with jump-none, got 1'],
     ['steps(3, sideways)', TypeError, 'easing: steps position must be one of'],
     ['linear(0.5)', RangeError, 'easing: linear() needs at least 2 stops, got 1'],
+    ['linear(0.5 0% 100%)', RangeError, 'easing: linear() needs at least 2 stops, got 1'],
+    ['steps(0x4)', TypeError, 'easing: steps count must be a finite number, got 0x4'],
+    ['cubic-bezier(0x0, 0, 1, 1)', TypeError, 'easing: cubic-bezier x1 must be a finite number, got 0x0'],
     ['linear(0, x, 1)', TypeError, 'easing: linear() stop 2 must be a finite number, got x'],
     ['bounce(1)', TypeError, 'easing: unknown function bounce()'],
     ['fast', TypeError, 'easing: not an easing function: "fast"'],
