@@ -1,5 +1,5 @@
 import { STRIDE } from '../spline/stride.js';
-import { curvatureNear } from '../spline/curvature.js';
+import { curvatureNear, directionFloor } from '../spline/curvature.js';
 import { positive } from './constantTiming.js';
 import { createCursor } from './cursor.js';
 
@@ -60,7 +60,7 @@ function sample(path, gentle) {
   const s = new Float64Array(segments * perSegment + 1);
   const kappa = new Float64Array(segments * perSegment + 1);
   const speed = new Float64Array(perSegment + 1);
-  const floor = path.floor * 1e6;
+  const floor = directionFloor(path);
   const h = 1 / perSegment;
   const tight = 1 / (gentle * gentle);
   for (let k = 0; k < segments; k++) {

@@ -1,6 +1,6 @@
 import { adaptiveLength, gaussLength } from './arcLength.js';
 import { buildSpline } from './buildSpline.js';
-import { curvatureNear } from './curvature.js';
+import { curvatureNear, directionFloor } from './curvature.js';
 import { STRIDE } from './coefficients.js';
 import { speedAt, xAt, yAt } from './evaluate.js';
 import { headingAt } from './heading.js';
@@ -230,6 +230,5 @@ function distanceAt(path, segment, u) {
 function curvatureAt(path, distance) {
   if (path.spline.segments === 0) return 0;
   const p = pointAt(path, distance);
-  // The floor in px per unit u: a segment's |P′| below 1e-9 of the drawing's extent is no direction.
-  return curvatureNear(path.spline.coeffs, STRIDE * p.segment, p.u, path.floor * 1e6);
+  return curvatureNear(path.spline.coeffs, STRIDE * p.segment, p.u, directionFloor(path));
 }

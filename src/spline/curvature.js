@@ -17,6 +17,12 @@ export function curvatureOf(coeffs, o, u, floor = 0) {
 }
 
 /**
+ * Below this speed (px per unit u) a path has no direction to bend: 1e-9 of the drawing's extent.
+ * @param {{ floor: number }} path a createPath result (its floor: rounding noise, 1e-15 of the extent)
+ */
+export const directionFloor = (path) => path.floor * 1e6;
+
+/**
  * κ at u, finite everywhere: where |P′| vanishes, the limit from the side the car arrives on
  * (from below u; from above at the very start), approached in halving steps.
  * @param {ArrayLike<number>} coeffs @param {number} o STRIDE·k @param {number} u ∈ [0, 1]

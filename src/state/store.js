@@ -3,7 +3,7 @@ import { createCarActions } from './carActions.js';
 import { createDocActions, createPointActions } from './docActions.js';
 import { createHistory } from './history.js';
 import { createSelectionActions } from './selectionActions.js';
-import { createUiActions } from './uiActions.js';
+import { clampSelection, createUiActions, NO_GUIDES } from './uiActions.js';
 import { DEFAULT_VIEW } from './document.js';
 
 /**
@@ -153,17 +153,10 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
   };
 }
 
-/** @type {ReadonlyArray<import('../view/snap.js').Guide>} */
-const NO_GUIDES = Object.freeze([]);
 /** @type {ReadonlyArray<number>} */
 const NO_SELECTION = Object.freeze([]);
 
 /** The selection of one point, or none. @param {number} index @returns {ReadonlyArray<number>} */
 const only = (index) => (index >= 0 ? Object.freeze([index]) : NO_SELECTION);
-
-/** @param {number} index @param {number} length */
-function clampSelection(index, length) {
-  return Number.isInteger(index) && index >= 0 && index < length ? index : -1;
-}
 
 /** @typedef {ReturnType<typeof createStore>} Store */

@@ -49,9 +49,9 @@ export function createUiActions({ getState, set }) {
 }
 
 /** @type {ReadonlyArray<import('../view/snap.js').Guide>} */
-const NO_GUIDES = Object.freeze([]);
+export const NO_GUIDES = Object.freeze([]);
 
-/** @param {number} index @param {number} length */
-function clampSelection(index, length) {
+/** A point index, or −1 when it is none of the document's. @param {number} index @param {number} length */
+export function clampSelection(index, length) {
   return Number.isInteger(index) && index >= 0 && index < length ? index : -1;
 }

@@ -39,7 +39,9 @@ export function createViewTools(host, { store, camera, gestures }) {
       zoomButton.setAttribute('aria-label', label);
       zoomButton.title = label;
     }
-    handButton?.setAttribute('aria-pressed', String(gestures.hand()));
+    // This runs on every change (the car moving too): the DOM is written only when it differs.
+    const pressed = String(gestures.hand());
+    if (handButton && handButton.getAttribute('aria-pressed') !== pressed) handButton.setAttribute('aria-pressed', pressed);
   }
 
   // Every change: a camera also arrives with a whole view (a Recent entry, an import); update

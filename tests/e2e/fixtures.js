@@ -71,3 +71,23 @@ export function curvePixels(page) {
     return blue;
   });
 }
+
+/**
+ * A point of the page's curve (world units), computed in the page by the app's own modules.
+ * @param {import('@playwright/test').Page} page @param {number} segment @param {number} u ∈ [0, 1]
+ */
+export function pointOnCurve(page, segment, u) {
+  return page.evaluate(
+    async ([k, t]) => {
+      const { createDeriver } = await import('/src/state/derive.js');
+      const { makeDoc } = await import('/src/state/document.js');
+      const { pointOnSegment } = await import('/src/spline/index.js');
+      const s = /** @type {any} */ (window).cardinal.getState();
+      const d = createDeriver()(
+        /** @type {any} */ ({ doc: makeDoc(s.points), view: { compare: false }, selected: -1, hoverSegment: -1 }),
+      );
+      return pointOnSegment(d.spline.coeffs, k, t);
+    },
+    [segment, u],
+  );
+}

@@ -1,5 +1,5 @@
 import AxeBuilder from '@axe-core/playwright';
-import { expect, nextFrame, openApp, state, test } from './fixtures.js';
+import { expect, nextFrame, openApp, pointOnCurve, state, test } from './fixtures.js';
 
 /** @param {import('@playwright/test').Page} page @param {Record<string, unknown>} partial */
 const set = (page, partial) => page.evaluate((p) => /** @type {any} */ (window).cardinal.setState(p), partial);
@@ -30,14 +30,7 @@ test.describe('keyboard', () => {
   test('Insert and N add a point after the selected one, at its segment’s midpoint, as one step each', async ({ page }) => {
     await openApp(page);
     const before = await state(page);
-    const mid = await page.evaluate(async () => {
-      const { createDeriver } = await import('/src/state/derive.js');
-      const { makeDoc } = await import('/src/state/document.js');
-      const { pointOnSegment } = await import('/src/spline/index.js');
-      const s = /** @type {any} */ (window).cardinal.getState();
-      const d = createDeriver()({ doc: makeDoc(s.points), view: { compare: false }, selected: -1, hoverSegment: -1 });
-      return pointOnSegment(d.spline.coeffs, 2, 0.5);
-    });
+    const mid = await pointOnCurve(page, 2, 0.5);
     await page.locator('#stage').focus();
     for (let i = 0; i < 3; i++) await page.keyboard.press(']');
     await page.keyboard.press('Insert');

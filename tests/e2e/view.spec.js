@@ -1,4 +1,4 @@
-import { expect, nextFrame, openApp, state, test, toPage } from './fixtures.js';
+import { expect, nextFrame, openApp, pointOnCurve, state, test, toPage } from './fixtures.js';
 
 // The camera: zoom about the pointer and the centre, pan with each binding, fit on demand and
 // on every trigger, editing at any zoom, auto-scroll past the edge, pinch and two-finger pan.
@@ -708,14 +708,7 @@ test('with the hand on, a double-click or right-click deletes nothing and the cu
   await page.mouse.click(at.x, at.y, { button: 'right' });
   expect((await state(page)).points).toEqual(before);
   // The middle of segment 1, on the curve: highlighted without the hand, not with it.
-  const mid = await page.evaluate(async () => {
-    const { createDeriver } = await import('/src/state/derive.js');
-    const { makeDoc } = await import('/src/state/document.js');
-    const { pointOnSegment } = await import('/src/spline/index.js');
-    const s = /** @type {any} */ (window).cardinal.getState();
-    const d = createDeriver()({ doc: makeDoc(s.points), view: { compare: false }, selected: -1, hoverSegment: -1 });
-    return pointOnSegment(d.spline.coeffs, 1, 0.5);
-  });
+  const mid = await pointOnCurve(page, 1, 0.5);
   const m = await toPage(page, mid);
   await page.mouse.move(m.x, m.y);
   expect((await state(page)).hoverSegment).toBe(-1);

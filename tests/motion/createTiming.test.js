@@ -4,16 +4,8 @@ import { createTiming } from '../../src/motion/createTiming.js';
 import { stretchTime } from '../../src/motion/keysTiming.js';
 import { parseEasing } from '../../src/motion/easing.js';
 import { createPath } from '../../src/spline/createPath.js';
+import { ROAD } from '../spline/helpers.js';
 
-const ROAD = [
-  { x: 80, y: 540 },
-  { x: 210, y: 330 },
-  { x: 370, y: 210 },
-  { x: 510, y: 330 },
-  { x: 610, y: 490 },
-  { x: 750, y: 530 },
-  { x: 860, y: 280 },
-];
 const road = createPath(ROAD);
 const loop = createPath(ROAD.slice(0, 5), { closed: true });
 

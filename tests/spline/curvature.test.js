@@ -2,16 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { createPath } from '../../src/spline/createPath.js';
 import { curvatureOf } from '../../src/spline/curvature.js';
-
-const ROAD = [
-  { x: 80, y: 540 },
-  { x: 210, y: 330 },
-  { x: 370, y: 210 },
-  { x: 510, y: 330 },
-  { x: 610, y: 490 },
-  { x: 750, y: 530 },
-  { x: 860, y: 280 },
-];
+import { ROAD } from './helpers.js';
 
 /** dθ/ds by central differences of the heading along the path. */
 function finiteDifference(path, d, h = 1e-3) {

@@ -36,3 +36,14 @@ export function scaleOf(pts) {
   for (const p of pts) s = Math.max(s, Math.abs(p.x), Math.abs(p.y));
   return s;
 }
+
+/** The example road, as seven fixed points: a path with gentle and tight turns. */
+export const ROAD = Object.freeze([
+  { x: 80, y: 540 },
+  { x: 210, y: 330 },
+  { x: 370, y: 210 },
+  { x: 510, y: 330 },
+  { x: 610, y: 490 },
+  { x: 750, y: 530 },
+  { x: 860, y: 280 },
+]);
