@@ -14,7 +14,13 @@ async function emulate(page, width, height, deviceScaleFactor = 1, mobile = fals
   await page.waitForFunction(
     ([w, h]) => {
       const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
-      return window.innerWidth === w && window.innerHeight === h && c.height === Math.round(c.clientHeight * devicePixelRatio);
+      // Both sides: going from 200 % back to 100 % leaves the store's height right by chance (800).
+      return (
+        window.innerWidth === w &&
+        window.innerHeight === h &&
+        c.width === Math.round(c.clientWidth * devicePixelRatio) &&
+        c.height === Math.round(c.clientHeight * devicePixelRatio)
+      );
     },
     [width, height],
   );
