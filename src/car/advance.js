@@ -3,13 +3,17 @@ import { fractionOfSample, labSamplesPerFrame, sampleIndexAt } from './labSteppi
 import { carPose } from './carPose.js';
 
 /**
- * One step of the car: pure, the new state from the old one, the time since the last frame
- * and the path. By arc length the car covers speed·dt of the curve whatever the grain, the
- * sample spacing or the frame rate; in lab mode it jumps N samples per frame, as the lab did.
+ * One step of the car: pure, the new state from the old one, the time since the last frame,
+ * the path and its timing. By arc length the car advances time — t += dt, distance =
+ * timing.distanceAt(t) — so it is where the timing says whatever the grain, the sample spacing
+ * or the frame rate; ping-pong's return leg runs the same timing backwards (as CSS `alternate`
+ * does). In lab mode it jumps N samples per frame, as the lab did.
  * @param {import('./carState.js').Car} car
  * @param {number} dt seconds since the last frame; clamped to [0, MAX_DT]
  * @param {import('../spline/createPath.js').Path} path
- * @param {{ grain: number }} options the grain the samples were made with (lab mode)
+ * @param {{ grain: number, timing: import('../motion/createTiming.js').Timing, speed: number }} options
+ *   the grain the samples were made with and the speed (px/s) the lab's N comes from (lab mode),
+ *   the timing (by arc length)
  * @returns {import('./carState.js').Car} a new car (or `car` itself when nothing moves)
  */
 export function advance(car, dt, path, options) {
@@ -17,23 +21,44 @@ export function advance(car, dt, path, options) {
   const length = path.length;
   if (!(length > 0)) return car;
   const step = Math.min(Math.max(Number.isFinite(dt) ? dt : 0, 0), MAX_DT);
-  let fraction;
-  let direction = car.direction;
-  let playing;
-  if (car.mode === 'lab') {
-    const { grain } = options;
-    const last = path.spline.segments * grain;
-    const index = sampleIndexAt(path, grain, car.fraction) + direction * labSamplesPerFrame(car.speed);
-    const end = atLoopEnd(index, last, direction, car.loop);
-    fraction = fractionOfSample(path, grain, end.s);
-    ({ direction, playing } = end);
-  } else {
-    const end = atLoopEnd(car.fraction * length + direction * car.speed * step, length, direction, car.loop);
-    fraction = end.s / length;
-    ({ direction, playing } = end);
-  }
-  const next = { ...car, fraction, direction, playing };
+  const next = car.mode === 'lab' ? labStep(car, path, options) : timedStep(car, step, path, options.timing);
   return Object.freeze({ ...next, heading: carPose(next, path).angle });
+}
+
+/**
+ * @param {import('./carState.js').Car} car @param {number} step s
+ * @param {import('../spline/createPath.js').Path} path @param {import('../motion/createTiming.js').Timing} timing
+ */
+function timedStep(car, step, path, timing) {
+  const { duration } = timing;
+  if (!(duration > 0)) return car;
+  const from = carTime(car, path, timing);
+  const end = atLoopEnd(from + car.direction * step, duration, car.direction, car.loop);
+  // An overshooting easing (y past 1) would take the car off the path's end: it waits there.
+  const fraction = Math.min(1, Math.max(0, timing.distanceAt(end.s) / path.length));
+  return { ...car, fraction, time: end.s, direction: end.direction, playing: end.playing };
+}
+
+/**
+ * @param {import('./carState.js').Car} car @param {import('../spline/createPath.js').Path} path
+ * @param {{ grain: number, speed: number }} options
+ */
+function labStep(car, path, { grain, speed }) {
+  const last = path.spline.segments * grain;
+  const index = sampleIndexAt(path, grain, car.fraction) + car.direction * labSamplesPerFrame(speed);
+  const end = atLoopEnd(index, last, car.direction, car.loop);
+  return { ...car, fraction: fractionOfSample(path, grain, end.s), time: null, direction: end.direction, playing: end.playing };
+}
+
+/**
+ * Where in the timing's pass the car is (s): its own time, or, when it was placed by distance,
+ * the time the pass reaches its distance.
+ * @param {import('./carState.js').Car} car @param {import('../spline/createPath.js').Path} path
+ * @param {import('../motion/createTiming.js').Timing} timing
+ * @returns {number} s ∈ [0, duration]
+ */
+export function carTime(car, path, timing) {
+  return car.time ?? timing.timeAt(car.fraction * path.length);
 }
 
 /**

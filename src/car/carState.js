@@ -2,14 +2,14 @@ import { orList } from '../spline/resolveOptions.js';
 import { show, UserError, valueOf } from '../state/userError.js';
 /**
  * Every car setting, one row each: the one table that CAR_DEFAULTS, validateCarSettings and the
- * car panel read. Speed in CSS px per second of screen time; size is the car's length in CSS px.
+ * car panel read. Size is the car's length in world units. How fast the car goes is not here:
+ * it is the timing, part of the work (doc.timing, see src/state/timingSettings.js).
  * `label` is the i18n key of the control's label, `step` the slider's step.
  * @typedef {{ key: string, type: 'number' | 'enum', default: number | string, min?: number, max?: number,
  *   step?: number, values?: readonly string[], label: string }} CarSettingRow
  * @type {readonly CarSettingRow[]}
  */
 export const CAR_SETTINGS = Object.freeze([
-  Object.freeze({ key: 'speed', type: 'number', default: 200, min: 10, max: 1000, step: 10, label: 'car.speed' }),
   // What happens at the end of the path.
   Object.freeze({ key: 'loop', type: 'enum', default: 'loop', values: ['once', 'loop', 'pingpong'], label: 'car.loop' }),
   // By arc length, or the lab's N samples per frame.
@@ -21,7 +21,7 @@ export const CAR_SETTINGS = Object.freeze([
 export const CAR_SETTING = Object.freeze(Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, r])));
 
 export const CAR_DEFAULTS = Object.freeze(
-  /** @type {{ speed: number, loop: 'once' | 'loop' | 'pingpong', mode: 'arc' | 'lab', size: number }} */ (
+  /** @type {{ loop: 'once' | 'loop' | 'pingpong', mode: 'arc' | 'lab', size: number }} */ (
     Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, r.default]))
   ),
 );
@@ -33,10 +33,12 @@ export const MAX_DT = 0.1;
  * @typedef {object} Car
  * @property {number} fraction position as a fraction of the path's length, ∈ [0, 1]; edits of
  *   the path keep it, so the car stays at the same fraction of the new curve
+ * @property {number | null} time s into the timing's pass where the car is (it runs back on
+ *   ping-pong's return leg); null when the car was placed by distance (a scrub, an edit of the
+ *   path or the timing, the lab's stepping) and its time is to be found again from `fraction`
  * @property {1 | -1} direction +1 towards the end, −1 back (ping-pong)
  * @property {number} heading the last heading, radians, unwrapped (continuous across ±π)
  * @property {boolean} playing
- * @property {number} speed px/s, ∈ [10, 1000]
  * @property {'once' | 'loop' | 'pingpong'} loop what happens at the end
  * @property {'arc' | 'lab'} mode by arc length, or the lab's N samples per frame
  * @property {number} size length in px, ∈ [16, 160]
@@ -46,6 +48,7 @@ export const MAX_DT = 0.1;
 export function createCar(settings = {}) {
   return Object.freeze({
     fraction: 0,
+    time: null,
     direction: 1,
     heading: 0,
     playing: false,

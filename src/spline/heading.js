@@ -50,8 +50,12 @@ function localHeading(c, k, u) {
   const tx = dxAt(c, o, u);
   const ty = dyAt(c, o, u);
   if (Math.abs(tx) + Math.abs(ty) > eps) return Math.atan2(ty, tx);
-  // P′(u + δ) ≈ P″(u)·δ: just after u the curve moves along +P″, just before it along −P″.
-  const sign = u < 1 ? 1 : -1;
+  // P′(u + δ) ≈ P″(u)·δ: just after a zero of P′ the curve moves along +P″, just before it
+  // along −P″. Where P′ is this small the zero is at u or within rounding of it, and almost
+  // always at an end (a knot with a zero tangent): near u = 0 the car has just left it, near
+  // u = 1 it is arriving. Deciding by u < 1 turned the car round for the last rounding
+  // step before such a knot (u = 1 − 3e-16 read as "just after").
+  const sign = u < 0.5 ? 1 : -1;
   const sx = sign * ddxAt(c, o, u);
   const sy = sign * ddyAt(c, o, u);
   if (Math.abs(sx) + Math.abs(sy) > eps) return Math.atan2(sy, sx);

@@ -14,7 +14,7 @@ export function createCarActions(getState, set) {
       if (c.playing) return;
       const atEnd = c.loop === 'once' && (c.direction > 0 ? c.fraction >= 1 : c.fraction <= 0);
       set(
-        { car: Object.freeze({ ...c, playing: true, ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1 } : {}) }) },
+        { car: Object.freeze({ ...c, playing: true, ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1, time: null } : {}) }) },
         { kind: 'car' },
       );
     },
@@ -30,7 +30,7 @@ export function createCarActions(getState, set) {
 
     /** Back to the start, facing forward; keeps playing if it was. */
     resetCar() {
-      set({ car: Object.freeze({ ...getState().car, fraction: 0, direction: 1 }) }, { kind: 'car' });
+      set({ car: Object.freeze({ ...getState().car, fraction: 0, time: null, direction: 1 }) }, { kind: 'car' });
     },
 
     /** @param {number} fraction ∈ [0, 1] of the path's length */
@@ -41,13 +41,36 @@ export function createCarActions(getState, set) {
           { name: 'fraction', got: valueOf(fraction) },
           `fraction must be a finite number, got ${fraction}`,
         );
-      set({ car: Object.freeze({ ...getState().car, fraction: Math.min(1, Math.max(0, fraction)) }) }, { kind: 'car' });
+      set(
+        { car: Object.freeze({ ...getState().car, fraction: Math.min(1, Math.max(0, fraction)), time: null }) },
+        { kind: 'car' },
+      );
     },
 
-    /** @param {Record<string, unknown>} settings speed, size, loop, mode; validated */
+    /**
+     * Puts the car at a time of its pass (a click on the distance–time plot): at `fraction`, the
+     * distance the timing gives there, with the time kept (a step easing stands still a while).
+     * @param {number} time s ∈ [0, duration] @param {number} fraction ∈ [0, 1], where the timing puts it
+     */
+    scrubCarTime(time, fraction) {
+      for (const [name, v] of /** @type {const} */ ([
+        ['time', time],
+        ['fraction', fraction],
+      ])) {
+        if (typeof v !== 'number' || !Number.isFinite(v))
+          throw new UserError('number.notNumber', { name, got: valueOf(v) }, `${name} must be a finite number, got ${v}`);
+      }
+      const f = Math.min(1, Math.max(0, fraction));
+      set({ car: Object.freeze({ ...getState().car, fraction: f, time: Math.max(0, time) }) }, { kind: 'car' });
+    },
+
+    /** @param {Record<string, unknown>} settings size, loop, mode (CAR_SETTINGS); validated */
     setCar(settings) {
       const checked = validateCarSettings(settings);
-      set({ car: Object.freeze({ ...getState().car, ...checked }) }, { kind: 'carSettings' });
+      const c = getState().car;
+      // Into or out of the lab's stepping, the car's time is found again from where it is.
+      const time = checked.mode !== undefined && checked.mode !== c.mode ? null : c.time;
+      set({ car: Object.freeze({ ...c, ...checked, time }) }, { kind: 'carSettings' });
     },
 
     /**

@@ -11,6 +11,8 @@ import {
   updatePath,
   updateSamples,
 } from '../spline/index.js';
+import { createTiming } from '../motion/createTiming.js';
+import { timingProfile } from './timingSettings.js';
 
 /** The tensions the compare overlay draws. */
 export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
@@ -24,6 +26,8 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
  * @property {import('../spline/createPath.js').Path} path arc length, for the car and hit tests
  * @property {{ tension: number, samples: Float64Array }[] | null} ghosts compare overlay
  * @property {number[] | null} changed segments changed by the last update, null after a rebuild
+ * @property {() => import('../motion/createTiming.js').Timing} timing the car's timing on this path,
+ *   made on first use (the 'limits' profile samples the whole path) and kept for this document
  */
 
 /**
@@ -45,18 +49,20 @@ export function createDeriver() {
       updateSamples(last.samples, last.spline, local);
       coefficientsToBezier(last.spline, last.bezier, local);
       updatePath(last.path, local);
-      last = { ...last, doc, changed: local, ghosts: view.compare ? ghosts(doc) : null };
+      last = { ...last, doc, changed: local, ghosts: view.compare ? ghosts(doc) : null, timing: lazyTiming(last.path, doc) };
       return last;
     }
     const spline = buildSpline(doc.points, doc);
+    const path = createPathFromSpline(spline);
     last = {
       doc,
       spline,
       samples: sampleBuilt(spline),
       bezier: coefficientsToBezier(spline),
-      path: createPathFromSpline(spline),
+      path,
       ghosts: view.compare ? ghosts(doc) : null,
       changed: null,
+      timing: lazyTiming(path, doc),
     };
     lastCompare = view.compare;
     return last;
@@ -72,10 +78,13 @@ export function createDeriver() {
  * @returns {number[] | null}
  */
 function localChange(last, next, change) {
+  if (change.kind === 'timing') return sameCurve(last.doc, next) ? [] : null;
   if (change.kind !== 'move' && change.kind !== 'knot') return null;
   const prev = last.doc;
   const { index } = change;
   if (prev.points.length !== next.points.length || index >= next.points.length) return null;
+  // A point's own speed is timing, not geometry: no segment changes.
+  if (change.kind === 'knot' && !KNOT_OPTIONS.some((r) => r.key === change.key)) return sameCurve(prev, next) ? [] : null;
   for (let i = 0; i < next.points.length; i++) if (i !== index && prev.points[i] !== next.points[i]) return null;
   for (const { key } of CURVE_OPTIONS) if (field(prev, key) !== field(next, key)) return null;
   const p = prev.points[index];
@@ -92,6 +101,30 @@ function localChange(last, next, change) {
     /** @type {'tension'} */ (change.key),
     /** @type {number | undefined} */ (field(q, change.key)),
   );
+}
+
+/**
+ * Whether two documents make the same curve: the same positions and curve options, and the same
+ * own values of the options the curve reads (a point's speed is not one of them).
+ * @param {import('./document.js').Doc} a @param {import('./document.js').Doc} b
+ */
+function sameCurve(a, b) {
+  if (a.points.length !== b.points.length) return false;
+  for (const { key } of CURVE_OPTIONS) if (field(a, key) !== field(b, key)) return false;
+  return a.points.every((p, i) => {
+    const q = b.points[i];
+    return p === q || (p.x === q.x && p.y === q.y && KNOT_OPTIONS.every(({ key }) => field(p, key) === field(q, key)));
+  });
+}
+
+/**
+ * The timing of a document on its path, made once, when first asked for.
+ * @param {import('../spline/createPath.js').Path} path @param {import('./document.js').Doc} doc
+ */
+function lazyTiming(path, doc) {
+  /** @type {import('../motion/createTiming.js').Timing | null} */
+  let timing = null;
+  return () => (timing ??= createTiming(path, timingProfile(doc.timing, doc.points)));
 }
 
 /** @param {object} o @param {string} key */

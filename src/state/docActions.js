@@ -1,5 +1,6 @@
 import { CURVE_OPTION } from '../spline/index.js';
-import { checkOption, docPoint, validateDoc } from './document.js';
+import { checkOption, docPoint, POINT_OPTIONS, sameDoc, validateDoc } from './document.js';
+import { checkTiming, KNOT_SPEED } from './timingSettings.js';
 import { LIMITS } from './limits.js';
 import { show, UserError, valueOf } from './userError.js';
 
@@ -76,15 +77,16 @@ export function createPointActions({ getState, edit }) {
     /**
      * Gives one point its own value of a per-knot option (its τ), or takes it away so that it
      * uses the curve's again. Validated as an import would be; a slider drag merges into one step.
-     * @param {number} index @param {string} key a per-knot option (see KNOT_OPTIONS)
+     * @param {number} index @param {string} key a per-knot option (see POINT_OPTIONS): 'tension', 'speed'
      * @param {unknown} value in the option's range, or undefined for "use the curve's"
      */
     setPointOption(index, key, value) {
       checkIndex(index, getState().doc.points.length);
-      const row = CURVE_OPTION[key];
-      if (!row) throw new UserError('option.unknown', { key: valueOf(key) }, `unknown setting ${key}`);
-      if (!row.perKnot) {
-        throw new UserError('option.notPerKnot', { name: key, label: row.label }, `${key} is not a per-point setting`);
+      const row = POINT_OPTIONS.find((r) => r.key === key);
+      if (!row) {
+        const curve = CURVE_OPTION[key];
+        if (!curve) throw new UserError('option.unknown', { key: valueOf(key) }, `unknown setting ${key}`);
+        throw new UserError('option.notPerKnot', { name: key, label: curve.label }, `${key} is not a per-point setting`);
       }
       const old = /** @type {Record<string, unknown>} */ (getState().doc.points[index]);
       if (old[key] === value) return;
@@ -132,6 +134,35 @@ export function createDocActions({ getState, edit }) {
       const doc = /** @type {Record<string, unknown>} */ (getState().doc);
       if (next[key] === doc[key]) return;
       edit(Object.freeze({ ...getState().doc, [key]: next[key] }), { kind: 'doc' }, `option:${key}`);
+    },
+
+    /**
+     * Changes the timing, validated, as one undoable edit (a slider drag merges into one step).
+     * `speeds` (one per point) gives every point its own speed, as `{ kind: 'keys', speeds }`
+     * from setState does.
+     * @param {Record<string, unknown>} patch fields of TIMING_SETTINGS, and `speeds`
+     * @throws {UserError} naming the field; nothing changes
+     */
+    setTiming(patch) {
+      const { speeds, ...fields } = patch;
+      const { doc } = getState();
+      const timing = checkTiming(fields, doc.timing);
+      let points = doc.points;
+      if (speeds !== undefined) {
+        if (!Array.isArray(speeds) || speeds.length !== doc.points.length) {
+          throw new UserError(
+            'timing.speedsCount',
+            { count: doc.points.length, got: valueOf(speeds) },
+            `timing.speeds must be a list of ${doc.points.length} speeds (one per point), got ${show(speeds)}`,
+          );
+        }
+        const checked = speeds.map((v, i) => checkOption(KNOT_SPEED, v, `timing.speeds[${i}]`));
+        points = Object.freeze(doc.points.map((p, i) => docPoint({ ...p, speed: /** @type {number} */ (checked[i]) })));
+      }
+      const next = withDoc(doc, { timing, points });
+      if (sameDoc(next, doc)) return;
+      const keys = Object.keys(patch).sort().join(',');
+      edit(next, { kind: 'timing' }, `timing:${keys}`);
     },
 
     /** Removes every point, as one undoable step. */

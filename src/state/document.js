@@ -4,6 +4,7 @@ import { LIMITS } from './limits.js';
 import { show, UserError, valueOf } from './userError.js';
 import { readCamera } from './cameraSetting.js';
 import { VIEW_OPTIONS } from './viewOptions.js';
+import { checkTiming, DEFAULT_TIMING, KNOT_SPEED, sameTiming } from './timingSettings.js';
 
 /**
  * Format tag and version of saved and exported work; bump the version on any schema change,
@@ -13,15 +14,24 @@ import { VIEW_OPTIONS } from './viewOptions.js';
  * 4: points are in world units and the view has a camera (`view.camera`), a grid (`showGrid`)
  * and snapping (`snap`); older files have none, and open at 1× with the world where the canvas
  * was (fitted when it would not show whole), without grid or snapping.
+ * 5: the timing (`timing`, see timingSettings.js) and the points' own speeds (`speed`); older
+ * files have neither, and open at a constant speed (an autosave's car speed, else 200 px/s).
  */
 export const FORMAT = 'cardinal-path-studio';
-export const VERSION = 4;
+export const VERSION = 5;
 /** Versions this app reads. */
-export const READS_VERSIONS = Object.freeze([1, 2, 3, 4]);
+export const READS_VERSIONS = Object.freeze([1, 2, 3, 4, 5]);
 
 /**
- * @typedef {{x: number, y: number, tension?: number}} DocPoint a control point in world units
- *   (CSS px at zoom 1), with its own τ ∈ [0, 1] when it has one (see KNOT_OPTIONS)
+ * What a point may carry of its own: the per-knot curve options (its τ) and its speed under
+ * the 'keys' timing. In table order.
+ */
+export const POINT_OPTIONS = Object.freeze([...KNOT_OPTIONS, KNOT_SPEED]);
+
+/**
+ * @typedef {{x: number, y: number, tension?: number, speed?: number}} DocPoint a control point in
+ *   world units (CSS px at zoom 1), with its own τ ∈ [0, 1] and its own speed (px/s) when it has
+ *   them (see POINT_OPTIONS)
  *
  * @typedef {object} Doc the undoable part of the state: the curve and its settings
  * @property {ReadonlyArray<Readonly<DocPoint>>} points
@@ -31,6 +41,7 @@ export const READS_VERSIONS = Object.freeze([1, 2, 3, 4]);
  * @property {boolean} closed
  * @property {'duplicate' | 'reflect'} ends
  * @property {number} alpha 0, 0.5 or 1
+ * @property {Readonly<import('./timingSettings.js').TimingSettings>} timing how the car moves (since version 5)
  */
 
 /**
@@ -57,7 +68,7 @@ export const DEFAULT_VIEW = Object.freeze(
 
 /** @param {ReadonlyArray<DocPoint>} points @param {Partial<Doc>} [settings] @returns {Doc} */
 export function makeDoc(points, settings = {}) {
-  return freezeDoc(/** @type {Doc} */ ({ points, ...DEFAULTS, ...settings }));
+  return freezeDoc(/** @type {Doc} */ ({ points, ...DEFAULTS, timing: DEFAULT_TIMING, ...settings }));
 }
 
 /** @param {Doc} doc @returns {Doc} */
@@ -73,7 +84,7 @@ function freezeDoc(doc) {
 export function docPoint(p) {
   /** @type {DocPoint} */
   const out = { x: p.x, y: p.y };
-  for (const { key } of KNOT_OPTIONS) {
+  for (const { key } of POINT_OPTIONS) {
     const v = /** @type {Record<string, unknown>} */ (p)[key];
     if (v !== undefined) /** @type {Record<string, unknown>} */ (out)[key] = v;
   }
@@ -110,7 +121,7 @@ export function validateDoc(value) {
     else throw new UserError('point.notPoint', { index: i, got: valueOf(p) }, `points[${i}] must be {x, y}, got ${show(p)}`);
     /** @type {DocPoint} */
     const point = { x: coordinate(x, `points[${i}].x`), y: coordinate(y, `points[${i}].y`) };
-    for (const row of KNOT_OPTIONS) {
+    for (const row of POINT_OPTIONS) {
       const own = Array.isArray(p) ? undefined : /** @type {Record<string, unknown>} */ (p)[row.key];
       if (own !== undefined)
         /** @type {Record<string, unknown>} */ (point)[row.key] = checkOption(row, own, `points[${i}].${row.key}`);
@@ -130,7 +141,9 @@ export function validateDoc(value) {
       `${clean.length} points at grain ${grain} make ${samples} samples, the limit is ${LIMITS.maxSamples}`,
     );
   }
-  return freezeDoc(/** @type {Doc} */ (/** @type {unknown} */ ({ points: clean, ...settings })));
+  // Absent (a file before version 5): the defaults, the very object, so a reader can tell.
+  const timing = v.timing === undefined ? DEFAULT_TIMING : checkTiming(v.timing);
+  return freezeDoc(/** @type {Doc} */ (/** @type {unknown} */ ({ points: clean, ...settings, timing })));
 }
 
 /**
@@ -180,7 +193,7 @@ export function checkOption(row, v, name) {
  */
 export function sameDoc(a, b) {
   if (a === b) return true;
-  if (a.points.length !== b.points.length) return false;
+  if (a.points.length !== b.points.length || !sameTiming(a.timing, b.timing)) return false;
   for (const { key } of CURVE_OPTIONS) {
     if (/** @type {Record<string, unknown>} */ (a)[key] !== /** @type {Record<string, unknown>} */ (b)[key]) return false;
   }
@@ -194,7 +207,7 @@ export function sameDoc(a, b) {
 export function samePoint(p, q) {
   if (p === q) return true;
   if (p.x !== q.x || p.y !== q.y) return false;
-  for (const { key } of KNOT_OPTIONS) {
+  for (const { key } of POINT_OPTIONS) {
     if (/** @type {Record<string, unknown>} */ (p)[key] !== /** @type {Record<string, unknown>} */ (q)[key]) return false;
   }
   return true;
@@ -227,6 +240,7 @@ export function serialize(doc, view) {
     version: VERSION,
     points: doc.points.map((p) => ({ ...docPoint(p) })),
     ...Object.fromEntries(CURVE_OPTIONS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (doc)[r.key]])),
+    timing: { ...doc.timing },
     view: { ...view },
   };
 }

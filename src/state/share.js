@@ -1,5 +1,6 @@
-import { CURVE_OPTIONS, KNOT_OPTIONS } from '../spline/index.js';
-import { validateDoc } from './document.js';
+import { CURVE_OPTIONS } from '../spline/index.js';
+import { POINT_OPTIONS, validateDoc } from './document.js';
+import { DEFAULT_TIMING, TIMING_SETTINGS } from './timingSettings.js';
 import { LIMITS } from './limits.js';
 import { UserError } from './userError.js';
 
@@ -9,9 +10,10 @@ export const SHARE_PREFIX = '#path=';
 /**
  * The compact form's version. 1: points and the five Cardinal options. 2: the curve family
  * (`f`) and the points' own values (`k` + the option's share key: `kt` = [index, τ, index, τ, …]).
- * Both are read; a link from a newer app is refused as such.
+ * 3: the timing (`m`: the settings that differ from the defaults, under their own names) and
+ * the points' own speeds (`kv`). All are read; a link from a newer app is refused as such.
  */
-const LINK_VERSION = 2;
+const LINK_VERSION = 3;
 
 /**
  * The document as a URL hash. Coordinates are rounded to 0.01 px, far below what the eye sees.
@@ -26,13 +28,19 @@ export function encodeShare(doc) {
     const value = /** @type {Record<string, unknown>} */ (doc)[row.key];
     compact[row.share] = row.type === 'boolean' ? (value ? 1 : 0) : (row.shareCodes?.[String(value)] ?? value);
   }
-  for (const row of KNOT_OPTIONS) {
+  for (const row of POINT_OPTIONS) {
     const own = doc.points.flatMap((q, i) => {
       const v = /** @type {Record<string, unknown>} */ (q)[row.key];
       return v === undefined ? [] : [i, v];
     });
     if (own.length > 0) compact[`k${row.share}`] = own;
   }
+  const own = /** @type {Record<string, unknown>} */ (doc.timing);
+  const defaults = /** @type {Record<string, unknown>} */ (DEFAULT_TIMING);
+  const timing = Object.fromEntries(
+    TIMING_SETTINGS.filter((r) => own[r.key] !== defaults[r.key]).map((r) => [r.key, own[r.key]]),
+  );
+  if (Object.keys(timing).length > 0) compact.m = timing;
   return SHARE_PREFIX + base64url(JSON.stringify(compact));
 }
 
@@ -55,7 +63,7 @@ export function decodeShare(hash) {
   if (value && typeof value === 'object' && typeof value.v === 'number' && value.v > LINK_VERSION) {
     throw new UserError('link.newerVersion', {}, 'the link was made by a newer version of the app');
   }
-  if (!value || typeof value !== 'object' || (value.v !== 1 && value.v !== 2)) {
+  if (!value || typeof value !== 'object' || ![1, 2, 3].includes(value.v)) {
     throw new UserError('link.otherVersion', {}, 'the link is from another version');
   }
   if (!Array.isArray(value.p) || value.p.length % 2 !== 0)
@@ -63,9 +71,10 @@ export function decodeShare(hash) {
   /** @type {Record<string, unknown>[]} */
   const points = [];
   for (let i = 0; i < value.p.length; i += 2) points.push({ x: value.p[i], y: value.p[i + 1] });
-  for (const row of KNOT_OPTIONS) readOwn(value[`k${row.share}`], row.key, points);
+  for (const row of POINT_OPTIONS) readOwn(value[`k${row.share}`], row.key, points);
   /** @type {Record<string, unknown>} */
   const doc = { points };
+  if (value.m !== undefined) doc.timing = value.m;
   for (const row of CURVE_OPTIONS) {
     const v = value[row.share];
     const code = row.shareCodes && Object.entries(row.shareCodes).find(([, c]) => c === v);

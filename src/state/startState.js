@@ -1,5 +1,6 @@
 import { createCar } from '../car/carState.js';
 import { validateView } from './document.js';
+import { checkTiming, DEFAULT_TIMING } from './timingSettings.js';
 import { decodeShare, SHARE_PREFIX } from './share.js';
 
 /**
@@ -48,6 +49,9 @@ export function startState({ hash, saved, example, t, explain = (e) => String(/*
       // a bad saved car setting falls back to the defaults; the curve is what matters
     }
   }
+  // Before version 5 the speed was a setting of the car, not of the work: an autosave of then
+  // keeps its speed as the timing's.
+  if (doc && doc.timing === DEFAULT_TIMING && saved.status === 'ok') doc = withSavedSpeed(doc, saved.extra.car);
   return {
     doc: doc ?? example(),
     view: saved.status === 'ok' ? saved.view : validateView(null),
@@ -56,4 +60,18 @@ export function startState({ hash, saved, example, t, explain = (e) => String(/*
     incoming,
     fromLink: hash.startsWith(SHARE_PREFIX),
   };
+}
+
+/**
+ * @param {import('./document.js').Doc} doc a document without timing of its own
+ * @param {unknown} car the autosave's car settings
+ */
+function withSavedSpeed(doc, car) {
+  const speed = car && typeof car === 'object' ? /** @type {Record<string, unknown>} */ (car).speed : undefined;
+  if (speed === undefined) return doc;
+  try {
+    return Object.freeze({ ...doc, timing: checkTiming({ speed }) });
+  } catch {
+    return doc; // a bad saved speed falls back to the default, as a bad car setting does
+  }
 }

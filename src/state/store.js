@@ -22,9 +22,9 @@ import { DEFAULT_VIEW } from './document.js';
  * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
  * @typedef {{ kind: 'move', index: number } | { kind: 'knot', index: number, key: string }
- *   | { kind: 'doc', via?: 'undo' | 'redo' } | { kind: 'view' } | { kind: 'camera' } | { kind: 'ui' } | { kind: 'car' } | { kind: 'carSettings' }} Change
+ *   | { kind: 'doc', via?: 'undo' | 'redo' } | { kind: 'timing' } | { kind: 'view' } | { kind: 'camera' } | { kind: 'ui' } | { kind: 'car' } | { kind: 'carSettings' }} Change
  *   what an action changed: 'move' and 'knot' (one point's own value) let derived data update
- *   locally, 'doc' needs a rebuild, 'camera' is the view moving (pan, zoom, fit),
+ *   locally, 'doc' needs a rebuild, 'timing' changed only how the car moves, 'camera' is the view moving (pan, zoom, fit),
  *   'car' is the car moving, 'carSettings' its speed, size, loop or mode
  */
 
@@ -65,7 +65,10 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     const length = (patch.doc ?? state.doc).points.length;
     // Indices past the end (after an undo removed points) are dropped.
     const kept = selection.every((i) => i < length) ? selection : only(-1);
-    state = Object.freeze({ ...state, ...patch, selection: kept });
+    // A new document (an edit, an undo) may change the path or the timing under the car: it keeps
+    // its place (fraction) and finds its time there again.
+    const car = patch.doc && patch.doc !== state.doc && !patch.car && state.car.time !== null ? resync(state.car) : patch.car;
+    state = Object.freeze({ ...state, ...patch, selection: kept, ...(car ? { car } : {}) });
     for (const listener of listeners) listener(state, change);
   }
 
@@ -152,6 +155,9 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     },
   };
 }
+
+/** @param {import('../car/carState.js').Car} car */
+const resync = (car) => Object.freeze({ ...car, time: null });
 
 /** @type {ReadonlyArray<number>} */
 const NO_SELECTION = Object.freeze([]);

@@ -1,6 +1,7 @@
 import { validateCarSettings } from '../car/carState.js';
 import { checkCamera } from '../state/cameraSetting.js';
-import { serialize, show, validateView } from '../state/document.js';
+import { checkOption, serialize, show, validateView } from '../state/document.js';
+import { checkTiming, KNOT_SPEED } from '../state/timingSettings.js';
 
 /**
  * `window.cardinal`: a small scripting handle for the devtools console and the browser tests.
@@ -38,7 +39,8 @@ export function createAutomation({ store, work, links, car, camera }) {
      * Applies a validated change as one undoable edit. Throws, changing nothing, when invalid.
      * @param {Record<string, unknown>} partial any curve option (CURVE_OPTIONS: curve, tension, grain,
      *   closed, ends, alpha), points ({x, y} with a point's own `tension` where it has one),
-     *   view: {…} (VIEW_OPTIONS), car: {…} (CAR_SETTINGS, and fraction, playing), camera: {x, y, zoom}
+     *   view: {…} (VIEW_OPTIONS), car: {…} (CAR_SETTINGS, fraction, playing, and timing: a profile
+     *   as getState().car.timing gives it, or any TIMING_SETTINGS; `speed` is timing.speed), camera: {x, y, zoom}
      *   (the world point at the canvas's centre and the zoom: a view setting, not an edit)
      */
     setState(partial) {
@@ -47,15 +49,20 @@ export function createAutomation({ store, work, links, car, camera }) {
       // A camera inside `view` is checked as strictly as one beside it (validateView would drop a bad one).
       const { camera: viewCamera, ...view } = /** @type {Record<string, unknown>} */ (viewPart ?? {});
       const cam = topCamera ?? viewCamera;
-      const { playing, fraction, ...carSettings } = /** @type {Record<string, unknown>} */ (car ?? {});
+      const { playing, fraction, speed, timing, ...carSettings } = /** @type {Record<string, unknown>} */ (car ?? {});
       // Validate everything before changing anything.
       validateCarSettings(carSettings);
+      const hasDoc = Object.keys(docPart).length > 0;
+      const candidate = /** @type {Record<string, any>} */ ({ ...store.getState().doc, ...docPart });
+      const timingPatch = timingChange(timing, speed, candidate);
       // null (a view copied with no camera in it) leaves the view where it is.
       const nextCamera = cam === undefined || cam === null ? null : checkCamera(cam);
       if (fraction !== undefined && (typeof fraction !== 'number' || !(fraction >= 0 && fraction <= 1))) {
         throw new Error(`car.fraction must be a number in [0, 1], got ${show(fraction)}`);
       }
-      if (Object.keys(docPart).length > 0) store.actions.loadDoc({ ...store.getState().doc, ...docPart });
+      // A change of the curve and of the timing together is one edit.
+      if (hasDoc) store.actions.loadDoc(timingPatch ? withTiming(candidate, timingPatch) : candidate);
+      else if (timingPatch) store.actions.setTiming(timingPatch);
       if (viewPart && typeof viewPart === 'object')
         store.actions.setView(validateView({ ...store.getState().view, ...view, camera: store.getState().view.camera }));
       if (nextCamera) store.actions.setCamera(nextCamera);
@@ -89,4 +96,41 @@ export function createAutomation({ store, work, links, car, camera }) {
     undo: () => store.actions.undo(),
     redo: () => store.actions.redo(),
   });
+}
+
+/**
+ * What setState's `car.timing` and `car.speed` ask of the timing, checked (throws, changing
+ * nothing, when invalid): a profile ({ kind: 'keys', speeds } gives each point its speed) or
+ * settings, merged over the document's.
+ * @param {unknown} timing @param {unknown} speed
+ * @param {Record<string, any>} doc the document it will apply to (points, timing), not yet checked
+ * @returns {Record<string, unknown> | null} the patch for setTiming, or null for none
+ */
+function timingChange(timing, speed, doc) {
+  if (timing === undefined && speed === undefined) return null;
+  if (timing !== undefined && (timing === null || typeof timing !== 'object' || Array.isArray(timing))) {
+    throw new TypeError(`car.timing must be an object, got ${show(timing)}`);
+  }
+  const { speeds, ...fields } = /** @type {Record<string, unknown>} */ (timing ?? {});
+  const patch = { ...fields, ...(speed !== undefined ? { speed } : {}) };
+  checkTiming(patch, undefined, 'car.timing');
+  if (speeds !== undefined) {
+    const n = Array.isArray(doc.points) ? doc.points.length : 0;
+    if (!Array.isArray(speeds) || speeds.length !== n)
+      throw new TypeError(`car.timing.speeds must be a list of ${n} speeds, got ${show(speeds)}`);
+    speeds.forEach((v, i) => checkOption(KNOT_SPEED, v, `car.timing.speeds[${i}]`));
+  }
+  return { ...patch, ...(speeds !== undefined ? { speeds } : {}) };
+}
+
+/**
+ * A document candidate with a timing patch applied: settings over its own, speeds onto its points.
+ * @param {Record<string, any>} doc @param {Record<string, unknown>} patch
+ */
+function withTiming(doc, patch) {
+  const { speeds, ...fields } = patch;
+  const points = Array.isArray(speeds)
+    ? doc.points.map((/** @type {object} */ p, /** @type {number} */ i) => ({ ...p, speed: speeds[i] }))
+    : doc.points;
+  return { ...doc, points, timing: { ...(doc.timing ?? {}), ...fields } };
 }

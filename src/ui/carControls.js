@@ -19,7 +19,7 @@ export function createCarControls({ store, derived, motion, guarded }) {
   return {
     drivable,
     /** The car as `cardinal.getState()` reports it. */
-    report: () => carReport(store.getState().car, derived().path, motion.actualSpeed()),
+    report: () => carReport(store.getState().car, derived(), motion.actualSpeed()),
     togglePlay() {
       if (store.getState().car.playing || drivable()) actions.togglePlay();
     },
@@ -31,5 +31,11 @@ export function createCarControls({ store, derived, motion, guarded }) {
     scrub: (fraction) => actions.scrubCar(fraction),
     /** @param {Record<string, unknown>} settings */
     setCar: (settings) => guarded(() => actions.setCar(settings)),
+    /** @param {Record<string, unknown>} patch timing settings (TIMING_SETTINGS) */
+    setTiming: (patch) => guarded(() => actions.setTiming(patch)),
+    /** @param {number} index @param {number | undefined} speed px/s, or undefined for the timing's */
+    setKnotSpeed: (index, speed) => guarded(() => actions.setPointOption(index, 'speed', speed)),
+    /** @param {number} time s into the pass @param {number} fraction where the timing puts the car then */
+    scrubTime: (time, fraction) => actions.scrubCarTime(time, fraction),
   };
 }

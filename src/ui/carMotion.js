@@ -27,7 +27,7 @@ export function createCarMotion({ store, derived, win, page, afterStep }) {
         trace.clear();
         lastMode = state.car.mode;
       }
-      const next = advance(state.car, dt, d.path, { grain: state.doc.grain });
+      const next = advance(state.car, dt, d.path, { grain: state.doc.grain, timing: d.timing(), speed: state.doc.timing.speed });
       // Arc length covered since the last frame over the time it took; wraps, turns and the
       // last partial step of a 'once' drive are not a speed.
       const moved = Math.abs(next.fraction - state.car.fraction) * d.path.length;

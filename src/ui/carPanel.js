@@ -1,18 +1,24 @@
+import { carTime } from '../car/advance.js';
+import { carPose } from '../car/carPose.js';
 import { CAR_SETTING } from '../car/carState.js';
-import { labSamplesPerFrame } from '../car/labStepping.js';
 import { h } from './dom.js';
+import { createTimingPanel } from './timingPanel.js';
 
 /**
  * @typedef {object} CarHandlers
  * @property {() => void} togglePlay
  * @property {() => void} reset
  * @property {(fraction: number) => void} scrub
+ * @property {(time: number, fraction: number) => void} scrubTime
  * @property {(settings: Record<string, unknown>) => void} setCar
+ * @property {(patch: Record<string, unknown>) => void} setTiming
+ * @property {(index: number, speed: number | undefined) => void} setKnotSpeed
  */
 
 /**
- * The car's controls: play / pause, reset, what happens at the end, the motion mode, speed and
- * size sliders, a scrubber, readouts and the live speed plot.
+ * The car's controls: play / pause, reset, a scrubber with the readouts (time, distance, speed
+ * and the limit that binds), the motion mode, the timing, what happens at the end, the size,
+ * and the plots.
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
  * @param {CarHandlers} on
  */
@@ -35,36 +41,34 @@ export function createCarPanel(t, on) {
   };
   const loop = choice('loop');
   const mode = choice('mode');
-
-  /** @param {'speed' | 'size'} key */
-  const slider = (key) => {
-    const { min, max, step } = CAR_SETTING[key];
-    const input = h('input', { id: `car-${key}`, type: 'range', min, max, step });
-    input.addEventListener('input', () => on.setCar({ [key]: Number(input.value) }));
-    return input;
-  };
-  const speed = slider('speed');
-  const size = slider('size');
-  const speedOut = h('output', { for: 'car-speed', class: 'readout' });
-  // The slider's meaning depends on the mode: px/s by arc length, N samples per frame in the lab's.
-  const speedLabel = h('span', { 'data-speed-label': '' });
-  const modeHint = h('div', { class: 'hint', hidden: true, text: t('car.speed.labHint') });
+  const { min, max, step } = CAR_SETTING.size;
+  const size = h('input', { id: 'car-size', type: 'range', min, max, step });
+  size.addEventListener('input', () => on.setCar({ size: Number(size.value) }));
   const emptyHint = h('div', { class: 'hint', hidden: true, text: t('car.needsPath') });
   const sizeOut = h('output', { for: 'car-size', class: 'readout' });
   const progress = h('input', { id: 'car-progress', type: 'range', min: 0, max: 1, step: 0.001 });
   progress.addEventListener('input', () => on.scrub(Number(progress.value)));
   const readout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car' });
+  const timeReadout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.time' });
+  const limitReadout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.limit' });
   const plot = h('canvas', { id: 'speed-plot', width: 300, height: 90, role: 'img', 'aria-label': t('car.plot') });
+  const timing = createTimingPanel(t, on);
 
   const element = h('section', { class: 'car-panel' }, [
     h('h2', { text: t('section.car') }),
     h('div', { class: 'row' }, [play, reset]),
     emptyHint,
     h('p', { class: 'hint', text: t('car.hint') }),
-    h('div', { class: 'field' }, [h('label', { for: 'car-speed' }, [speedLabel, ' ', speedOut]), speed, modeHint]),
-    h('div', { class: 'field' }, [h('label', { for: 'car-progress', text: t('car.progress') }), progress, readout]),
-    h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t(CAR_SETTING.loop.label) }), loop]),
+    h('div', { class: 'field' }, [
+      h('label', { for: 'car-progress', text: t('car.progress') }),
+      progress,
+      timeReadout,
+      readout,
+      limitReadout,
+    ]),
     h('div', { class: 'field' }, [h('label', { for: 'car-mode', text: t(CAR_SETTING.mode.label) }), mode]),
+    timing.element,
+    h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t(CAR_SETTING.loop.label) }), loop]),
     h('div', { class: 'field' }, [h('label', { for: 'car-size' }, [t(CAR_SETTING.size.label), ' ', sizeOut]), size]),
     h('div', { class: 'field' }, [plot]),
   ]);
@@ -73,11 +77,13 @@ export function createCarPanel(t, on) {
     element,
     plot,
     /**
-     * @param {import('../car/carState.js').Car} car
-     * @param {{ distance: number, length: number }} pose
+     * @param {import('../state/store.js').State} state
+     * @param {import('../state/derive.js').Derived} derived
      * @param {number} actualSpeed px/s measured over the last frames
      */
-    update(car, pose, actualSpeed) {
+    update(state, derived, actualSpeed) {
+      const { car } = state;
+      const pose = carPose(car, derived.path);
       const label = t(car.playing ? 'car.pause' : 'car.play');
       if (play.textContent !== label) play.textContent = label;
       play.setAttribute('aria-pressed', String(car.playing));
@@ -89,12 +95,8 @@ export function createCarPanel(t, on) {
         emptyHint.hidden = drivable;
       }
       const lab = car.mode === 'lab';
-      const speedText = t(lab ? 'car.speed.lab' : 'car.speed');
-      if (speedLabel.textContent !== speedText) speedLabel.textContent = speedText;
-      if (modeHint.hidden === lab) modeHint.hidden = !lab;
-      if (Number(speed.value) !== car.speed) speed.value = String(car.speed);
+      timing.update(state, lab);
       if (Number(size.value) !== car.size) size.value = String(car.size);
-      speedOut.textContent = lab ? String(labSamplesPerFrame(car.speed)) : String(car.speed);
       sizeOut.textContent = String(car.size);
       if (loop.value !== car.loop) loop.value = car.loop;
       if (mode.value !== car.mode) mode.value = car.mode;
@@ -104,6 +106,27 @@ export function createCarPanel(t, on) {
         length: pose.length.toFixed(0),
         speed: actualSpeed.toFixed(0),
       });
+      writeTiming(t, derived, car, pose.distance, { timeReadout, limitReadout }, lab);
     },
   };
+}
+
+/**
+ * The time readout (s into the pass / s a pass) and, under 'limits', which limit binds here.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * @param {import('../state/derive.js').Derived} derived @param {import('../car/carState.js').Car} car
+ * @param {number} distance px @param {{ timeReadout: HTMLElement, limitReadout: HTMLElement }} out
+ * @param {boolean} lab
+ */
+function writeTiming(t, derived, car, distance, { timeReadout, limitReadout }, lab) {
+  const timing = derived.timing();
+  const tau = carTime(car, derived.path, timing);
+  const elapsed = car.direction > 0 ? tau : timing.duration - tau;
+  const timeText = lab ? '' : t('car.time', { time: elapsed.toFixed(2), duration: timing.duration.toFixed(2) });
+  if (timeReadout.textContent !== timeText) timeReadout.textContent = timeText;
+  timeReadout.hidden = lab;
+  const limit = !lab && timing.limitAt && derived.path.length > 0 ? timing.limitAt(distance) : '';
+  const limitText = limit ? t('car.limit', { limit: t(`car.limit.${limit}`) }) : '';
+  if (limitReadout.textContent !== limitText) limitReadout.textContent = limitText;
+  limitReadout.hidden = limitText === '';
 }

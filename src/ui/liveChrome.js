@@ -1,4 +1,3 @@
-import { carPose } from '../car/carPose.js';
 import { RECENT_KEY } from '../state/recent.js';
 import { createCanvasDescription } from './canvasDescription.js';
 import { buildChrome } from './chrome.js';
@@ -62,7 +61,7 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
       if (!parts) return;
       parts.matrix.update(state, derived);
       parts.panel.update(state, canUndo, canRedo);
-      parts.carPanel.update(state.car, carPose(state.car, derived.path), actualSpeed);
+      parts.carPanel.update(state, derived, actualSpeed);
       speedPlot?.draw(state, derived, trace, language.t('car.plot'));
       description.update(state.doc);
     },

@@ -13,7 +13,7 @@ export function liveDerived(store) {
   /** @type {import('../state/store.js').Change | null} */
   let pending = null;
   store.subscribe((_, change) => {
-    if (change.kind !== 'move' && change.kind !== 'knot' && change.kind !== 'doc') return;
+    if (change.kind !== 'move' && change.kind !== 'knot' && change.kind !== 'doc' && change.kind !== 'timing') return;
     pending = pending === null || sameRun(pending, change) ? change : { kind: 'doc' };
   });
   return () => {
@@ -30,5 +30,6 @@ export function liveDerived(store) {
 function sameRun(a, b) {
   if (a.kind === 'move' && b.kind === 'move') return a.index === b.index;
   if (a.kind === 'knot' && b.kind === 'knot') return a.index === b.index && a.key === b.key;
+  if (a.kind === 'timing' && b.kind === 'timing') return true;
   return false;
 }

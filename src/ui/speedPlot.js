@@ -29,7 +29,8 @@ export function createSpeedPlot(plot, win) {
       if (plot.height !== Math.round(height * dpr)) plot.height = Math.round(height * dpr);
       const ctx = /** @type {CanvasRenderingContext2D} */ (plot.getContext('2d'));
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      const { mode, speed } = state.car;
+      const { mode } = state.car;
+      const { speed, kind } = state.doc.timing;
       const lab = mode === 'lab';
       if (scale.mode !== mode || scale.speed !== speed) scale = { mode, speed, doc: null, floor: 0, top: 0 };
       if (scale.doc !== derived.doc) {
@@ -38,7 +39,7 @@ export function createSpeedPlot(plot, win) {
         scale = { ...scale, doc: derived.doc, floor: Math.max(scale.floor, floor) };
       }
       scale.top = Math.max(scale.top, speedScale(trace, scale.floor));
-      drawSpeedPlot(ctx, trace, { width, height, setSpeed: lab ? null : speed, top: scale.top, label });
+      drawSpeedPlot(ctx, trace, { width, height, setSpeed: lab || kind !== 'constant' ? null : speed, top: scale.top, label });
     },
   };
 }

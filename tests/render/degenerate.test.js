@@ -7,6 +7,7 @@ import { createCar } from '../../src/car/carState.js';
 import { render } from '../../src/render/render.js';
 import { createDeriver } from '../../src/state/derive.js';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
+import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
 import { fakeContext } from './fakeContext.js';
 
 const cases = {
@@ -51,16 +52,24 @@ describe.each(Object.entries(cases))('%s', (_, points) => {
     [1, true, 'reflect', 1],
     [0.5, false, 'reflect', 1],
   ])('τ = %f, closed %s, %s ends, α = %f: no NaN drawn or driven', (tension, closed, ends, alpha) => {
-    const doc = makeDoc(points, { tension, closed, ends, alpha });
     const view = { ...DEFAULT_VIEW, showSamples: true, showTangents: true, showHandles: true, showPhantoms: true, compare: true };
-    let car = { ...createCar({ speed: 1000, loop: 'pingpong' }), playing: true };
-    const state = { doc, view, selected: 1, hoverSegment: 0, guides: [], selection: [1], box: null, car };
-    const derived = createDeriver()(/** @type {any} */ (state));
-    for (let i = 0; i < 300; i++) {
-      car = advance(car, 1 / 30, derived.path, { grain: doc.grain });
-      const pose = carPose(car, derived.path);
-      for (const v of [car.fraction, car.heading, pose.x, pose.y, pose.angle, pose.distance])
-        expect(Number.isFinite(v)).toBe(true);
+    let car = { ...createCar({ loop: 'pingpong' }), playing: true };
+    let state, derived;
+    // Every timing drives it: a cusp or a point-sized segment must not make any of them NaN.
+    for (const kind of /** @type {const} */ (['constant', 'eased', 'keys', 'limits'])) {
+      const timing = { ...DEFAULT_TIMING, kind, speed: 1000, duration: 2, easing: 'ease-in-out', maxSpeed: 1000 };
+      const doc = makeDoc(points, { tension, closed, ends, alpha, timing });
+      state = { doc, view, selected: 1, hoverSegment: 0, guides: [], selection: [1], box: null, car };
+      derived = createDeriver()(/** @type {any} */ (state));
+      const options = { grain: doc.grain, speed: 1000, timing: derived.timing() };
+      expect(Number.isFinite(options.timing.duration), kind).toBe(true);
+      for (let i = 0; i < 100; i++) {
+        car = advance(car, 1 / 30, derived.path, options);
+        const pose = carPose(car, derived.path);
+        for (const v of [car.fraction, car.heading, car.time ?? 0, pose.x, pose.y, pose.angle, pose.distance])
+          expect(Number.isFinite(v), kind).toBe(true);
+      }
+      car = { ...car, time: null };
     }
     const ctx = fakeContext();
     render(/** @type {any} */ (ctx), /** @type {any} */ ({ ...state, car }), derived, {

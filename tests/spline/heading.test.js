@@ -27,6 +27,10 @@ describe('headingAt', () => {
     expect(headingAt(s.coeffs, s.segments, s.closed, 0, 0)).toBeCloseTo(Math.PI / 2, 12);
     expect(headingAt(s.coeffs, s.segments, s.closed, 0, 1)).toBeCloseTo(Math.PI / 2, 12);
     expect(headingAt(s.coeffs, s.segments, s.closed, 1, 0)).toBeCloseTo(0, 12);
+    // Within rounding of such an end the tangent is noise too: arriving, the car still faces on.
+    for (const u of [1 - 2 ** -52, 1 - 1e-12])
+      expect(headingAt(s.coeffs, s.segments, s.closed, 0, u)).toBeCloseTo(Math.PI / 2, 6);
+    for (const u of [2 ** -52, 1e-12]) expect(headingAt(s.coeffs, s.segments, s.closed, 1, u)).toBeCloseTo(0, 6);
   });
 
   it('borrows from the nearest segment with extent when a segment is a single point', () => {

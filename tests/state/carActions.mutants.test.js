@@ -79,8 +79,8 @@ describe('scrubCar, resetCar, setCar, stepCar', () => {
 
   it('takes settings as a carSettings change, and a step only when the car is another', () => {
     const s = setup();
-    s.a.setCar({ speed: 300 });
-    expect(s.car().speed).toBe(300);
+    s.a.setCar({ size: 60 });
+    expect(s.car().size).toBe(60);
     s.a.stepCar(s.car());
     const moved = Object.freeze({ ...s.car(), fraction: 0.5 });
     s.a.stepCar(moved);

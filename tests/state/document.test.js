@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_VIEW, deserialize, makeDoc, sameDoc, serialize, validateDoc } from '../../src/state/document.js';
 import { LIMITS } from '../../src/state/limits.js';
+import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
 
 describe('document', () => {
   const doc = makeDoc(
@@ -14,10 +15,52 @@ describe('document', () => {
   it('round-trips through the saved form', () => {
     const saved = JSON.parse(JSON.stringify(serialize(doc, DEFAULT_VIEW)));
     expect(saved.format).toBe('cardinal-path-studio');
-    expect(saved.version).toBe(4);
+    expect(saved.version).toBe(5);
     const back = deserialize(saved);
     expect(back.doc).toEqual(doc);
     expect(back.view).toEqual(DEFAULT_VIEW);
+  });
+
+  it('saves the timing and the points’ own speeds (version 5), and reads them back', () => {
+    const timed = makeDoc(
+      [
+        { x: 1, y: 2, speed: 120 },
+        { x: 3, y: 4 },
+        { x: 9, y: 4, tension: 0.2, speed: 640 },
+      ],
+      { timing: { ...DEFAULT_TIMING, kind: 'keys', speed: 300, easing: 'steps(4, jump-none)' } },
+    );
+    const saved = JSON.parse(JSON.stringify(serialize(timed, DEFAULT_VIEW)));
+    expect(saved.timing).toEqual({ ...DEFAULT_TIMING, kind: 'keys', speed: 300, easing: 'steps(4, jump-none)' });
+    expect(saved.points[2]).toEqual({ x: 9, y: 4, tension: 0.2, speed: 640 });
+    expect(deserialize(saved).doc).toEqual(timed);
+    // A file without timing opens at the defaults: the very object, so the opening can tell.
+    const { timing: _gone, ...before } = saved;
+    expect(deserialize({ ...before, version: 4 }).doc.timing).toBe(DEFAULT_TIMING);
+  });
+
+  it.each([
+    [{ kind: 'warp' }, 'timing.kind must be one of constant, eased, keys, limits, got "warp"'],
+    [{ speed: 0 }, 'timing.speed must be in [10, 1000], got 0'],
+    [{ duration: '4' }, 'timing.duration must be a number, got "4"'],
+    [{ easing: 'cubic-bezier(2, 0, 1, 1)' }, 'easing: cubic-bezier x1 must be in [0, 1], got 2'],
+    [{ maxLateral: -1 }, 'timing.maxLateral must be in [10, 100000], got -1'],
+    [{ top: 3 }, 'unknown setting timing.top'],
+    ['fast', 'timing must be an object, got "fast"'],
+  ])('refuses the timing %j, saying which field and why', (timing, message) => {
+    expect(() => validateDoc({ points: [], timing })).toThrow(message);
+  });
+
+  it('refuses a point’s own speed out of range, naming the point', () => {
+    expect(() => validateDoc({ points: [{ x: 0, y: 0, speed: 5 }] })).toThrow('points[0].speed must be in [10, 1000], got 5');
+  });
+
+  it('tells two documents apart by their timing alone', () => {
+    const other = makeDoc(doc.points, { ...doc, timing: { ...DEFAULT_TIMING, duration: 5 } });
+    expect(sameDoc(doc, other)).toBe(false);
+    expect(sameDoc(doc, makeDoc(doc.points, { ...doc, timing: { ...DEFAULT_TIMING } }))).toBe(true);
+    const fast = makeDoc([{ ...doc.points[0], speed: 500 }, doc.points[1]], { tension: doc.tension, closed: doc.closed });
+    expect(sameDoc(doc, fast)).toBe(false);
   });
 
   it('still opens version 1 files, with the view fields that came later at their defaults', () => {
@@ -30,7 +73,10 @@ describe('document', () => {
     [null, 'expected a JSON object'],
     [[1, 2], 'expected a JSON object'],
     [{ format: 'other', version: 1 }, '"format" is "other"'],
-    [{ format: 'cardinal-path-studio', version: 5, points: [] }, 'unsupported version 5: this app reads versions 1, 2, 3 and 4'],
+    [
+      { format: 'cardinal-path-studio', version: 6, points: [] },
+      'unsupported version 6: this app reads versions 1, 2, 3, 4 and 5',
+    ],
     [{ format: 'cardinal-path-studio', version: 1 }, 'points must be an array, got nothing'],
     [
       { format: 'cardinal-path-studio', version: 1, points: [{ x: 1, y: 'abc' }] },

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { makeDoc } from '../../src/state/document.js';
+import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
 import { decodeShare, encodeShare } from '../../src/state/share.js';
 
 describe('share links', () => {
@@ -32,11 +33,34 @@ describe('share links', () => {
     }
     expect(() => decodeShare(link({ kt: [1, 2] }))).toThrow('points[1].tension must be in [0, 1], got 2');
     expect(() => decodeShare(link({ kt: [1, null] }))).toThrow('points[1].tension must be a number');
-    expect(() => decodeShare('#path=' + btoa(JSON.stringify({ v: 3, p: [] })))).toThrow('made by a newer version');
+    expect(() => decodeShare('#path=' + btoa(JSON.stringify({ v: 4, p: [] })))).toThrow('made by a newer version');
     expect(decodeShare(link({}))?.points).toEqual([
       { x: 0, y: 0 },
       { x: 10, y: 10 },
     ]);
+  });
+
+  it('carries the timing (what differs from the defaults) and the points’ own speeds (version 3)', () => {
+    const doc = makeDoc(
+      [
+        { x: 1, y: 2, speed: 80 },
+        { x: 3, y: 4 },
+        { x: 5, y: 6, speed: 900, tension: 0.5 },
+      ],
+      { timing: { ...DEFAULT_TIMING, kind: 'eased', easing: 'cubic-bezier(0.3, -0.4, 0.6, 1.5)' } },
+    );
+    const hash = encodeShare(doc);
+    const compact = JSON.parse(atob(hash.slice(6).replace(/-/g, '+').replace(/_/g, '/')));
+    expect(compact.v).toBe(3);
+    expect(compact.m).toEqual({ kind: 'eased', easing: 'cubic-bezier(0.3, -0.4, 0.6, 1.5)' });
+    expect(compact.kv).toEqual([0, 80, 2, 900]);
+    expect(decodeShare(hash)).toEqual(doc);
+    // The defaults travel as nothing at all, and a link without timing opens at them.
+    expect(JSON.parse(atob(encodeShare(makeDoc([{ x: 0, y: 0 }])).slice(6))).m).toBeUndefined();
+    const link = (extra) => '#path=' + btoa(JSON.stringify({ v: 3, p: [0, 0, 10, 10], ...extra }));
+    expect(decodeShare(link({}))?.timing).toBe(DEFAULT_TIMING);
+    expect(() => decodeShare(link({ m: { duration: -1 } }))).toThrow('timing.duration must be in [0.1, 600], got -1');
+    expect(() => decodeShare(link({ kv: [1, 0] }))).toThrow('points[1].speed must be in [10, 1000], got 0');
   });
 
   it('ignores other hashes and explains a damaged link', () => {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
 import { encodeShare } from '../../src/state/share.js';
+import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
 import { startState } from '../../src/state/startState.js';
 
 const t = (key, vars) => `${key}${vars ? ' ' + JSON.stringify(vars) : ''}`;
@@ -16,7 +17,7 @@ const savedDoc = makeDoc(
   ],
   { tension: 0.2 },
 );
-const ok = { status: 'ok', doc: savedDoc, view: { ...DEFAULT_VIEW, showSamples: true }, extra: { car: { speed: 450 } } };
+const ok = { status: 'ok', doc: savedDoc, view: { ...DEFAULT_VIEW, showSamples: true }, extra: { car: { size: 60 } } };
 
 describe('startState', () => {
   it('opens the saved work, then the example; a share link comes apart, to be opened over the saved work', () => {
@@ -40,7 +41,7 @@ describe('startState', () => {
     const restored = startState({ hash: '', saved: ok, example, t });
     expect(restored).toMatchObject({ doc: savedDoc, message: 'status.restored', incoming: null, fromLink: false });
     expect(restored.view.showSamples).toBe(true);
-    expect(restored.car.speed).toBe(450);
+    expect(restored.car.size).toBe(60);
     expect(startState({ hash: '', saved: { status: 'empty' }, example, t })).toMatchObject({ doc: example(), message: '' });
   });
 
@@ -60,7 +61,19 @@ describe('startState', () => {
   });
 
   it('ignores bad saved car settings', () => {
-    const s = startState({ hash: '', saved: { ...ok, extra: { car: { speed: -5 } } }, example, t });
-    expect(s.car.speed).toBe(200);
+    const s = startState({ hash: '', saved: { ...ok, extra: { car: { size: -5 } } }, example, t });
+    expect(s.car.size).toBe(48);
+  });
+
+  it('keeps the speed of an autosave from before the timing (version 4) as the timing’s, and only then', () => {
+    const old = (speed) => startState({ hash: '', saved: { ...ok, extra: { car: { speed } } }, example, t }).doc;
+    expect(old(450).timing).toEqual({ ...DEFAULT_TIMING, speed: 450 });
+    expect(old(450).points).toEqual(savedDoc.points);
+    // A bad one falls back to the default, as a bad car setting does.
+    expect(old(-5).timing).toBe(DEFAULT_TIMING);
+    // Work with a timing of its own (version 5) keeps it, whatever the car said.
+    const timed = makeDoc(savedDoc.points, { timing: { ...DEFAULT_TIMING, speed: 120 } });
+    const opened = startState({ hash: '', saved: { ...ok, doc: timed, extra: { car: { speed: 450 } } }, example, t });
+    expect(opened.doc.timing.speed).toBe(120);
   });
 });

@@ -128,9 +128,14 @@ describe('no edit at all', () => {
 describe('options', () => {
   it('refuses an unknown option, and a per-point value of one that is not per point', () => {
     expect(refusal(() => setup().a.setOption('speed', 3))).toEqual({ code: 'option.unknown', params: { key: valueOf('speed') } });
-    expect(refusal(() => setup().a.setPointOption(0, 'speed', 3))).toEqual({
+    expect(refusal(() => setup().a.setPointOption(0, 'warp', 3))).toEqual({
       code: 'option.unknown',
-      params: { key: valueOf('speed') },
+      params: { key: valueOf('warp') },
+    });
+    // A point's own speed (the 'keys' timing) is per point, and checked like its τ.
+    expect(refusal(() => setup().a.setPointOption(0, 'speed', 3))).toEqual({
+      code: 'number.outOfRange',
+      params: { name: 'points[0].speed', label: 'timing.knotSpeed', min: 10, max: 1000, value: 3 },
     });
     expect(refusal(() => setup().a.setPointOption(0, 'grain', 3))).toEqual({
       code: 'option.notPerKnot',

@@ -1,0 +1,169 @@
+import { NAMED_EASINGS, parseEasing } from '../motion/easing.js';
+
+const SVG = 'http://www.w3.org/2000/svg';
+/** The five named curves offered as buttons: the ones every CSS author knows. */
+export const PICKED_EASINGS = Object.freeze(['linear', 'ease', 'ease-in', 'ease-out', 'ease-in-out']);
+/** Output progress the editor shows, below 0 and above 1 for overshoot. */
+const Y_RANGE = Object.freeze({ min: -0.5, max: 1.5 });
+/** How far a handle may be dragged in y, as cubic-bezier() allows any y. */
+const Y_LIMIT = Object.freeze({ min: -1, max: 2 });
+
+/**
+ * The easing curve picker: the five named easings as small buttons with their curves, and the
+ * current easing drawn large (progress of time across, progress of distance up), with the two
+ * handles of a cubic-bezier() to drag (or move with the arrow keys, 0.01 a press; Shift 0.1).
+ * SVG, so the handles are elements to point at and focus, at any zoom.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * @param {(easing: string) => void} choose called with the new easing (CSS text)
+ */
+export function createEasingPicker(t, choose) {
+  const buttons = PICKED_EASINGS.map((name) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'easing-choice';
+    b.dataset.easing = name;
+    b.title = name;
+    b.setAttribute('aria-label', name);
+    b.append(thumbnail(name));
+    b.addEventListener('click', () => choose(name));
+    return b;
+  });
+  const row = document.createElement('div');
+  row.className = 'row easing-choices';
+  row.append(...buttons);
+
+  const svg = el('svg', {
+    viewBox: `-0.1 ${-Y_RANGE.max} 1.2 ${Y_RANGE.max - Y_RANGE.min}`,
+    class: 'easing-editor',
+    role: 'group',
+  });
+  svg.setAttribute('aria-label', t('timing.easing.editor'));
+  const frame = el('rect', { x: 0, y: -1, width: 1, height: 1, class: 'easing-frame' });
+  const curve = el('path', { class: 'easing-curve' });
+  const arms = [el('line', { class: 'easing-arm' }), el('line', { class: 'easing-arm' })];
+  /** @type {SVGCircleElement[]} */
+  const handles = [0, 1].map((i) => {
+    const c = el('circle', { r: 0.045, class: 'easing-handle', tabindex: 0, role: 'slider', 'data-handle': i + 1 });
+    c.setAttribute('aria-label', t('timing.easing.handle', { n: i + 1 }));
+    return c;
+  });
+  svg.append(frame, curve, ...arms, ...handles);
+  /** @type {number[] | null} x1, y1, x2, y2 of the current easing, when it is a cubic-bezier */
+  let control = null;
+
+  /** @param {number} i @param {number} x @param {number} y */
+  const moveHandle = (i, x, y) => {
+    if (!control) return;
+    const next = [...control];
+    next[2 * i] = round(Math.min(1, Math.max(0, x)));
+    next[2 * i + 1] = round(Math.min(Y_LIMIT.max, Math.max(Y_LIMIT.min, y)));
+    choose(`cubic-bezier(${next.join(', ')})`);
+  };
+  handles.forEach((c, i) => {
+    c.addEventListener('pointerdown', (/** @type {PointerEvent} */ e) => {
+      e.preventDefault();
+      c.setPointerCapture(e.pointerId);
+    });
+    c.addEventListener('pointermove', (/** @type {PointerEvent} */ e) => {
+      if (!c.hasPointerCapture(e.pointerId)) return;
+      const p = toUnit(svg, e);
+      if (p) moveHandle(i, p.x, p.y);
+    });
+    c.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
+      const d = e.shiftKey ? 0.1 : 0.01;
+      /** @type {Record<string, number[]>} */
+      const steps = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
+      const step = steps[e.key];
+      if (!step || !control) return;
+      e.preventDefault();
+      moveHandle(i, control[2 * i] + step[0], control[2 * i + 1] + step[1]);
+    });
+  });
+
+  const element = document.createElement('div');
+  element.className = 'easing-picker';
+  element.append(row, svg);
+  let shown = '';
+  return {
+    element,
+    /** @param {string} easing the current easing, valid (the document's) */
+    update(easing) {
+      if (easing === shown) return;
+      shown = easing;
+      curve.setAttribute('d', curvePath(easing, 200));
+      control = bezierOf(easing);
+      for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.easing === easing));
+      arms.forEach((a, i) => {
+        a.setAttribute('display', control ? 'inline' : 'none');
+        if (!control) return;
+        const [x0, y0] = i === 0 ? [0, 0] : [1, 1];
+        attrs(a, { x1: x0, y1: -y0, x2: control[2 * i], y2: -control[2 * i + 1] });
+      });
+      handles.forEach((c, i) => {
+        c.setAttribute('display', control ? 'inline' : 'none');
+        if (!control) return;
+        attrs(c, { cx: control[2 * i], cy: -control[2 * i + 1] });
+        c.setAttribute('aria-valuetext', `(${control[2 * i]}, ${control[2 * i + 1]})`);
+      });
+    },
+  };
+}
+
+/**
+ * The control points of an easing that is a cubic Bézier (a named one included; linear is the
+ * straight cubic-bezier(0, 0, 1, 1)), or null for steps() and linear() with stops.
+ * @param {string} easing @returns {number[] | null}
+ */
+export function bezierOf(easing) {
+  const name = easing.trim().toLowerCase();
+  if (name === 'linear') return [0, 0, 1, 1];
+  const text = name in NAMED_EASINGS ? NAMED_EASINGS[/** @type {keyof typeof NAMED_EASINGS} */ (name)] : name;
+  const m = /^cubic-bezier\(([^()]*)\)$/.exec(text);
+  if (!m) return null;
+  const v = m[1].split(',').map(Number);
+  return v.length === 4 && v.every(Number.isFinite) ? v : null;
+}
+
+/**
+ * The easing as an SVG path in unit coordinates (y up is −y), sampled evenly in time.
+ * @param {string} easing @param {number} n samples
+ */
+export function curvePath(easing, n) {
+  const { at } = parseEasing(easing);
+  let d = '';
+  for (let i = 0; i <= n; i++) {
+    const x = i / n;
+    const y = Math.min(Y_RANGE.max, Math.max(Y_RANGE.min, at(x)));
+    d += `${i === 0 ? 'M' : 'L'}${x.toFixed(4)} ${(-y).toFixed(4)}`;
+  }
+  return d;
+}
+
+/** @param {string} name */
+function thumbnail(name) {
+  const svg = el('svg', { viewBox: '-0.1 -1.1 1.2 1.2', class: 'easing-thumb', 'aria-hidden': 'true' });
+  svg.append(el('path', { d: curvePath(name, 40) }));
+  return svg;
+}
+
+/** The unit coordinates under a pointer. @param {SVGSVGElement} svg @param {PointerEvent} e */
+function toUnit(svg, e) {
+  const m = svg.getScreenCTM();
+  if (!m) return null;
+  const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
+  return { x: p.x, y: -p.y };
+}
+
+/** @param {number} v to 0.01, the precision a hand can mean */
+const round = (v) => Math.round(v * 100) / 100;
+
+/** @param {string} tag @param {Record<string, string | number>} [a] */
+function el(tag, a = {}) {
+  return attrs(/** @type {any} */ (document.createElementNS(SVG, tag)), a);
+}
+
+/** @template {Element} E @param {E} node @param {Record<string, string | number>} a @returns {E} */
+function attrs(node, a) {
+  for (const [k, v] of Object.entries(a)) node.setAttribute(k, String(v));
+  return node;
+}
