@@ -1,59 +1,39 @@
+import { marker } from './drawDistancePlot.js';
+import { drawAxes, plotScale } from './plotAxes.js';
 import { THEME } from './theme.js';
 
 /**
- * The live plot of the car's actual speed (px/s, vertical) against its position along the
- * path (0 … 1, horizontal), with the set speed as a dashed line (by arc length; the lab's mode
- * sets no speed): flat by arc length, jagged in the lab's mode.
- * @param {CanvasRenderingContext2D} ctx
- * @param {import('../car/speedTrace.js').SpeedTrace} trace
- * @param {{ width: number, height: number, setSpeed: number | null, top: number, label: string }} frame
- *   CSS px; `top` is the axis's maximum in px/s (see speedScale), kept by the caller so that
- *   the axis does not jump from frame to frame
+ * The speed–distance plot v(s): the speed the timing sets along the path (a line), the speed
+ * measured on screen over the last frames (dots), and the car now. The lab's stepping sets no
+ * speed: it has dots only. Reads only; returns the scale, for a click.
+ * @param {CanvasRenderingContext2D} ctx @param {{ width: number, height: number }} frame CSS px
+ * @param {{ samples: ReturnType<typeof import('../motion/sampleTiming.js').sampleTiming> | null,
+ *   trace: import('../car/speedTrace.js').SpeedTrace, length: number, top: number,
+ *   now: { distance: number, speed: number } | null }} data px, px/s; `top` is the axis's
+ *   maximum, kept by the caller so that it does not jump from frame to frame
+ * @param {{ title: string, x: string, y: string }} text
+ * @returns {import('./plotAxes.js').PlotScale}
  */
-export function drawSpeedPlot(ctx, trace, frame) {
-  const { width, height, setSpeed, top } = frame;
-  const look = THEME.speedPlot;
-  ctx.fillStyle = look.background;
-  ctx.fillRect(0, 0, width, height);
-  const pad = 4;
-  const x = (/** @type {number} */ f) => pad + f * (width - 2 * pad);
-  const y = (/** @type {number} */ v) => height - pad - (Math.min(v, top) / top) * (height - 2 * pad - 12);
-  if (setSpeed !== null) {
-    ctx.strokeStyle = look.setSpeed;
-    ctx.setLineDash([4, 3]);
-    ctx.lineWidth = 1;
+export function drawSpeedPlot(ctx, frame, data, text) {
+  const look = THEME.plot;
+  const { samples, trace, length, top, now } = data;
+  const scale = plotScale(frame, look.margin, [0, length > 0 ? length : 1], [0, top]);
+  drawAxes(ctx, frame, scale, text, look);
+  const clampY = (/** @type {number} */ v) => scale.y(Math.min(Math.max(v, 0), scale.yAxis.max));
+  if (samples) {
+    ctx.strokeStyle = look.profile;
+    ctx.lineWidth = 2;
     ctx.beginPath();
-    ctx.moveTo(pad, y(setSpeed));
-    ctx.lineTo(width - pad, y(setSpeed));
+    for (let i = 0; i < samples.at.length; i++) {
+      const x = scale.x(samples.at[i]);
+      const y = clampY(samples.speeds[i]);
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
     ctx.stroke();
-    ctx.setLineDash([]);
   }
   ctx.fillStyle = look.trace;
-  trace.forEach((f, v) => ctx.fillRect(x(f) - 1, y(v) - 1, 2, 2));
-  ctx.fillStyle = look.text;
-  ctx.font = look.font;
-  ctx.textBaseline = 'top';
-  ctx.fillText(`${frame.label} (0 – ${top} px/s)`, pad, 2);
-}
-
-/**
- * The top of the plot's axis, px/s, on a 1-2-5 scale: twice the set speed, or what the lab's
- * stepping can reach (N samples a frame across the widest sample gap at 60 Hz), or the
- * fastest value traced, whichever is largest.
- * @param {import('../car/speedTrace.js').SpeedTrace} trace
- * @param {number} floor px/s the axis reaches at least
- */
-export function speedScale(trace, floor) {
-  let top = floor;
-  trace.forEach((_, v) => {
-    if (v > top) top = v;
-  });
-  return niceCeil(top);
-}
-
-/** @param {number} v */
-function niceCeil(v) {
-  const p = 10 ** Math.floor(Math.log10(Math.max(v, 1)));
-  for (const m of [1, 2, 5, 10]) if (m * p >= v) return m * p;
-  return 10 * p;
+  trace.forEach((f, v) => ctx.fillRect(scale.x(f * length) - 1, clampY(v) - 1, 2, 2));
+  if (now) marker(ctx, scale.x(now.distance), clampY(now.speed), scale.box, look.now);
+  return scale;
 }

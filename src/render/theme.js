@@ -25,13 +25,21 @@ export const THEME = Object.freeze({
    * `swatchGap`, then the text. pad* is the plate's padding around the rows. Its font is `font`.
    */
   legend: Object.freeze({ margin: 8, padLeft: 8, padRight: 16, padY: 3, rowHeight: 18, swatchLength: 24, swatchGap: 6 }),
-  /** The car panel's speed plot (a canvas of its own). */
-  speedPlot: Object.freeze({
+  /**
+   * The car panel's two plots (canvases of their own): the set profile, the speed measured on
+   * screen, the car's place now; axes with ticks and a title. `margin` leaves room for the tick
+   * labels (left, bottom) and the title (top), CSS px.
+   */
+  plot: Object.freeze({
     background: '#fff',
-    setSpeed: '#9ca3af',
+    axis: '#9ca3af',
+    gridLine: '#f1f5f9',
+    profile: '#1d4ed8',
     trace: '#0f766e',
+    now: '#dc2626',
     text: '#374151',
     font: '11px system-ui, "Noto Sans CJK SC", sans-serif',
+    margin: Object.freeze({ left: 40, right: 10, top: 18, bottom: 28 }),
   }),
   /**
    * The grid: minor lines, every 5th or 10th (major) line, the axes x = 0 and y = 0, and the

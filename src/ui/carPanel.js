@@ -51,7 +51,10 @@ export function createCarPanel(t, on) {
   const readout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car' });
   const timeReadout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.time' });
   const limitReadout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.limit' });
-  const plot = h('canvas', { id: 'speed-plot', width: 300, height: 90, role: 'img', 'aria-label': t('car.plot') });
+  const plots = {
+    distance: h('canvas', { id: 'distance-plot', class: 'plot', role: 'img', 'aria-label': t('plot.distance.label') }),
+    speed: h('canvas', { id: 'speed-plot', class: 'plot', role: 'img', 'aria-label': t('plot.speed.label') }),
+  };
   const timing = createTimingPanel(t, on);
 
   const element = h('section', { class: 'car-panel' }, [
@@ -62,20 +65,20 @@ export function createCarPanel(t, on) {
     h('div', { class: 'field' }, [
       h('label', { for: 'car-progress', text: t('car.progress') }),
       progress,
-      timeReadout,
       readout,
+      timeReadout,
       limitReadout,
     ]),
     h('div', { class: 'field' }, [h('label', { for: 'car-mode', text: t(CAR_SETTING.mode.label) }), mode]),
     timing.element,
     h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t(CAR_SETTING.loop.label) }), loop]),
     h('div', { class: 'field' }, [h('label', { for: 'car-size' }, [t(CAR_SETTING.size.label), ' ', sizeOut]), size]),
-    h('div', { class: 'field' }, [plot]),
+    h('div', { class: 'field plots' }, [plots.distance, plots.speed, h('div', { class: 'hint', text: t('plot.hint') })]),
   ]);
 
   return {
     element,
-    plot,
+    plots,
     /**
      * @param {import('../state/store.js').State} state
      * @param {import('../state/derive.js').Derived} derived

@@ -4,7 +4,7 @@ const SVG = 'http://www.w3.org/2000/svg';
 /** The five named curves offered as buttons: the ones every CSS author knows. */
 export const PICKED_EASINGS = Object.freeze(['linear', 'ease', 'ease-in', 'ease-out', 'ease-in-out']);
 /** Output progress the editor shows, below 0 and above 1 for overshoot. */
-const Y_RANGE = Object.freeze({ min: -0.5, max: 1.5 });
+const Y_RANGE = Object.freeze({ min: -0.35, max: 1.35 });
 /** How far a handle may be dragged in y, as cubic-bezier() allows any y. */
 const Y_LIMIT = Object.freeze({ min: -1, max: 2 });
 
@@ -33,7 +33,7 @@ export function createEasingPicker(t, choose) {
   row.append(...buttons);
 
   const svg = el('svg', {
-    viewBox: `-0.1 ${-Y_RANGE.max} 1.2 ${Y_RANGE.max - Y_RANGE.min}`,
+    viewBox: `-0.1 ${-Y_RANGE.max - 0.05} 1.2 ${Y_RANGE.max - Y_RANGE.min + 0.1}`,
     class: 'easing-editor',
     role: 'group',
   });
@@ -59,26 +59,7 @@ export function createEasingPicker(t, choose) {
     next[2 * i + 1] = round(Math.min(Y_LIMIT.max, Math.max(Y_LIMIT.min, y)));
     choose(`cubic-bezier(${next.join(', ')})`);
   };
-  handles.forEach((c, i) => {
-    c.addEventListener('pointerdown', (/** @type {PointerEvent} */ e) => {
-      e.preventDefault();
-      c.setPointerCapture(e.pointerId);
-    });
-    c.addEventListener('pointermove', (/** @type {PointerEvent} */ e) => {
-      if (!c.hasPointerCapture(e.pointerId)) return;
-      const p = toUnit(svg, e);
-      if (p) moveHandle(i, p.x, p.y);
-    });
-    c.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
-      const d = e.shiftKey ? 0.1 : 0.01;
-      /** @type {Record<string, number[]>} */
-      const steps = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
-      const step = steps[e.key];
-      if (!step || !control) return;
-      e.preventDefault();
-      moveHandle(i, control[2 * i] + step[0], control[2 * i + 1] + step[1]);
-    });
-  });
+  handles.forEach((c, i) => attachHandle(svg, c, i, () => control, moveHandle));
 
   const element = document.createElement('div');
   element.className = 'easing-picker';
@@ -97,12 +78,13 @@ export function createEasingPicker(t, choose) {
         a.setAttribute('display', control ? 'inline' : 'none');
         if (!control) return;
         const [x0, y0] = i === 0 ? [0, 0] : [1, 1];
-        attrs(a, { x1: x0, y1: -y0, x2: control[2 * i], y2: -control[2 * i + 1] });
+        attrs(a, { x1: x0, y1: -y0, x2: control[2 * i], y2: -shownY(control[2 * i + 1]) });
       });
       handles.forEach((c, i) => {
         c.setAttribute('display', control ? 'inline' : 'none');
         if (!control) return;
-        attrs(c, { cx: control[2 * i], cy: -control[2 * i + 1] });
+        // A handle beyond what the editor shows is drawn at its edge (its value is kept).
+        attrs(c, { cx: control[2 * i], cy: -shownY(control[2 * i + 1]) });
         c.setAttribute('aria-valuetext', `(${control[2 * i]}, ${control[2 * i + 1]})`);
       });
     },
@@ -133,10 +115,38 @@ export function curvePath(easing, n) {
   let d = '';
   for (let i = 0; i <= n; i++) {
     const x = i / n;
-    const y = Math.min(Y_RANGE.max, Math.max(Y_RANGE.min, at(x)));
+    const y = shownY(at(x));
     d += `${i === 0 ? 'M' : 'L'}${x.toFixed(4)} ${(-y).toFixed(4)}`;
   }
   return d;
+}
+
+/**
+ * A handle's dragging (pointer capture, so a fast drag does not lose it) and its arrow keys.
+ * @param {SVGSVGElement} svg @param {SVGCircleElement} c @param {number} i 0 or 1
+ * @param {() => number[] | null} control the current x1, y1, x2, y2
+ * @param {(i: number, x: number, y: number) => void} moveHandle
+ */
+function attachHandle(svg, c, i, control, moveHandle) {
+  c.addEventListener('pointerdown', (/** @type {PointerEvent} */ e) => {
+    e.preventDefault();
+    c.setPointerCapture(e.pointerId);
+  });
+  c.addEventListener('pointermove', (/** @type {PointerEvent} */ e) => {
+    if (!c.hasPointerCapture(e.pointerId)) return;
+    const p = toUnit(svg, e);
+    if (p) moveHandle(i, p.x, p.y);
+  });
+  c.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
+    const d = e.shiftKey ? 0.1 : 0.01;
+    /** @type {Record<string, number[]>} */
+    const steps = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
+    const step = steps[e.key];
+    const at = control();
+    if (!step || !at) return;
+    e.preventDefault();
+    moveHandle(i, at[2 * i] + step[0], at[2 * i + 1] + step[1]);
+  });
 }
 
 /** @param {string} name */
@@ -153,6 +163,9 @@ function toUnit(svg, e) {
   const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
   return { x: p.x, y: -p.y };
 }
+
+/** @param {number} y output progress, clamped to what the editor shows */
+const shownY = (y) => Math.min(Y_RANGE.max, Math.max(Y_RANGE.min, y));
 
 /** @param {number} v to 0.01, the precision a hand can mean */
 const round = (v) => Math.round(v * 100) / 100;

@@ -2,7 +2,7 @@ import { RECENT_KEY } from '../state/recent.js';
 import { createCanvasDescription } from './canvasDescription.js';
 import { buildChrome } from './chrome.js';
 import { attachPanelToggle } from './panelToggle.js';
-import { createSpeedPlot } from './speedPlot.js';
+import { createTimingPlots } from './timingPlots.js';
 
 /**
  * The page around the canvas, in the page's language and in step with the state: the side
@@ -29,8 +29,8 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
   const description = createCanvasDescription(elements.description, language.t);
   /** @type {ReturnType<typeof buildChrome> | undefined} */
   let parts;
-  /** @type {ReturnType<typeof createSpeedPlot> | undefined} */
-  let speedPlot;
+  /** @type {ReturnType<typeof createTimingPlots> | undefined} */
+  let plots;
   const updateRecent = () => parts?.recentPanel.update(recentList());
   win.addEventListener('storage', (e) => {
     if (e.key === RECENT_KEY) updateRecent();
@@ -45,7 +45,7 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
       const { switchLanguage } = handlers;
       parts = buildChrome({ host, lang, t, handlers, carHandlers: car, openRecent, switchLanguage, prefs });
       updateRecent();
-      speedPlot = createSpeedPlot(parts.carPanel.plot, win);
+      plots = createTimingPlots(parts.carPanel.plots, win, car);
       panelToggle.setText(t('panel.toggle'));
       canvas.setAttribute('aria-label', t('app.title'));
       host.setAttribute('aria-label', t('panel.toggle'));
@@ -62,7 +62,7 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
       parts.matrix.update(state, derived);
       parts.panel.update(state, canUndo, canRedo);
       parts.carPanel.update(state, derived, actualSpeed);
-      speedPlot?.draw(state, derived, trace, language.t('car.plot'));
+      plots?.draw(state, derived, trace, language.t);
       description.update(state.doc);
     },
     /** Shows a link to copy by hand in the File section ('' hides it). @param {string} url */

@@ -1,0 +1,18 @@
+import { chromium } from '@playwright/test';
+import { CHROMIUM_ARGS, findChromium } from './findChromium.mjs';
+const browser = await chromium.launch({ executablePath: findChromium()?.path, args: CHROMIUM_ARGS });
+const page = await browser.newPage({ viewport: { width: 1280, height: 1000 }, deviceScaleFactor: 1 });
+const errors = [];
+page.on('pageerror', (e) => errors.push(e.message));
+page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+await page.goto('http://127.0.0.1:4391/?lang=' + (process.env.LANG_ ?? 'en'));
+await page.waitForFunction(() => 'cardinal' in window);
+await page.evaluate(process.env.EVAL ?? '0');
+await page.waitForTimeout(600);
+const car = page.locator('.car-panel');
+await car.scrollIntoViewIfNeeded();
+await car.screenshot({ path: '/tmp/carpanel.png' });
+await page.screenshot({ path: '/tmp/page.png' });
+console.log(JSON.stringify(await page.evaluate(() => window.cardinal.getState().car)));
+console.log(errors.length ? 'errors: ' + errors.join(' | ') : 'no errors');
+await browser.close();

@@ -1,0 +1,130 @@
+import { carTime } from '../car/advance.js';
+import { labSamplesPerFrame } from '../car/labStepping.js';
+import { sampleTiming } from '../motion/sampleTiming.js';
+import { drawDistancePlot } from '../render/drawDistancePlot.js';
+import { drawSpeedPlot } from '../render/drawSpeedPlot.js';
+import { niceStep } from '../render/plotAxes.js';
+
+/** The refresh rate the lab's stepping is estimated at, Hz: what rAF runs at on most screens. */
+const ASSUMED_HZ = 60;
+
+/**
+ * The car panel's two plots on their HiDPI canvases: distance against time s(t) and speed
+ * against distance v(s), with the car marked. A click on s(t) puts the car at that time, on
+ * v(s) at that distance. The timing is sampled once per timing; the speed axis only grows
+ * while the mode and the timing stay the same (points are traced every frame, the path may be
+ * edited while the car drives, and the axis must not jump).
+ * @param {{ distance: HTMLCanvasElement, speed: HTMLCanvasElement }} canvases
+ * @param {Window} win
+ * @param {{ scrub: (fraction: number) => void, scrubTime: (time: number, fraction: number) => void }} on
+ */
+export function createTimingPlots(canvases, win, on) {
+  /** @type {{ timing: import('../motion/createTiming.js').Timing | null, samples: ReturnType<typeof sampleTiming> | null, length: number }} */
+  let shown = { timing: null, samples: null, length: 0 };
+  /** @type {{ key: unknown, doc: object | null, floor: number, top: number }} */
+  let axis = { key: null, doc: null, floor: 0, top: 0 };
+  /** @type {{ distance: import('../render/plotAxes.js').PlotScale | null, speed: import('../render/plotAxes.js').PlotScale | null }} */
+  const scales = { distance: null, speed: null };
+
+  canvases.distance.addEventListener('click', (e) => {
+    const { timing, length } = shown;
+    if (!scales.distance || !timing || !(length > 0)) return;
+    const time = Math.min(timing.duration, Math.max(0, scales.distance.xValue(offsetX(canvases.distance, e))));
+    on.scrubTime(time, timing.distanceAt(time) / length);
+  });
+  canvases.speed.addEventListener('click', (e) => {
+    if (!scales.speed || !(shown.length > 0)) return;
+    on.scrub(Math.min(1, Math.max(0, scales.speed.xValue(offsetX(canvases.speed, e)) / shown.length)));
+  });
+
+  return {
+    /**
+     * @param {import('../state/store.js').State} state
+     * @param {import('../state/derive.js').Derived} derived
+     * @param {import('../car/speedTrace.js').SpeedTrace} trace
+     * @param {(key: string) => string} t
+     */
+    draw(state, derived, trace, t) {
+      const lab = state.car.mode === 'lab';
+      const timing = derived.timing();
+      const length = derived.path.length;
+      if (shown.timing !== timing) shown = { timing, samples: sampleTiming(timing, length), length };
+      const samples = /** @type {ReturnType<typeof sampleTiming>} */ (shown.samples);
+      const tau = carTime(state.car, derived.path, timing);
+      const distance = state.car.fraction * length;
+      canvases.distance.hidden = lab;
+      if (!lab) {
+        const frame = prepare(canvases.distance, win);
+        const now = length > 0 ? { time: tau, distance } : null;
+        const text = { title: t('plot.distance'), x: t('plot.axis.time'), y: t('plot.axis.distance') };
+        scales.distance = drawDistancePlot(frame.ctx, frame, { samples, duration: timing.duration, now }, text);
+      }
+      axis = speedAxis(axis, state, derived, samples, trace, lab);
+      const frame = prepare(canvases.speed, win);
+      const now = length > 0 && !lab ? { distance, speed: timing.speedAt(distance) } : null;
+      const text = { title: t('plot.speed'), x: t('plot.axis.distance'), y: t('plot.axis.speed') };
+      const data = { samples: lab ? null : samples, trace, length, top: axis.top, now };
+      scales.speed = drawSpeedPlot(frame.ctx, frame, data, text);
+    },
+  };
+}
+
+/**
+ * The speed axis's top, px/s: at least a tenth above the set profile's fastest (or, in the lab's
+ * mode, what its stepping can reach: N samples a frame across the widest sample gap at 60 Hz),
+ * and the fastest speed traced; on a 1-2-5 scale, never shrinking while the timing stays.
+ * @param {{ key: unknown, doc: object | null, floor: number, top: number }} axis
+ * @param {import('../state/store.js').State} state @param {import('../state/derive.js').Derived} derived
+ * @param {ReturnType<typeof sampleTiming>} samples @param {import('../car/speedTrace.js').SpeedTrace} trace
+ * @param {boolean} lab
+ */
+function speedAxis(axis, state, derived, samples, trace, lab) {
+  const key = lab ? `lab:${state.doc.timing.speed}` : state.doc.timing;
+  let next = axis.key === key ? axis : { key, doc: null, floor: 0, top: 0 };
+  if (next.doc !== derived.doc) {
+    // An edit may widen the samples' gaps (and so the lab's speed): the axis may grow, never shrink.
+    const speed = state.doc.timing.speed;
+    const floor = lab ? labSamplesPerFrame(speed) * widestGap(derived.samples) * ASSUMED_HZ : 1.1 * samples.topSpeed;
+    next = { ...next, doc: derived.doc, floor: Math.max(next.floor, floor) };
+  }
+  let top = Math.max(next.floor, next.top, 1);
+  trace.forEach((_, v) => {
+    if (v > top) top = v;
+  });
+  return { ...next, top: niceCeil(top) };
+}
+
+/** The smallest 1-2-5 value ≥ v. @param {number} v > 0 */
+function niceCeil(v) {
+  const step = niceStep(v, 1);
+  return step >= v ? step : 2 * step;
+}
+
+/**
+ * Sizes a canvas's store to its CSS box × devicePixelRatio and returns a context drawing in CSS px.
+ * @param {HTMLCanvasElement} canvas @param {Window} win
+ */
+function prepare(canvas, win) {
+  const width = canvas.clientWidth || 300;
+  const height = canvas.clientHeight || 150;
+  const dpr = win.devicePixelRatio || 1;
+  if (canvas.width !== Math.round(width * dpr)) canvas.width = Math.round(width * dpr);
+  if (canvas.height !== Math.round(height * dpr)) canvas.height = Math.round(height * dpr);
+  const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  return { ctx, width, height };
+}
+
+/** @param {HTMLCanvasElement} canvas @param {MouseEvent} e CSS px from the canvas's left edge */
+function offsetX(canvas, e) {
+  const rect = canvas.getBoundingClientRect();
+  const scale = rect.width > 0 ? (canvas.clientWidth || rect.width) / rect.width : 1;
+  return (e.clientX - rect.left) * scale;
+}
+
+/** The widest gap between consecutive samples, px. @param {Float64Array} s */
+function widestGap(s) {
+  let widest = 0;
+  for (let i = 2; i + 1 < s.length; i += 2) widest = Math.max(widest, Math.hypot(s[i] - s[i - 2], s[i + 1] - s[i - 1]));
+  return widest;
+}
