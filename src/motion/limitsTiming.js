@@ -38,7 +38,12 @@ export function limitsTiming(path, profile) {
     bind[i] = lateral < maxSpeed ? 1 : 0;
   }
   const closed = path.spline.closed;
-  if (!closed) v[0] = v[m] = 0;
+  if (!closed) {
+    // At rest at both ends: what holds the speed there is starting and stopping.
+    v[0] = v[m] = 0;
+    bind[0] = 2;
+    bind[m] = 3;
+  }
   passes(s, v, bind, maxAccel, maxDecel, closed);
   return profileFrom(s, v, bind, path.length);
 }

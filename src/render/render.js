@@ -11,6 +11,9 @@ import { IDENTITY_LENS, lensOf } from './lens.js';
 import { drawGrid } from './drawGrid.js';
 import { drawSelectionBox } from './drawSelectionBox.js';
 import { drawSnapGuides } from './drawSnapGuides.js';
+import { drawTimeTicks } from './drawTimeTicks.js';
+import { drawSpeedColours } from './drawSpeedColours.js';
+import { drawKnotSpeeds } from './drawKnotSpeeds.js';
 
 /**
  * @typedef {object} Frame
@@ -44,6 +47,12 @@ export function render(ctx, state, derived, frame) {
   if (view.showPolygon) drawPolygon(ctx, doc.points, derived.spline.closed, lens);
   if (hoverSegment >= 0) drawSegmentHighlight(ctx, derived.bezier, hoverSegment, lens);
   drawCurve(ctx, derived, view.drawMode, lens);
+  // The timing drawn on the path; the lab's stepping follows no timing.
+  const timed = state.car?.mode !== 'lab' && derived.path.length > 0;
+  if (timed && view.showSpeed) {
+    drawSpeedColours(ctx, derived.path, derived.timing(), lens, { label: frame.t('legend.speed') });
+  }
+  if (timed && view.showTimeTicks) drawTimeTicks(ctx, derived.path, derived.timing(), view.tickStep, lens);
   if (frame.grainPreview && view.drawMode !== 'polyline') {
     ctx.strokeStyle = THEME.samples;
     ctx.lineWidth = 1.5;
@@ -63,6 +72,7 @@ export function render(ctx, state, derived, frame) {
   if (view.showPhantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
   if (view.showNumbers) drawPointNumbers(ctx, doc.points, lens);
   if (derived.spline.knots.tension) drawOwnTension(ctx, doc.points, lens);
+  if (doc.timing.kind === 'keys' && state.car?.mode !== 'lab') drawKnotSpeeds(ctx, doc.points, doc.timing.speed, lens);
   if (derived.ghosts) {
     const label = (/** @type {number} */ tension) => frame.t('legend.tension', { tension: tension.toFixed(2) });
     const tensions = derived.ghosts.map((g) => g.tension);

@@ -25,6 +25,10 @@ export const THEME = Object.freeze({
    * `swatchGap`, then the text. pad* is the plate's padding around the rows. Its font is `font`.
    */
   legend: Object.freeze({ margin: 8, padLeft: 8, padRight: 16, padY: 3, rowHeight: 18, swatchLength: 24, swatchGap: 6 }),
+  /** Equal-time ticks across the path: half-lengths (CSS px) of the Δt ticks and the whole seconds'. */
+  timeTicks: Object.freeze({ colour: '#111827', width: 1.5, short: 6, long: 11 }),
+  /** The speed colours' legend: a bar `width` × `height`, `margin` inside the grid's rulers, top left. */
+  speedLegend: Object.freeze({ margin: 14, width: 140, height: 8 }),
   /**
    * The car panel's two plots (canvases of their own): the set profile, the speed measured on
    * screen, the car's place now; axes with ticks and a title. `margin` leaves room for the tick

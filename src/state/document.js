@@ -57,6 +57,9 @@ export const POINT_OPTIONS = Object.freeze([...KNOT_OPTIONS, KNOT_SPEED]);
  * @property {boolean} showNumbers the control points' names p₀ … pₙ₋₁ (since version 2)
  * @property {boolean} showGrid the grid and its rulers (since version 4)
  * @property {boolean} snap snapping while adding and dragging (since version 4)
+ * @property {boolean} showTimeTicks ticks where the car is every tickStep s (since version 5)
+ * @property {number} tickStep Δt of the ticks, s (since version 5)
+ * @property {boolean} showSpeed the path coloured by the timing's speed (since version 5)
  * @property {Readonly<import('../view/camera.js').Camera> | null} camera what part of the world the
  *   canvas shows (since version 4; null: not chosen, see cameraSetting.js)
  */

@@ -7,8 +7,8 @@
  * @typedef {object} ViewOptionRow
  * @property {string} key
  * @property {'boolean' | 'enum'} type
- * @property {boolean | string} default
- * @property {readonly string[]} [values] for 'enum'
+ * @property {boolean | string | number} default
+ * @property {readonly (string | number)[]} [values] for 'enum'
  * @property {string} label i18n key
  * @property {string} [help] i18n key of a "?" explanation
  * @property {{ kind: 'select' | 'checkbox', section: string, order: number }} control
@@ -82,6 +82,31 @@ export const VIEW_OPTIONS = Object.freeze([
     default: true,
     label: 'show.car',
     control: { kind: 'checkbox', section: 'show', order: 70 },
+  }),
+  // Where the car is every Δt of a pass: ticks across the path (since version 5).
+  row({
+    key: 'showTimeTicks',
+    type: 'boolean',
+    default: false,
+    label: 'show.timeTicks',
+    help: 'explain.timeTicks',
+    control: { kind: 'checkbox', section: 'show', order: 72 },
+  }),
+  row({
+    key: 'tickStep',
+    type: 'enum',
+    default: 0.1,
+    values: [0.05, 0.1, 0.25, 0.5, 1],
+    label: 'tickStep.label',
+    control: { kind: 'select', section: 'show', order: 73 },
+  }),
+  // The path coloured by the timing's speed, with a legend (since version 5).
+  row({
+    key: 'showSpeed',
+    type: 'boolean',
+    default: false,
+    label: 'show.speed',
+    control: { kind: 'checkbox', section: 'show', order: 74 },
   }),
   // The control points' names p₀ … pₙ₋₁.
   row({

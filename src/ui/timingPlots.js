@@ -3,7 +3,6 @@ import { labSamplesPerFrame } from '../car/labStepping.js';
 import { sampleTiming } from '../motion/sampleTiming.js';
 import { drawDistancePlot } from '../render/drawDistancePlot.js';
 import { drawSpeedPlot } from '../render/drawSpeedPlot.js';
-import { niceStep } from '../render/plotAxes.js';
 
 /** The refresh rate the lab's stepping is estimated at, Hz: what rAF runs at on most screens. */
 const ASSUMED_HZ = 60;
@@ -72,7 +71,8 @@ export function createTimingPlots(canvases, win, on) {
 /**
  * The speed axis's top, px/s: at least a tenth above the set profile's fastest (or, in the lab's
  * mode, what its stepping can reach: N samples a frame across the widest sample gap at 60 Hz),
- * and the fastest speed traced; on a 1-2-5 scale, never shrinking while the timing stays.
+ * and the fastest speed traced; never shrinking while the timing stays (the plot rounds it up
+ * to a whole tick).
  * @param {{ key: unknown, doc: object | null, floor: number, top: number }} axis
  * @param {import('../state/store.js').State} state @param {import('../state/derive.js').Derived} derived
  * @param {ReturnType<typeof sampleTiming>} samples @param {import('../car/speedTrace.js').SpeedTrace} trace
@@ -91,13 +91,7 @@ function speedAxis(axis, state, derived, samples, trace, lab) {
   trace.forEach((_, v) => {
     if (v > top) top = v;
   });
-  return { ...next, top: niceCeil(top) };
-}
-
-/** The smallest 1-2-5 value ≥ v. @param {number} v > 0 */
-function niceCeil(v) {
-  const step = niceStep(v, 1);
-  return step >= v ? step : 2 * step;
+  return { ...next, top };
 }
 
 /**

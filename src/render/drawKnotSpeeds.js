@@ -1,0 +1,33 @@
+import { MAX_NUMBERED } from './drawPointNumbers.js';
+import { THEME } from './theme.js';
+
+/**
+ * Under the 'keys' timing, each knot's speed beside it ("240 px/s", below and to the left: the
+ * number sits above, an own τ below and to the right), bold where the point has its own.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {ReadonlyArray<{x: number, y: number, speed?: number}>} points world units
+ * @param {number} speed px/s of the points without their own
+ * @param {import('./lens.js').Lens} lens
+ */
+export function drawKnotSpeeds(ctx, points, speed, lens) {
+  if (points.length > MAX_NUMBERED) return;
+  const r = THEME.pointRadius + 4;
+  const { zoom: z, ox, oy } = lens;
+  ctx.textBaseline = 'top';
+  ctx.textAlign = 'right';
+  ctx.lineJoin = 'round';
+  ctx.lineWidth = 3;
+  for (const p of points) {
+    const own = p.speed !== undefined;
+    const text = `${Math.round(p.speed ?? speed)} px/s`;
+    const x = p.x * z + ox - r + 2;
+    const y = p.y * z + oy + r - 2;
+    ctx.font = own ? `bold ${THEME.font}` : THEME.font;
+    ctx.strokeStyle = THEME.background;
+    ctx.strokeText(text, x, y);
+    ctx.fillStyle = own ? THEME.ownValue.colour : THEME.label;
+    ctx.fillText(text, x, y);
+  }
+  ctx.textAlign = 'start';
+  ctx.textBaseline = 'alphabetic';
+}
