@@ -43,7 +43,7 @@ export const THEME = Object.freeze({
     now: '#dc2626',
     text: '#374151',
     font: '11px system-ui, "Noto Sans CJK SC", sans-serif',
-    margin: Object.freeze({ left: 40, right: 10, top: 18, bottom: 28 }),
+    margin: Object.freeze({ left: 40, right: 18, top: 18, bottom: 28 }),
   }),
   /**
    * The grid: minor lines, every 5th or 10th (major) line, the axes x = 0 and y = 0, and the

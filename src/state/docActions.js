@@ -141,9 +141,10 @@ export function createDocActions({ getState, edit }) {
      * `speeds` (one per point) gives every point its own speed, as `{ kind: 'keys', speeds }`
      * from setState does.
      * @param {Record<string, unknown>} patch fields of TIMING_SETTINGS, and `speeds`
+     * @param {boolean} [merge] false: a step of its own (a choice, a typed value), never merged
      * @throws {UserError} naming the field; nothing changes
      */
-    setTiming(patch) {
+    setTiming(patch, merge = true) {
       const { speeds, ...fields } = patch;
       const { doc } = getState();
       const timing = checkTiming(fields, doc.timing);
@@ -162,7 +163,7 @@ export function createDocActions({ getState, edit }) {
       const next = withDoc(doc, { timing, points });
       if (sameDoc(next, doc)) return;
       const keys = Object.keys(patch).sort().join(',');
-      edit(next, { kind: 'timing' }, `timing:${keys}`);
+      edit(next, { kind: 'timing' }, merge ? `timing:${keys}` : undefined);
     },
 
     /** Removes every point, as one undoable step. */

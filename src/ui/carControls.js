@@ -31,8 +31,8 @@ export function createCarControls({ store, derived, motion, guarded }) {
     scrub: (fraction) => actions.scrubCar(fraction),
     /** @param {Record<string, unknown>} settings */
     setCar: (settings) => guarded(() => actions.setCar(settings)),
-    /** @param {Record<string, unknown>} patch timing settings (TIMING_SETTINGS) */
-    setTiming: (patch) => guarded(() => actions.setTiming(patch)),
+    /** @param {Record<string, unknown>} patch timing settings (TIMING_SETTINGS) @param {boolean} [merge] */
+    setTiming: (patch, merge) => guarded(() => actions.setTiming(patch, merge)),
     /** @param {number} index @param {number | undefined} speed px/s, or undefined for the timing's */
     setKnotSpeed: (index, speed) => guarded(() => actions.setPointOption(index, 'speed', speed)),
     /** @param {number} time s into the pass @param {number} fraction where the timing puts the car then */

@@ -11,7 +11,7 @@ import { createTimingPanel } from './timingPanel.js';
  * @property {(fraction: number) => void} scrub
  * @property {(time: number, fraction: number) => void} scrubTime
  * @property {(settings: Record<string, unknown>) => void} setCar
- * @property {(patch: Record<string, unknown>) => void} setTiming
+ * @property {(patch: Record<string, unknown>, merge?: boolean) => void} setTiming
  * @property {(index: number, speed: number | undefined) => void} setKnotSpeed
  */
 

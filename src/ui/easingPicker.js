@@ -14,7 +14,8 @@ const Y_LIMIT = Object.freeze({ min: -1, max: 2 });
  * handles of a cubic-bezier() to drag (or move with the arrow keys, 0.01 a press; Shift 0.1).
  * SVG, so the handles are elements to point at and focus, at any zoom.
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
- * @param {(easing: string) => void} choose called with the new easing (CSS text)
+ * @param {(easing: string, dragging: boolean) => void} choose called with the new easing (CSS
+ *   text); dragging: a handle moved (a drag or a key), whose steps make one undo step
  */
 export function createEasingPicker(t, choose) {
   const buttons = PICKED_EASINGS.map((name) => {
@@ -25,7 +26,7 @@ export function createEasingPicker(t, choose) {
     b.title = name;
     b.setAttribute('aria-label', name);
     b.append(thumbnail(name));
-    b.addEventListener('click', () => choose(name));
+    b.addEventListener('click', () => choose(name, false));
     return b;
   });
   const row = document.createElement('div');
@@ -57,7 +58,7 @@ export function createEasingPicker(t, choose) {
     const next = [...control];
     next[2 * i] = round(Math.min(1, Math.max(0, x)));
     next[2 * i + 1] = round(Math.min(Y_LIMIT.max, Math.max(Y_LIMIT.min, y)));
-    choose(`cubic-bezier(${next.join(', ')})`);
+    choose(`cubic-bezier(${next.join(', ')})`, true);
   };
   handles.forEach((c, i) => attachHandle(svg, c, i, () => control, moveHandle));
 

@@ -6,7 +6,8 @@ import { createEasingPicker } from './easingPicker.js';
 
 /**
  * @typedef {object} TimingHandlers
- * @property {(patch: Record<string, unknown>) => void} setTiming one undoable edit, validated
+ * @property {(patch: Record<string, unknown>, merge?: boolean) => void} setTiming one undoable edit,
+ *   validated; merge false for a step of its own (a choice, a typed value), true for a drag
  * @property {(index: number, speed: number | undefined) => void} setKnotSpeed a point's own speed
  *   (px/s), or undefined to give it the timing's
  */
@@ -28,7 +29,7 @@ export function createTimingPanel(t, on) {
     { id: 'timing-kind' },
     (TIMING_SETTING.kind.values ?? []).map((k) => h('option', { value: k, text: t(`timing.kind.${k}`) })),
   );
-  kind.addEventListener('change', () => on.setTiming({ kind: kind.value }));
+  kind.addEventListener('change', () => on.setTiming({ kind: kind.value }, false));
   const kindField = h('div', { class: 'field', 'data-timing': 'kind' }, [
     h('label', { for: 'timing-kind', text: t(TIMING_SETTING.kind.label) }),
     kind,
@@ -105,7 +106,7 @@ function numberField(t, row, on, updaters) {
   let rewrite = false;
   input.addEventListener('change', () => {
     rewrite = true;
-    if (input.value !== '' && !input.validity.badInput) on.setTiming({ [row.key]: Number(input.value) });
+    if (input.value !== '' && !input.validity.badInput) on.setTiming({ [row.key]: Number(input.value) }, false);
   });
   updaters.push((state) => {
     const value = /** @type {number} */ (/** @type {Record<string, unknown>} */ (state.doc.timing)[row.key]);
@@ -122,12 +123,12 @@ function numberField(t, row, on, updaters) {
  * @param {T} t @param {Row} row @param {TimingHandlers} on @param {Updater[]} updaters
  */
 function easingField(t, row, on, updaters) {
-  const picker = createEasingPicker(t, (easing) => on.setTiming({ easing }));
+  const picker = createEasingPicker(t, (easing, dragging) => on.setTiming({ easing }, dragging));
   const text = h('input', { id: 'timing-easing', type: 'text', spellcheck: 'false', autocomplete: 'off', class: 'easing-text' });
   let rewrite = false;
   text.addEventListener('change', () => {
     rewrite = true;
-    on.setTiming({ easing: text.value });
+    on.setTiming({ easing: text.value }, false);
   });
   updaters.push((state) => {
     const { easing } = state.doc.timing;

@@ -207,6 +207,12 @@ const OLDER = [
     {},
     { speed: 300, loop: 'pingpong', size: 48 },
   ],
+  [
+    '4',
+    { curve: 'cardinal', tension: 0.45, grain: 16, closed: true, ends: 'reflect', alpha: 0.5 },
+    {},
+    { speed: 330, loop: 'pingpong', size: 56 },
+  ],
 ];
 
 for (const [version, doc, view, car] of OLDER) {
