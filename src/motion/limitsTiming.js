@@ -65,6 +65,7 @@ function sample(path, gentle) {
   const s = new Float64Array(segments * perSegment + 1);
   const kappa = new Float64Array(segments * perSegment + 1);
   const speed = new Float64Array(perSegment + 1);
+  const scratch = new Float64Array(perSegment + 1);
   const floor = directionFloor(path);
   const h = 1 / perSegment;
   const tight = 1 / (gentle * gentle);
@@ -88,7 +89,7 @@ function sample(path, gentle) {
       kappa[base + side] = Math.max(kappa[base + side], peak.k);
       kappa[base + j] = Math.max(a, peak.k);
     }
-    widen(coeffs, o, kappa, base, perSegment, tight, floor);
+    widen(coeffs, o, kappa, base, perSegment, tight, floor, scratch);
   }
   return { s, kappa };
 }
@@ -132,11 +133,11 @@ const STEEP = 0.005;
  * Elsewhere the change is too small for that to matter (and the samples keep their own |κ|).
  * @param {Float64Array} coeffs @param {number} o @param {Float64Array} kappa
  * @param {number} base @param {number} count samples in the segment @param {number} tight |κ| that matters
- * @param {number} floor
+ * @param {number} floor @param {Float64Array} own scratch, count + 1 long: the samples' own |κ|
  */
-function widen(coeffs, o, kappa, base, count, tight, floor) {
+function widen(coeffs, o, kappa, base, count, tight, floor, own) {
   const h = 1 / count;
-  const own = kappa.slice(base, base + count + 1);
+  for (let j = 0; j <= count; j++) own[j] = kappa[base + j];
   for (let j = 0; j <= count; j++) {
     const a = own[j];
     if (a < tight) continue;
@@ -150,9 +151,22 @@ function widen(coeffs, o, kappa, base, count, tight, floor) {
   }
 }
 
-/** |κ| at u, bounded by the tightest radius counted. @param {Float64Array} coeffs @param {number} o @param {number} u @param {number} floor */
+/**
+ * |κ| at u, bounded by the tightest radius counted. The derivatives are written out (this runs
+ * some thirty times a grid maximum); where |P′| vanishes, curvatureNear finds the limit.
+ * @param {Float64Array} coeffs @param {number} o @param {number} u @param {number} floor
+ */
 function bend(coeffs, o, u, floor) {
-  return Math.min(1 / MIN_RADIUS, Math.abs(curvatureNear(coeffs, o, u, floor)));
+  const ax = coeffs[o],
+    bx = coeffs[o + 1],
+    ay = coeffs[o + 4],
+    by = coeffs[o + 5];
+  const dx = (3 * ax * u + 2 * bx) * u + coeffs[o + 2];
+  const dy = (3 * ay * u + 2 * by) * u + coeffs[o + 6];
+  const v2 = dx * dx + dy * dy;
+  if (!(v2 > floor * floor)) return Math.min(1 / MIN_RADIUS, Math.abs(curvatureNear(coeffs, o, u, floor)));
+  const cross = dx * (6 * ay * u + 2 * by) - dy * (6 * ax * u + 2 * bx);
+  return Math.min(1 / MIN_RADIUS, Math.abs(cross) / (v2 * Math.sqrt(v2)));
 }
 
 /**
