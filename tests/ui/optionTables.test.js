@@ -5,7 +5,9 @@ import { CURVE_OPTIONS, KNOT_OPTIONS, resolveOptions } from '../../src/spline/in
 import { DEFAULT_VIEW, deserialize, makeDoc, serialize, validateDoc, validateView } from '../../src/state/document.js';
 import { decodeShare, encodeShare } from '../../src/state/share.js';
 import { createStore } from '../../src/state/store.js';
+import { DEFAULT_TIMING, TIMING_SETTING, TIMING_SETTINGS } from '../../src/state/timingSettings.js';
 import { VIEW_OPTIONS } from '../../src/state/viewOptions.js';
+import { createTimingPanel } from '../../src/ui/timingPanel.js';
 import { createCarPanel } from '../../src/ui/carPanel.js';
 import { MESSAGES, translator } from '../../src/ui/i18n.js';
 import { createPanel } from '../../src/ui/panel.js';
@@ -143,5 +145,51 @@ describe('the car settings table', () => {
     expect(control).not.toBeNull();
     if (row.type === 'number') expect([control.min, control.max, control.step]).toEqual([row.min, row.max, row.step].map(String));
     else expect([...control.options].map((o) => o.value)).toEqual(row.values);
+  });
+});
+
+describe('the timing settings table', () => {
+  /** A value the row accepts that is not its default, and ones it refuses. */
+  const good = (row) => (row.type === 'enum' ? row.values.at(-1) : row.type === 'easing' ? 'steps(3, jump-both)' : row.max);
+  const refused = (row) => (row.type === 'number' ? [row.min - 1, 'abc', Infinity] : ['no-such-value', 3]);
+
+  it.each(TIMING_SETTINGS.map((r) => [r.key, r]))(
+    '%s: refused with its name, saved, restored, shared, in the panel',
+    (key, row) => {
+      expect(DEFAULT_TIMING[key]).toBe(row.default);
+      for (const value of refused(row))
+        expect(() => validateDoc({ points, timing: { [key]: value } }), String(value)).toThrow(key);
+      const value = good(row);
+      const doc = makeDoc(points, { timing: { ...DEFAULT_TIMING, [key]: value } });
+      const saved = JSON.parse(JSON.stringify(serialize(doc, DEFAULT_VIEW)));
+      expect(saved.timing[key]).toBe(value);
+      expect(deserialize(saved).doc.timing[key]).toBe(value);
+      expect(decodeShare(encodeShare(doc))?.timing[key]).toBe(value);
+      // Its control: the speed is the slider the car has always had; the rest are timing-<key>.
+      const panel = createTimingPanel(translator('en'), /** @type {any} */ ({ setTiming: noop, setKnotSpeed: noop }));
+      const control = panel.element.querySelector(key === 'speed' ? '#car-speed' : `#timing-${key}`);
+      expect(control, key).not.toBeNull();
+      if (row.type === 'number')
+        expect([control.min, control.max, control.step]).toEqual([row.min, row.max, row.step].map(String));
+      if (row.type === 'enum') expect([...control.options].map((o) => o.value)).toEqual(row.values);
+      for (const lang of ['en', 'zh']) {
+        for (const k of [row.label, row.unit, ...(row.type === 'enum' ? row.values.map((v) => `timing.${key}.${v}`) : [])]) {
+          if (k) expect(MESSAGES[lang], `${lang} ${k}`).toHaveProperty([k]);
+        }
+      }
+    },
+  );
+
+  it('shows each kind its own settings, and the selected point’s speed under keys', () => {
+    const panel = createTimingPanel(translator('en'), /** @type {any} */ ({ setTiming: noop, setKnotSpeed: noop }));
+    for (const kind of TIMING_SETTING.kind.values) {
+      const state = { doc: makeDoc(points, { timing: { ...DEFAULT_TIMING, kind } }), selected: 1 };
+      panel.update(/** @type {any} */ (state), false);
+      const shown = [...panel.element.querySelectorAll('[data-timing]')]
+        .filter((el) => !el.hidden)
+        .map((el) => el.getAttribute('data-timing'));
+      const rows = TIMING_SETTINGS.filter((r) => r.kinds.includes(kind)).map((r) => r.key);
+      expect(shown).toEqual([...rows, ...(kind === 'keys' ? ['knotSpeed'] : [])]);
+    }
   });
 });
