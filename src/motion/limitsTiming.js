@@ -1,5 +1,6 @@
 import { STRIDE } from '../spline/stride.js';
 import { curvatureNear, directionFloor } from '../spline/curvature.js';
+import { headingAt } from '../spline/heading.js';
 import { positive } from './constantTiming.js';
 import { createCursor } from './cursor.js';
 
@@ -7,6 +8,8 @@ import { createCursor } from './cursor.js';
 const SAMPLES_TOTAL = 65536;
 /** The tightest radius counted (px), so that a cusp (κ → ∞) still has a finite, tiny speed bound. */
 const MIN_RADIUS = 1e-9;
+/** A turn of more than this at a knot (radians) is a corner, where the car must stop. */
+const CORNER = 1e-6;
 /** Which limit holds the speed at a sample. */
 export const LIMITS = Object.freeze(['speed', 'lateral', 'accel', 'decel']);
 
@@ -38,6 +41,7 @@ export function limitsTiming(path, profile) {
     bind[i] = lateral < maxSpeed ? 1 : 0;
   }
   const closed = path.spline.closed;
+  stopAtCorners(path, v, bind, m / path.spline.segments);
   if (!closed) {
     // At rest at both ends: what holds the speed there is starting and stopping.
     v[0] = v[m] = 0;
@@ -199,6 +203,32 @@ function peakBend(coeffs, o, a, b, floor) {
     }
   }
   return f1 > f2 ? { u: x1, k: f1 } : { u: x2, k: f2 };
+}
+
+/**
+ * A knot where the path changes direction at once (a zero tangent there: τ = 1, or coincident
+ * points) has no curvature on either side, yet turning there at any speed takes an infinite
+ * lateral acceleration: the car stops at it. The directions are the path's own one-sided
+ * headings (headingAt), which borrow from the nearest segment with extent.
+ * @param {import('../spline/createPath.js').Path} path @param {Float64Array} v px/s, lowered in place
+ * @param {Uint8Array} bind @param {number} perSegment samples a segment
+ */
+function stopAtCorners(path, v, bind, perSegment) {
+  const { coeffs, segments, closed } = path.spline;
+  for (let k = closed ? 0 : 1; k < segments; k++) {
+    const before = headingAt(coeffs, segments, closed, (k - 1 + segments) % segments, 1);
+    const after = headingAt(coeffs, segments, closed, k, 0);
+    const turn = Math.abs(Math.atan2(Math.sin(after - before), Math.cos(after - before)));
+    if (!(turn > CORNER)) continue;
+    const i = k * perSegment;
+    v[i] = 0;
+    bind[i] = 1;
+    // On a closed path the first knot is also the lap's last sample.
+    if (k === 0) {
+      v[v.length - 1] = 0;
+      bind[v.length - 1] = 1;
+    }
+  }
 }
 
 /**

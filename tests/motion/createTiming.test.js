@@ -178,6 +178,43 @@ describe('limits', () => {
     expect(Math.abs(t.duration - reference) / reference).toBeLessThan(1e-4);
   });
 
+  it('stops at a corner: a knot with a zero tangent (τ = 1) where the path turns at once', () => {
+    const steps = [
+      { x: 0, y: 0 },
+      { x: 100, y: 0 },
+      { x: 100, y: 100 },
+      { x: 200, y: 100 },
+    ];
+    const round = createTiming(createPath(steps, { tension: 0.5 }), limits);
+    const sharp = createPath(steps, { tension: 1 });
+    const t = createTiming(sharp, limits);
+    for (const k of [1, 2]) {
+      expect(round.speedAt(createPath(steps, { tension: 0.5 }).distanceAt(k, 0))).toBeGreaterThan(10);
+      expect(t.speedAt(sharp.distanceAt(k, 0))).toBe(0);
+      expect(t.limitAt(sharp.distanceAt(k, 0))).toBe('lateral');
+    }
+    // Each straight is driven from rest to rest: accelerate, perhaps cruise, brake.
+    expect(t.duration).toBeGreaterThan(round.duration);
+    expectWithinLimits(sharp, t, limits);
+    expectConsistent(t, sharp.length);
+    // Collinear points at τ = 1 make no corner: the car goes straight through.
+    const line = createPath(
+      [
+        { x: 0, y: 0 },
+        { x: 100, y: 0 },
+        { x: 300, y: 0 },
+      ],
+      { tension: 1 },
+    );
+    expect(createTiming(line, limits).speedAt(100)).toBeGreaterThan(10);
+    // A closed square at τ = 1 stops at every corner, the first knot (the lap's ends) included.
+    const square = createPath(steps.slice(0, 3).concat([{ x: 0, y: 100 }]), { tension: 1, closed: true });
+    const sq = createTiming(square, limits);
+    expect(sq.speedAt(0)).toBe(0);
+    expect(sq.speedAt(square.length)).toBe(0);
+    for (const k of [1, 2, 3]) expect(sq.speedAt(square.distanceAt(k, 0))).toBe(0);
+  });
+
   it('on a closed path it is periodic: the same speed where the lap ends and begins', () => {
     const t = createTiming(loop, limits);
     expect(t.speedAt(0)).toBeGreaterThan(0);
