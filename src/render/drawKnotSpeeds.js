@@ -8,8 +8,9 @@ import { THEME } from './theme.js';
  * @param {ReadonlyArray<{x: number, y: number, speed?: number}>} points world units
  * @param {number} speed px/s of the points without their own
  * @param {import('./lens.js').Lens} lens
+ * @param {(speed: number) => string} label a speed with its unit, in the page's language
  */
-export function drawKnotSpeeds(ctx, points, speed, lens) {
+export function drawKnotSpeeds(ctx, points, speed, lens, label) {
   if (points.length > MAX_NUMBERED) return;
   const r = THEME.pointRadius + 4;
   const { zoom: z, ox, oy } = lens;
@@ -19,7 +20,7 @@ export function drawKnotSpeeds(ctx, points, speed, lens) {
   ctx.lineWidth = 3;
   for (const p of points) {
     const own = p.speed !== undefined;
-    const text = `${Math.round(p.speed ?? speed)} px/s`;
+    const text = label(Math.round(p.speed ?? speed));
     const x = p.x * z + ox - r + 2;
     const y = p.y * z + oy + r - 2;
     ctx.font = own ? `bold ${THEME.font}` : THEME.font;

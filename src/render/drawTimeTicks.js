@@ -12,8 +12,9 @@ const MAX_TICKS = 2000;
  * @param {import('../motion/createTiming.js').Timing} timing
  * @param {number} step Δt, s, > 0
  * @param {import('./lens.js').Lens} lens
+ * @param {(seconds: number) => string} label a whole second's label, in the page's language ("3 s", "3 秒")
  */
-export function drawTimeTicks(ctx, path, timing, step, lens) {
+export function drawTimeTicks(ctx, path, timing, step, lens, label) {
   const { duration } = timing;
   if (!(duration > 0) || !(path.length > 0) || !(step > 0)) return;
   const every = Math.max(1, Math.ceil(duration / step / MAX_TICKS));
@@ -47,10 +48,11 @@ export function drawTimeTicks(ctx, path, timing, step, lens) {
   ctx.lineJoin = 'round';
   ctx.lineWidth = 3;
   for (const { x, y, s } of seconds) {
+    const text = label(s);
     ctx.strokeStyle = THEME.background;
-    ctx.strokeText(`${s} s`, x, y);
+    ctx.strokeText(text, x, y);
     ctx.fillStyle = look.colour;
-    ctx.fillText(`${s} s`, x, y);
+    ctx.fillText(text, x, y);
   }
   ctx.textAlign = 'start';
   ctx.textBaseline = 'alphabetic';

@@ -52,7 +52,10 @@ export function render(ctx, state, derived, frame) {
   if (timed && view.showSpeed) {
     drawSpeedColours(ctx, derived.path, derived.timing(), lens, { label: frame.t('legend.speed') });
   }
-  if (timed && view.showTimeTicks) drawTimeTicks(ctx, derived.path, derived.timing(), view.tickStep, lens);
+  if (timed && view.showTimeTicks) {
+    const label = (/** @type {number} */ seconds) => frame.t('canvas.seconds', { value: seconds });
+    drawTimeTicks(ctx, derived.path, derived.timing(), view.tickStep, lens, label);
+  }
   if (frame.grainPreview && view.drawMode !== 'polyline') {
     ctx.strokeStyle = THEME.samples;
     ctx.lineWidth = 1.5;
@@ -72,7 +75,10 @@ export function render(ctx, state, derived, frame) {
   if (view.showPhantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
   if (view.showNumbers) drawPointNumbers(ctx, doc.points, lens);
   if (derived.spline.knots.tension) drawOwnTension(ctx, doc.points, lens);
-  if (doc.timing.kind === 'keys' && state.car?.mode !== 'lab') drawKnotSpeeds(ctx, doc.points, doc.timing.speed, lens);
+  if (doc.timing.kind === 'keys' && state.car?.mode !== 'lab') {
+    const label = (/** @type {number} */ speed) => frame.t('canvas.speed', { value: speed });
+    drawKnotSpeeds(ctx, doc.points, doc.timing.speed, lens, label);
+  }
   if (derived.ghosts) {
     const label = (/** @type {number} */ tension) => frame.t('legend.tension', { tension: tension.toFixed(2) });
     const tensions = derived.ghosts.map((g) => g.tension);

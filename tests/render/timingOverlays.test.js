@@ -16,7 +16,7 @@ describe('equal-time ticks', () => {
   it('puts a tick across the path where the car is every Δt, a longer one each second, labelled', () => {
     const ctx = fakeContext();
     const timing = createTiming(line, { kind: 'constant', speed: 400 }); // 2.5 s
-    drawTimeTicks(/** @type {any} */ (ctx), line, timing, 0.5, IDENTITY_LENS);
+    drawTimeTicks(/** @type {any} */ (ctx), line, timing, 0.5, IDENTITY_LENS, (n) => `${n} s`);
     const moves = named(ctx.calls, 'moveTo');
     expect(moves).toHaveLength(6); // 0, 0.5, … 2.5 s
     // across the path (it runs along x): each tick is vertical, at 200 px a tick
@@ -30,7 +30,7 @@ describe('equal-time ticks', () => {
   it('bunches where the car is slow: eased ticks are closer at the ends than in the middle', () => {
     const ctx = fakeContext();
     const timing = createTiming(line, { kind: 'eased', duration: 2, easing: 'ease-in-out' });
-    drawTimeTicks(/** @type {any} */ (ctx), line, timing, 0.1, IDENTITY_LENS);
+    drawTimeTicks(/** @type {any} */ (ctx), line, timing, 0.1, IDENTITY_LENS, String);
     const xs = named(ctx.calls, 'moveTo').map((m) => /** @type {number} */ (m[1]));
     expect(xs).toHaveLength(21);
     expect(xs[1] - xs[0]).toBeLessThan((xs[11] - xs[10]) / 4);
@@ -39,11 +39,18 @@ describe('equal-time ticks', () => {
   it('widens Δt rather than draw a solid band, and draws nothing without a duration', () => {
     const ctx = fakeContext();
     const slow = createTiming(line, { kind: 'constant', speed: 1 }); // 1000 s
-    drawTimeTicks(/** @type {any} */ (ctx), line, slow, 0.05, IDENTITY_LENS);
+    drawTimeTicks(/** @type {any} */ (ctx), line, slow, 0.05, IDENTITY_LENS, String);
     expect(named(ctx.calls, 'moveTo').length).toBeLessThanOrEqual(2001);
     const empty = fakeContext();
     const point = createPath([{ x: 1, y: 1 }]);
-    drawTimeTicks(/** @type {any} */ (empty), point, createTiming(point, { kind: 'constant', speed: 100 }), 0.1, IDENTITY_LENS);
+    drawTimeTicks(
+      /** @type {any} */ (empty),
+      point,
+      createTiming(point, { kind: 'constant', speed: 100 }),
+      0.1,
+      IDENTITY_LENS,
+      String,
+    );
     expect(empty.calls).toHaveLength(0);
   });
 });
@@ -85,8 +92,9 @@ describe('the knots’ speeds', () => {
       ],
       200,
       IDENTITY_LENS,
+      (v) => `${v} 像素/秒`,
     );
-    expect(named(ctx.calls, 'fillText').map((c) => c[1])).toEqual(['200 px/s', '340 px/s']);
+    expect(named(ctx.calls, 'fillText').map((c) => c[1])).toEqual(['200 像素/秒', '340 像素/秒']);
     const fonts = ctx.calls.filter((c) => c[0] === 'set font').map((c) => String(c[1]));
     expect(fonts[0].startsWith('bold')).toBe(false);
     expect(fonts[1].startsWith('bold')).toBe(true);

@@ -5,6 +5,7 @@ import { createDeriver } from '../../src/state/derive.js';
 import { DEFAULT_VIEW, makeDoc } from '../../src/state/document.js';
 import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
 import { createTimingPlots } from '../../src/ui/timingPlots.js';
+import { THEME } from '../../src/render/theme.js';
 import { fakeContext, named } from '../render/fakeContext.js';
 
 /** A plot canvas whose context records, and which can be clicked. */
@@ -84,13 +85,14 @@ describe('the timing plots', () => {
   it('a click on s(t) puts the car at that time, on v(s) at that distance', () => {
     const { draw, distance, speed, calls, derived } = setup('arc', { ...DEFAULT_TIMING, kind: 'eased', duration: 4 });
     draw();
-    // the inner box runs from 40 px to 290 px: 4 s across 250 px (the axis is whole ticks 0–4)
-    distance.canvas.click(40 + 125);
+    // the inner box runs between the margins: 0–4 s across it (the axis is whole ticks 0–4)
+    const { left, right } = THEME.plot.margin;
+    distance.canvas.click(left + (300 - left - right) / 2);
     const [kind, time, fraction] = calls[0];
     expect(kind).toBe('time');
     expect(time).toBeCloseTo(2, 6);
     expect(fraction).toBeCloseTo(derived.timing().distanceAt(2) / derived.path.length, 9);
-    speed.canvas.click(40);
+    speed.canvas.click(left);
     expect(calls[1]).toEqual(['scrub', 0]);
   });
 
