@@ -49,12 +49,10 @@ export function render(ctx, state, derived, frame) {
   drawCurve(ctx, derived, view.drawMode, lens);
   // The timing drawn on the path; the lab's stepping follows no timing.
   const timed = state.car?.mode !== 'lab' && derived.path.length > 0;
-  if (timed && view.showSpeed) {
-    drawSpeedColours(ctx, derived.path, derived.timing(), lens, { label: frame.t('legend.speed') });
-  }
+  if (timed && view.showSpeed) drawSpeedColours(ctx, derived.speedPieces(), lens, { label: frame.t('legend.speed') });
   if (timed && view.showTimeTicks) {
     const label = (/** @type {number} */ seconds) => frame.t('canvas.seconds', { value: seconds });
-    drawTimeTicks(ctx, derived.path, derived.timing(), view.tickStep, lens, label);
+    drawTimeTicks(ctx, derived.timeTicks(view.tickStep), lens, label);
   }
   if (frame.grainPreview && view.drawMode !== 'polyline') {
     ctx.strokeStyle = THEME.samples;

@@ -27,8 +27,19 @@ export const THEME = Object.freeze({
   legend: Object.freeze({ margin: 8, padLeft: 8, padRight: 16, padY: 3, rowHeight: 18, swatchLength: 24, swatchGap: 6 }),
   /** Equal-time ticks across the path: half-lengths (CSS px) of the Δt ticks and the whole seconds'. */
   timeTicks: Object.freeze({ colour: '#111827', width: 1.5, short: 6, long: 11 }),
-  /** The speed colours' legend: a bar `width` × `height`, `margin` inside the grid's rulers, top left. */
-  speedLegend: Object.freeze({ margin: 14, width: 140, height: 8 }),
+  /**
+   * The path coloured by speed and its legend: a bar `width` × `height` on a `plate`, `margin`
+   * inside the grid's rulers, top left; `bands` colours from `stops` (viridis without its pale
+   * yellow end: a sequence colour-blind readers can order, dark enough on the canvas), slow first.
+   */
+  speedLegend: Object.freeze({
+    margin: 14,
+    width: 140,
+    height: 8,
+    bands: 24,
+    plate: 'rgba(251, 250, 247, 0.9)',
+    stops: Object.freeze(['#440154', '#3b528b', '#21918c', '#27ad81', '#5ec962', '#a0da39']),
+  }),
   /**
    * The car panel's two plots (canvases of their own): the set profile, the speed measured on
    * screen, the car's place now; axes with ticks and a title. `margin` leaves room for the tick

@@ -12,6 +12,8 @@ import {
   updateSamples,
 } from '../spline/index.js';
 import { createTiming } from '../motion/createTiming.js';
+import { speedPieces } from '../motion/speedPieces.js';
+import { timeTicks } from '../motion/timeTicks.js';
 import { timingProfile } from './timingSettings.js';
 
 /** The tensions the compare overlay draws. */
@@ -28,6 +30,10 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
  * @property {number[] | null} changed segments changed by the last update, null after a rebuild
  * @property {() => import('../motion/createTiming.js').Timing} timing the car's timing on this path,
  *   made on first use (the 'limits' profile samples the whole path) and kept for this document
+ * @property {() => ReturnType<typeof speedPieces>} speedPieces the path in pieces with the timing's
+ *   speed on each (the speed colours), made on first use
+ * @property {(step: number) => ReturnType<typeof timeTicks>} timeTicks where the car is every
+ *   `step` s (the equal-time ticks), made on first use for each step
  */
 
 /**
@@ -49,7 +55,7 @@ export function createDeriver() {
       updateSamples(last.samples, last.spline, local);
       coefficientsToBezier(last.spline, last.bezier, local);
       updatePath(last.path, local);
-      last = { ...last, doc, changed: local, ghosts: view.compare ? ghosts(doc) : null, timing: lazyTiming(last.path, doc) };
+      last = { ...last, doc, changed: local, ghosts: view.compare ? ghosts(doc) : null, ...timed(last.path, doc) };
       return last;
     }
     const spline = buildSpline(doc.points, doc);
@@ -62,7 +68,7 @@ export function createDeriver() {
       path,
       ghosts: view.compare ? ghosts(doc) : null,
       changed: null,
-      timing: lazyTiming(path, doc),
+      ...timed(path, doc),
     };
     lastCompare = view.compare;
     return last;
@@ -118,13 +124,27 @@ function sameCurve(a, b) {
 }
 
 /**
- * The timing of a document on its path, made once, when first asked for.
+ * The timing of a document on its path and what is drawn from it, each made once, when first
+ * asked for.
  * @param {import('../spline/createPath.js').Path} path @param {import('./document.js').Doc} doc
  */
-function lazyTiming(path, doc) {
+function timed(path, doc) {
   /** @type {import('../motion/createTiming.js').Timing | null} */
-  let timing = null;
-  return () => (timing ??= createTiming(path, timingProfile(doc.timing, doc.points)));
+  let made = null;
+  const timing = () => (made ??= createTiming(path, timingProfile(doc.timing, doc.points)));
+  /** @type {ReturnType<typeof speedPieces> | null} */
+  let pieces = null;
+  /** @type {Map<number, ReturnType<typeof timeTicks>>} */
+  const ticks = new Map();
+  return {
+    timing,
+    speedPieces: () => (pieces ??= speedPieces(path, timing())),
+    /** @param {number} step */
+    timeTicks(step) {
+      if (!ticks.has(step)) ticks.set(step, timeTicks(path, timing(), step));
+      return /** @type {ReturnType<typeof timeTicks>} */ (ticks.get(step));
+    },
+  };
 }
 
 /** @param {object} o @param {string} key */
