@@ -34,9 +34,8 @@ function timedStep(car, step, path, timing) {
   if (!(duration > 0)) return car;
   const from = carTime(car, path, timing);
   const end = atLoopEnd(from + car.direction * step, duration, car.direction, car.loop);
-  // An overshooting easing (y past 1) would take the car off the path's end: it waits there.
-  const fraction = Math.min(1, Math.max(0, timing.distanceAt(end.s) / path.length));
-  return { ...car, fraction, time: end.s, direction: end.direction, playing: end.playing };
+  const fraction = fractionAt(timing, end.s, path.length);
+  return { ...car, fraction, time: end.s, resync: false, ended: !end.playing, direction: end.direction, playing: end.playing };
 }
 
 /**
@@ -47,18 +46,43 @@ function labStep(car, path, { grain, speed }) {
   const last = path.spline.segments * grain;
   const index = sampleIndexAt(path, grain, car.fraction) + car.direction * labSamplesPerFrame(speed);
   const end = atLoopEnd(index, last, car.direction, car.loop);
-  return { ...car, fraction: fractionOfSample(path, grain, end.s), time: null, direction: end.direction, playing: end.playing };
+  return {
+    ...car,
+    fraction: fractionOfSample(path, grain, end.s),
+    time: null,
+    resync: false,
+    ended: !end.playing,
+    direction: end.direction,
+    playing: end.playing,
+  };
 }
 
 /**
- * Where in the timing's pass the car is (s): its own time, or, when it was placed by distance,
- * the time the pass reaches its distance.
+ * Where the timing puts the car at time t of its pass, as a fraction of the length: an
+ * overshooting easing (y past 1) would take it off the path's end, so it waits there; within
+ * rounding of an end it is at the end, exactly.
+ * @param {import('../motion/createTiming.js').Timing} timing @param {number} t s @param {number} length px, > 0
+ * @returns {number} ∈ [0, 1]
+ */
+export function fractionAt(timing, t, length) {
+  const f = Math.min(1, Math.max(0, timing.distanceAt(t) / length));
+  return f > 1 - 1e-12 ? 1 : f < 1e-12 ? 0 : f;
+}
+
+/**
+ * Where in the timing's pass the car is (s): its own time; when it was placed by distance, the
+ * time the pass reaches its distance; after an edit, its time where the new timing still puts
+ * it at its place, else found again from its place.
  * @param {import('./carState.js').Car} car @param {import('../spline/createPath.js').Path} path
  * @param {import('../motion/createTiming.js').Timing} timing
  * @returns {number} s ∈ [0, duration]
  */
 export function carTime(car, path, timing) {
-  return car.time ?? timing.timeAt(car.fraction * path.length);
+  const { time } = car;
+  if (time === null || !(path.length > 0)) return timing.timeAt(car.fraction * path.length);
+  if (!car.resync) return time;
+  if (time <= timing.duration && Math.abs(fractionAt(timing, time, path.length) - car.fraction) <= 1e-9) return time;
+  return timing.timeAt(car.fraction * path.length);
 }
 
 /**

@@ -34,8 +34,12 @@ export const MAX_DT = 0.1;
  * @property {number} fraction position as a fraction of the path's length, ∈ [0, 1]; edits of
  *   the path keep it, so the car stays at the same fraction of the new curve
  * @property {number | null} time s into the timing's pass where the car is (it runs back on
- *   ping-pong's return leg); null when the car was placed by distance (a scrub, an edit of the
- *   path or the timing, the lab's stepping) and its time is to be found again from `fraction`
+ *   ping-pong's return leg); null when the car was placed by distance (a scrub, the lab's
+ *   stepping) and its time is to be found from `fraction`
+ * @property {boolean} resync the path or the timing changed under the car (an edit, an undo):
+ *   `time` is only a hint, kept where the new timing still puts the car at `fraction` (a step
+ *   easing's flat, an overshoot), else found again from `fraction`
+ * @property {boolean} ended a 'once' drive has reached its end: Play starts it over
  * @property {1 | -1} direction +1 towards the end, −1 back (ping-pong)
  * @property {number} heading the last heading, radians, unwrapped (continuous across ±π)
  * @property {boolean} playing
@@ -49,6 +53,8 @@ export function createCar(settings = {}) {
   return Object.freeze({
     fraction: 0,
     time: null,
+    resync: false,
+    ended: false,
     direction: 1,
     heading: 0,
     playing: false,

@@ -6,8 +6,9 @@ import { cubicBezier } from './cubicBezier.js';
  * cubic-bezier(x1, y1, x2, y2), steps(n[, position]) and linear(stops…).
  *
  * @typedef {{ text: string, at: (x: number) => number, slope: (x: number) => number }} Easing
- *   text: the easing as written (trimmed); at: output progress at input progress x; slope: its
- *   derivative (0 on a step's flat; finite everywhere)
+ *   text: the easing in a canonical form (lower case, ASCII, numbers as JavaScript writes them,
+ *   ", " between arguments: what files, links and CSS exports carry); at: output progress at
+ *   input progress x; slope: its derivative (0 on a step's flat; finite everywhere)
  */
 
 /** The named easings and what they stand for. */
@@ -44,16 +45,30 @@ export function parseEasing(value) {
   if (typeof value !== 'string') throw new TypeError(`easing must be a CSS easing function, got ${String(value)}`);
   const text = value.trim();
   const name = text.toLowerCase();
-  if (name in NAMED_EASINGS) return { ...parseEasing(NAMED_EASINGS[/** @type {keyof typeof NAMED_EASINGS} */ (name)]), text };
+  if (name in NAMED_EASINGS)
+    return { ...parseEasing(NAMED_EASINGS[/** @type {keyof typeof NAMED_EASINGS} */ (name)]), text: name };
   const call = /^([a-z-]+)\(([^()]*)\)$/.exec(name);
   if (!call) throw new TypeError(`easing: not an easing function: "${text}"`);
   const args = call[2].split(',').map((a) => a.trim());
-  if (call[1] === 'cubic-bezier') return { ...bezier(args), text };
-  if (call[1] === 'steps') return { ...steps(args), text };
-  if (call[1] === 'linear') return { ...linearStops(args), text };
+  // Written again from what was read: whatever spaces or case came in, the text is plain ASCII.
+  const canonical = `${call[1]}(${args.map((a) => a.split(/\s+/).filter(Boolean).map(token).join(' ')).join(', ')})`;
+  if (call[1] === 'cubic-bezier') return { ...bezier(args), text: canonical };
+  if (call[1] === 'steps') return { ...steps(args), text: canonical };
+  if (call[1] === 'linear') return { ...linearStops(args), text: canonical };
   throw new TypeError(
     `easing: unknown function ${call[1]}(), use linear, ease, ease-in, ease-out, ease-in-out, cubic-bezier(), steps() or linear()`,
   );
+}
+
+/**
+ * One token of an argument as it will be written: a number as JavaScript writes it ('.50' → '0.5',
+ * '1e1' → '10'), a percentage likewise, a keyword as it is. Only called on text that parsed.
+ * @param {string} t
+ */
+function token(t) {
+  const pct = t.endsWith('%');
+  const body = pct ? t.slice(0, -1) : t;
+  return NUMBER.test(body) ? `${Number(body)}${pct ? '%' : ''}` : t;
 }
 
 /** @param {string[]} args */

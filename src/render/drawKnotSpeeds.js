@@ -14,6 +14,7 @@ export function drawKnotSpeeds(ctx, points, speed, lens, label) {
   if (points.length > MAX_NUMBERED) return;
   const r = THEME.pointRadius + 4;
   const { zoom: z, ox, oy } = lens;
+  ctx.save();
   ctx.textBaseline = 'top';
   ctx.textAlign = 'right';
   ctx.lineJoin = 'round';
@@ -29,6 +30,5 @@ export function drawKnotSpeeds(ctx, points, speed, lens, label) {
     ctx.fillStyle = own ? THEME.ownValue.colour : THEME.label;
     ctx.fillText(text, x, y);
   }
-  ctx.textAlign = 'start';
-  ctx.textBaseline = 'alphabetic';
+  ctx.restore();
 }

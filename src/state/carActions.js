@@ -12,9 +12,19 @@ export function createCarActions(getState, set) {
     play() {
       const { car: c } = getState();
       if (c.playing) return;
-      const atEnd = c.loop === 'once' && (c.direction > 0 ? c.fraction >= 1 : c.fraction <= 0);
+      // At the end of a 'once' drive (or placed there by distance) it starts over; paused in an
+      // overshoot's wait at the end, it goes on.
+      const placedAtEnd = c.time === null && (c.direction > 0 ? c.fraction >= 1 : c.fraction <= 0);
+      const atEnd = c.loop === 'once' && (c.ended || placedAtEnd);
       set(
-        { car: Object.freeze({ ...c, playing: true, ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1, time: null } : {}) }) },
+        {
+          car: Object.freeze({
+            ...c,
+            playing: true,
+            ended: false,
+            ...(atEnd ? { fraction: c.direction > 0 ? 0 : 1, time: null } : {}),
+          }),
+        },
         { kind: 'car' },
       );
     },
@@ -30,7 +40,7 @@ export function createCarActions(getState, set) {
 
     /** Back to the start, facing forward; keeps playing if it was. */
     resetCar() {
-      set({ car: Object.freeze({ ...getState().car, fraction: 0, time: null, direction: 1 }) }, { kind: 'car' });
+      set({ car: Object.freeze({ ...getState().car, fraction: 0, time: null, ended: false, direction: 1 }) }, { kind: 'car' });
     },
 
     /** @param {number} fraction ∈ [0, 1] of the path's length */
@@ -42,7 +52,7 @@ export function createCarActions(getState, set) {
           `fraction must be a finite number, got ${fraction}`,
         );
       set(
-        { car: Object.freeze({ ...getState().car, fraction: Math.min(1, Math.max(0, fraction)), time: null }) },
+        { car: Object.freeze({ ...getState().car, fraction: Math.min(1, Math.max(0, fraction)), time: null, ended: false }) },
         { kind: 'car' },
       );
     },
@@ -61,7 +71,10 @@ export function createCarActions(getState, set) {
           throw new UserError('number.notNumber', { name, got: valueOf(v) }, `${name} must be a finite number, got ${v}`);
       }
       const f = Math.min(1, Math.max(0, fraction));
-      set({ car: Object.freeze({ ...getState().car, fraction: f, time: Math.max(0, time) }) }, { kind: 'car' });
+      set(
+        { car: Object.freeze({ ...getState().car, fraction: f, time: Math.max(0, time), resync: false, ended: false }) },
+        { kind: 'car' },
+      );
     },
 
     /** @param {Record<string, unknown>} settings size, loop, mode (CAR_SETTINGS); validated */

@@ -79,8 +79,10 @@ export function createPointActions({ getState, edit }) {
      * uses the curve's again. Validated as an import would be; a slider drag merges into one step.
      * @param {number} index @param {string} key a per-knot option (see POINT_OPTIONS): 'tension', 'speed'
      * @param {unknown} value in the option's range, or undefined for "use the curve's"
+     * @param {string | null} [mergeKey] defaults to 'knot:<key>:<index>' (a slider drag is one
+     *   step); null: a step of its own (a typed value)
      */
-    setPointOption(index, key, value) {
+    setPointOption(index, key, value, mergeKey = `knot:${key}:${index}`) {
       checkIndex(index, getState().doc.points.length);
       const row = POINT_OPTIONS.find((r) => r.key === key);
       if (!row) {
@@ -95,7 +97,7 @@ export function createPointActions({ getState, edit }) {
       const candidate = value === undefined ? rest : { ...rest, [key]: checkOption(row, value, `points[${index}].${key}`) };
       const points = [...getState().doc.points];
       points[index] = docPoint(/** @type {import('./document.js').DocPoint} */ (candidate));
-      edit(withDoc(getState().doc, { points }), { kind: 'knot', index, key }, `knot:${key}:${index}`);
+      edit(withDoc(getState().doc, { points }), { kind: 'knot', index, key }, mergeKey ?? undefined);
     },
 
     /** @param {number} index */
@@ -138,8 +140,9 @@ export function createDocActions({ getState, edit }) {
 
     /**
      * Changes the timing, validated, as one undoable edit (a slider drag merges into one step).
-     * `speeds` (one per point) gives every point its own speed, as `{ kind: 'keys', speeds }`
-     * from setState does.
+     * `speeds` (one per point) gives the points these speeds, as `{ kind: 'keys', speeds }` from
+     * setState does: a point without a speed of its own keeps none where its speed is the
+     * timing's anyway, so the list getState() reports comes back as the same work.
      * @param {Record<string, unknown>} patch fields of TIMING_SETTINGS, and `speeds`
      * @param {boolean} [merge] false: a step of its own (a choice, a typed value), never merged
      * @throws {UserError} naming the field; nothing changes
@@ -158,7 +161,7 @@ export function createDocActions({ getState, edit }) {
           );
         }
         const checked = speeds.map((v, i) => checkOption(KNOT_SPEED, v, `timing.speeds[${i}]`));
-        points = Object.freeze(doc.points.map((p, i) => docPoint({ ...p, speed: /** @type {number} */ (checked[i]) })));
+        points = Object.freeze(doc.points.map((p, i) => withSpeed(p, /** @type {number} */ (checked[i]), timing.speed)));
       }
       const next = withDoc(doc, { timing, points });
       if (sameDoc(next, doc)) return;
@@ -181,6 +184,15 @@ export function createDocActions({ getState, edit }) {
       edit(next, { kind: 'doc' }, undefined, { selected: -1 });
     },
   };
+}
+
+/**
+ * A point with a speed: its own, unless it has none and the speed is the timing's anyway.
+ * @param {Readonly<import('./document.js').DocPoint>} p @param {number} speed px/s @param {number} inherited px/s
+ */
+export function withSpeed(p, speed, inherited) {
+  if (p.speed === undefined && speed === inherited) return p;
+  return docPoint({ ...p, speed });
 }
 
 /** @param {number} index @param {number} length the number of valid indices */

@@ -66,8 +66,11 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     // Indices past the end (after an undo removed points) are dropped.
     const kept = selection.every((i) => i < length) ? selection : only(-1);
     // A new document (an edit, an undo) may change the path or the timing under the car: it keeps
-    // its place (fraction) and finds its time there again.
-    const car = patch.doc && patch.doc !== state.doc && !patch.car && state.car.time !== null ? resync(state.car) : patch.car;
+    // its place (fraction), and its time where the new timing still puts it there.
+    const car =
+      patch.doc && patch.doc !== state.doc && !patch.car && state.car.time !== null && !state.car.resync
+        ? resync(state.car)
+        : patch.car;
     state = Object.freeze({ ...state, ...patch, selection: kept, ...(car ? { car } : {}) });
     for (const listener of listeners) listener(state, change);
   }
@@ -157,7 +160,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
 }
 
 /** @param {import('../car/carState.js').Car} car */
-const resync = (car) => Object.freeze({ ...car, time: null });
+const resync = (car) => Object.freeze({ ...car, resync: true });
 
 /** @type {ReadonlyArray<number>} */
 const NO_SELECTION = Object.freeze([]);

@@ -1,7 +1,7 @@
 import { validateCarSettings } from '../car/carState.js';
 import { checkCamera } from '../state/cameraSetting.js';
 import { checkOption, serialize, show, validateView } from '../state/document.js';
-import { checkTiming, KNOT_SPEED } from '../state/timingSettings.js';
+import { checkTiming, DEFAULT_TIMING, KNOT_SPEED } from '../state/timingSettings.js';
 
 /**
  * `window.cardinal`: a small scripting handle for the devtools console and the browser tests.
@@ -53,7 +53,12 @@ export function createAutomation({ store, work, links, car, camera }) {
       // Validate everything before changing anything.
       validateCarSettings(carSettings);
       const hasDoc = Object.keys(docPart).length > 0;
-      const candidate = /** @type {Record<string, any>} */ ({ ...store.getState().doc, ...docPart });
+      const current = store.getState().doc;
+      const candidate = /** @type {Record<string, any>} */ ({ ...current, ...docPart });
+      // A timing beside the points changes the settings it names and keeps the rest, as car.timing does.
+      if (docPart.timing && typeof docPart.timing === 'object' && !Array.isArray(docPart.timing)) {
+        candidate.timing = { ...current.timing, ...docPart.timing };
+      }
       const timingPatch = timingChange(timing, speed, candidate);
       // null (a view copied with no camera in it) leaves the view where it is.
       const nextCamera = cam === undefined || cam === null ? null : checkCamera(cam);
@@ -62,7 +67,7 @@ export function createAutomation({ store, work, links, car, camera }) {
       }
       // A change of the curve and of the timing together is one edit.
       if (hasDoc) store.actions.loadDoc(timingPatch ? withTiming(candidate, timingPatch) : candidate);
-      else if (timingPatch) store.actions.setTiming(timingPatch);
+      else if (timingPatch) store.actions.setTiming(timingPatch, false);
       if (viewPart && typeof viewPart === 'object')
         store.actions.setView(validateView({ ...store.getState().view, ...view, camera: store.getState().view.camera }));
       if (nextCamera) store.actions.setCamera(nextCamera);
@@ -129,8 +134,14 @@ function timingChange(timing, speed, doc) {
  */
 function withTiming(doc, patch) {
   const { speeds, ...fields } = patch;
-  const points = Array.isArray(speeds)
-    ? doc.points.map((/** @type {object} */ p, /** @type {number} */ i) => ({ ...p, speed: speeds[i] }))
-    : doc.points;
-  return { ...doc, points, timing: { ...(doc.timing ?? {}), ...fields } };
+  const timing = { ...(doc.timing ?? {}), ...fields };
+  /** @param {unknown} p @param {number} i */
+  const withSpeed = (p, i) => {
+    // [x, y] points take their speed as {x, y, speed}; a speed that is the timing's anyway stays the timing's.
+    const point = /** @type {Record<string, unknown>} */ (Array.isArray(p) ? { x: p[0], y: p[1] } : p);
+    const speed = /** @type {unknown[]} */ (speeds)[i];
+    return point.speed === undefined && speed === (timing.speed ?? DEFAULT_TIMING.speed) ? point : { ...point, speed };
+  };
+  const points = Array.isArray(speeds) ? doc.points.map(withSpeed) : doc.points;
+  return { ...doc, points, timing };
 }

@@ -33,8 +33,12 @@ export function createCarControls({ store, derived, motion, guarded }) {
     setCar: (settings) => guarded(() => actions.setCar(settings)),
     /** @param {Record<string, unknown>} patch timing settings (TIMING_SETTINGS) @param {boolean} [merge] */
     setTiming: (patch, merge) => guarded(() => actions.setTiming(patch, merge)),
-    /** @param {number} index @param {number | undefined} speed px/s, or undefined for the timing's */
-    setKnotSpeed: (index, speed) => guarded(() => actions.setPointOption(index, 'speed', speed)),
+    /**
+     * @param {number} index @param {number | undefined} speed px/s, or undefined for the timing's
+     * @param {boolean} [merge] false: a step of its own (a typed value), not merged with a drag
+     */
+    setKnotSpeed: (index, speed, merge = true) =>
+      guarded(() => actions.setPointOption(index, 'speed', speed, merge ? undefined : null)),
     /** @param {number} time s into the pass @param {number} fraction where the timing puts the car then */
     scrubTime: (time, fraction) => actions.scrubCarTime(time, fraction),
   };

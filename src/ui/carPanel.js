@@ -1,7 +1,7 @@
 import { carTime } from '../car/advance.js';
 import { carPose } from '../car/carPose.js';
 import { CAR_SETTING } from '../car/carState.js';
-import { h } from './dom.js';
+import { h, setText } from './dom.js';
 import { createTimingPanel } from './timingPanel.js';
 
 /**
@@ -12,7 +12,7 @@ import { createTimingPanel } from './timingPanel.js';
  * @property {(time: number, fraction: number) => void} scrubTime
  * @property {(settings: Record<string, unknown>) => void} setCar
  * @property {(patch: Record<string, unknown>, merge?: boolean) => void} setTiming
- * @property {(index: number, speed: number | undefined) => void} setKnotSpeed
+ * @property {(index: number, speed: number | undefined, merge?: boolean) => void} setKnotSpeed
  */
 
 /**
@@ -48,9 +48,7 @@ export function createCarPanel(t, on) {
   const sizeOut = h('output', { for: 'car-size', class: 'readout' });
   const progress = h('input', { id: 'car-progress', type: 'range', min: 0, max: 1, step: 0.001 });
   progress.addEventListener('input', () => on.scrub(Number(progress.value)));
-  const readout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car' });
-  const timeReadout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.time' });
-  const limitReadout = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.limit' });
+  const readouts = createReadouts(t);
   const plots = {
     distance: h('canvas', { id: 'distance-plot', class: 'plot', role: 'img', 'aria-label': t('plot.distance.label') }),
     speed: h('canvas', { id: 'speed-plot', class: 'plot', role: 'img', 'aria-label': t('plot.speed.label') }),
@@ -62,13 +60,7 @@ export function createCarPanel(t, on) {
     h('div', { class: 'row' }, [play, reset]),
     emptyHint,
     h('p', { class: 'hint', text: t('car.hint') }),
-    h('div', { class: 'field' }, [
-      h('label', { for: 'car-progress', text: t('car.progress') }),
-      progress,
-      readout,
-      timeReadout,
-      limitReadout,
-    ]),
+    h('div', { class: 'field' }, [h('label', { for: 'car-progress', text: t('car.progress') }), progress, ...readouts.elements]),
     h('div', { class: 'field' }, [h('label', { for: 'car-mode', text: t(CAR_SETTING.mode.label) }), mode]),
     timing.element,
     h('div', { class: 'field' }, [h('label', { for: 'car-loop', text: t(CAR_SETTING.loop.label) }), loop]),
@@ -88,8 +80,8 @@ export function createCarPanel(t, on) {
       const { car } = state;
       const pose = carPose(car, derived.path);
       const label = t(car.playing ? 'car.pause' : 'car.play');
-      if (play.textContent !== label) play.textContent = label;
-      play.setAttribute('aria-pressed', String(car.playing));
+      setText(play, label);
+      if (play.getAttribute('aria-pressed') !== String(car.playing)) play.setAttribute('aria-pressed', String(car.playing));
       // A path without length has nowhere to drive: Play waits for one, and says so.
       // Written only when they change: this runs every frame, and a DOM write costs a layout.
       const drivable = pose.length > 0;
@@ -100,36 +92,43 @@ export function createCarPanel(t, on) {
       const lab = car.mode === 'lab';
       timing.update(state, lab);
       if (Number(size.value) !== car.size) size.value = String(car.size);
-      sizeOut.textContent = String(car.size);
+      setText(sizeOut, String(car.size));
       if (loop.value !== car.loop) loop.value = car.loop;
       if (mode.value !== car.mode) mode.value = car.mode;
       if (document.activeElement !== progress) progress.value = String(car.fraction);
-      readout.textContent = t('car.readout', {
-        distance: pose.distance.toFixed(0),
-        length: pose.length.toFixed(0),
-        speed: actualSpeed.toFixed(0),
-      });
-      writeTiming(t, derived, car, pose.distance, { timeReadout, limitReadout }, lab);
+      readouts.update(derived, car, pose, actualSpeed, lab);
     },
   };
 }
 
 /**
- * The time readout (s into the pass / s a pass) and, under 'limits', which limit binds here.
+ * The readouts under the scrubber: distance / length and the measured speed; time in the pass /
+ * its duration; and, under 'limits', which limit holds the speed here. Written only when they
+ * change (this runs every frame while the car drives).
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
- * @param {import('../state/derive.js').Derived} derived @param {import('../car/carState.js').Car} car
- * @param {number} distance px @param {{ timeReadout: HTMLElement, limitReadout: HTMLElement }} out
- * @param {boolean} lab
  */
-function writeTiming(t, derived, car, distance, { timeReadout, limitReadout }, lab) {
-  const timing = derived.timing();
-  const tau = carTime(car, derived.path, timing);
-  const elapsed = car.direction > 0 ? tau : timing.duration - tau;
-  const timeText = lab ? '' : t('car.time', { time: elapsed.toFixed(2), duration: timing.duration.toFixed(2) });
-  if (timeReadout.textContent !== timeText) timeReadout.textContent = timeText;
-  timeReadout.hidden = lab;
-  const limit = !lab && timing.limitAt && derived.path.length > 0 ? timing.limitAt(distance) : '';
-  const limitText = limit ? t('car.limit', { limit: t(`car.limit.${limit}`) }) : '';
-  if (limitReadout.textContent !== limitText) limitReadout.textContent = limitText;
-  limitReadout.hidden = limitText === '';
+function createReadouts(t) {
+  const where = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car' });
+  const time = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.time' });
+  const limit = h('output', { for: 'car-progress', class: 'readout', 'data-readout': 'car.limit' });
+  return {
+    elements: [where, time, limit],
+    /**
+     * @param {import('../state/derive.js').Derived} derived @param {import('../car/carState.js').Car} car
+     * @param {{ distance: number, length: number }} pose px @param {number} actualSpeed px/s @param {boolean} lab
+     */
+    update(derived, car, pose, actualSpeed, lab) {
+      const [distance, length, speed] = [pose.distance, pose.length, actualSpeed].map((v) => v.toFixed(0));
+      setText(where, t('car.readout', { distance, length, speed }));
+      const timing = derived.timing();
+      const tau = carTime(car, derived.path, timing);
+      const elapsed = car.direction > 0 ? tau : timing.duration - tau;
+      setText(time, lab ? '' : t('car.time', { time: elapsed.toFixed(2), duration: timing.duration.toFixed(2) }));
+      if (time.hidden !== lab) time.hidden = lab;
+      const holds = !lab && timing.limitAt && pose.length > 0 ? timing.limitAt(pose.distance) : '';
+      const text = holds ? t('car.limit', { limit: t(`car.limit.${holds}`) }) : '';
+      setText(limit, text);
+      if (limit.hidden !== (text === '')) limit.hidden = text === '';
+    },
+  };
 }

@@ -46,13 +46,14 @@ export function buildChrome({ host, lang, t, handlers, carHandlers, openRecent, 
     collapsible(recentPanel.element, 'recent', prefs),
     collapsible(matrix.element, 'matrix', prefs),
   );
-  if (focused) /** @type {HTMLElement | null} */ (host.querySelector(focused))?.focus();
+  if (focused) /** @type {HTMLElement | SVGElement | null} */ (host.querySelector(focused))?.focus();
   return { panel, matrix, carPanel, recentPanel };
 }
 
 /** A selector that finds the same control again after a rebuild. @param {Element | null} el */
 function focusKey(el) {
-  if (!el || !(el instanceof HTMLElement)) return '';
+  // Any element: the easing picker's handles are SVG.
+  if (!el || !(el instanceof Element)) return '';
   if (el.id) return `#${CSS.escape(el.id)}`;
   const action = el.getAttribute('data-action');
   if (action) return `[data-action="${CSS.escape(action)}"]`;

@@ -20,3 +20,15 @@ export function h(tag, attrs = {}, children = []) {
   }
   return el;
 }
+
+/**
+ * Writes an element's text only when it differs: panels are written every frame while the car
+ * drives, and each DOM write costs a layout.
+ * @param {Element} el @param {string} text
+ * @returns {boolean} whether it was written
+ */
+export function setText(el, text) {
+  if (el.textContent === text) return false;
+  el.textContent = text;
+  return true;
+}

@@ -5,14 +5,16 @@ const SVG = 'http://www.w3.org/2000/svg';
 export const PICKED_EASINGS = Object.freeze(['linear', 'ease', 'ease-in', 'ease-out', 'ease-in-out']);
 /** Output progress the editor shows, below 0 and above 1 for overshoot. */
 const Y_RANGE = Object.freeze({ min: -0.35, max: 1.35 });
-/** How far a handle may be dragged in y, as cubic-bezier() allows any y. */
-const Y_LIMIT = Object.freeze({ min: -1, max: 2 });
+/** The handles' hit circle, in units of the editor: about 24 CSS px across at its size. */
+const HIT_RADIUS = 0.1;
 
 /**
  * The easing curve picker: the five named easings as small buttons with their curves, and the
  * current easing drawn large (progress of time across, progress of distance up), with the two
  * handles of a cubic-bezier() to drag (or move with the arrow keys, 0.01 a press; Shift 0.1).
- * SVG, so the handles are elements to point at and focus, at any zoom.
+ * SVG, so the handles are elements to point at and focus, at any zoom. Each handle is a
+ * two-dimensional slider: its value is its x (time, 0–1), its text says x and y (y may be any
+ * number, as cubic-bezier() allows: dragged past the editor's edge it goes on).
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
  * @param {(easing: string, dragging: boolean) => void} choose called with the new easing (CSS
  *   text); dragging: a handle moved (a drag or a key), whose steps make one undo step
@@ -23,6 +25,7 @@ export function createEasingPicker(t, choose) {
     b.type = 'button';
     b.className = 'easing-choice';
     b.dataset.easing = name;
+    b.dataset.action = `easing.${name}`;
     b.title = name;
     b.setAttribute('aria-label', name);
     b.append(thumbnail(name));
@@ -42,11 +45,22 @@ export function createEasingPicker(t, choose) {
   const frame = el('rect', { x: 0, y: -1, width: 1, height: 1, class: 'easing-frame' });
   const curve = el('path', { class: 'easing-curve' });
   const arms = [el('line', { class: 'easing-arm' }), el('line', { class: 'easing-arm' })];
-  /** @type {SVGCircleElement[]} */
+  /** @type {SVGGElement[]} */
   const handles = [0, 1].map((i) => {
-    const c = el('circle', { r: 0.045, class: 'easing-handle', tabindex: 0, role: 'slider', 'data-handle': i + 1 });
-    c.setAttribute('aria-label', t('timing.easing.handle', { n: i + 1 }));
-    return c;
+    const g = el('g', {
+      class: 'easing-handle',
+      tabindex: 0,
+      role: 'slider',
+      id: `easing-handle-${i + 1}`,
+      'data-handle': i + 1,
+      'aria-valuemin': 0,
+      'aria-valuemax': 1,
+      'aria-roledescription': t('timing.easing.handleRole'),
+    });
+    g.setAttribute('aria-label', t('timing.easing.handle', { n: i + 1 }));
+    // A wide, invisible circle to hit, and the small one that shows.
+    g.append(el('circle', { r: HIT_RADIUS, class: 'easing-hit' }), el('circle', { r: 0.045, class: 'easing-dot' }));
+    return g;
   });
   svg.append(frame, curve, ...arms, ...handles);
   /** @type {number[] | null} x1, y1, x2, y2 of the current easing, when it is a cubic-bezier */
@@ -57,7 +71,7 @@ export function createEasingPicker(t, choose) {
     if (!control) return;
     const next = [...control];
     next[2 * i] = round(Math.min(1, Math.max(0, x)));
-    next[2 * i + 1] = round(Math.min(Y_LIMIT.max, Math.max(Y_LIMIT.min, y)));
+    next[2 * i + 1] = round(y);
     choose(`cubic-bezier(${next.join(', ')})`, true);
   };
   handles.forEach((c, i) => attachHandle(svg, c, i, () => control, moveHandle));
@@ -74,7 +88,8 @@ export function createEasingPicker(t, choose) {
       shown = easing;
       curve.setAttribute('d', curvePath(easing, 200));
       control = bezierOf(easing);
-      for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.easing === easing));
+      // A named curve is pressed when the easing is that curve, however it is written.
+      for (const b of buttons) b.setAttribute('aria-pressed', String(sameCurve(bezierOf(b.dataset.easing ?? ''), control)));
       arms.forEach((a, i) => {
         a.setAttribute('display', control ? 'inline' : 'none');
         if (!control) return;
@@ -85,12 +100,18 @@ export function createEasingPicker(t, choose) {
         c.setAttribute('display', control ? 'inline' : 'none');
         if (!control) return;
         // A handle beyond what the editor shows is drawn at its edge (its value is kept).
-        attrs(c, { cx: control[2 * i], cy: -shownY(control[2 * i + 1]) });
-        c.setAttribute('aria-valuetext', `(${control[2 * i]}, ${control[2 * i + 1]})`);
+        attrs(c, { transform: `translate(${control[2 * i]} ${-shownY(control[2 * i + 1])})` });
+        attrs(c, {
+          'aria-valuenow': control[2 * i],
+          'aria-valuetext': t('timing.easing.handleValue', { x: control[2 * i], y: control[2 * i + 1] }),
+        });
       });
     },
   };
 }
+
+/** @param {number[] | null} a @param {number[] | null} b */
+const sameCurve = (a, b) => a !== null && b !== null && a.every((v, i) => v === b[i]);
 
 /**
  * The control points of an easing that is a cubic Bézier (a named one included; linear is the
@@ -124,13 +145,15 @@ export function curvePath(easing, n) {
 
 /**
  * A handle's dragging (pointer capture, so a fast drag does not lose it) and its arrow keys.
- * @param {SVGSVGElement} svg @param {SVGCircleElement} c @param {number} i 0 or 1
+ * @param {SVGSVGElement} svg @param {SVGGElement} c @param {number} i 0 or 1
  * @param {() => number[] | null} control the current x1, y1, x2, y2
  * @param {(i: number, x: number, y: number) => void} moveHandle
  */
 function attachHandle(svg, c, i, control, moveHandle) {
   c.addEventListener('pointerdown', (/** @type {PointerEvent} */ e) => {
+    if (e.button !== 0) return; // a right-click or a middle one is not a drag
     e.preventDefault();
+    c.focus();
     c.setPointerCapture(e.pointerId);
   });
   c.addEventListener('pointermove', (/** @type {PointerEvent} */ e) => {

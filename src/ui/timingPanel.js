@@ -1,15 +1,15 @@
 import { labSamplesPerFrame } from '../car/labStepping.js';
 import { subscript } from '../render/drawGuides.js';
 import { KNOT_SPEED, TIMING_SETTING, TIMING_SETTINGS } from '../state/timingSettings.js';
-import { h } from './dom.js';
+import { h, setText } from './dom.js';
 import { createEasingPicker } from './easingPicker.js';
 
 /**
  * @typedef {object} TimingHandlers
  * @property {(patch: Record<string, unknown>, merge?: boolean) => void} setTiming one undoable edit,
  *   validated; merge false for a step of its own (a choice, a typed value), true for a drag
- * @property {(index: number, speed: number | undefined) => void} setKnotSpeed a point's own speed
- *   (px/s), or undefined to give it the timing's
+ * @property {(index: number, speed: number | undefined, merge?: boolean) => void} setKnotSpeed a
+ *   point's own speed (px/s), or undefined to give it the timing's; merge false for a typed value
  */
 
 /**
@@ -17,7 +17,9 @@ import { createEasingPicker } from './easingPicker.js';
  * kind, then the settings that kind uses, with their units — the speed as a slider (it is the
  * lab's N in lab mode), the eased duration and easing (with a curve to drag), the selected
  * point's own speed under 'keys', the four limits as numbers. A typed value applies on Enter or
- * when the field is left; a refused one is said and springs back.
+ * when the field is left, as an undo step of its own; a refused one (text that is no number
+ * too) is said and springs back. This runs every frame while the car drives: the DOM is
+ * written only where something changed.
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
  * @param {TimingHandlers} on
  */
@@ -84,10 +86,11 @@ function speedField(t, row, on, updaters) {
   updaters.push((state, lab) => {
     const { speed, kind } = state.doc.timing;
     const text = t(lab ? 'car.speed.lab' : kind === 'keys' ? 'timing.speed.keys' : 'car.speed');
-    if (label.textContent !== text) label.textContent = text;
+    setText(label, text);
     if (labHint.hidden === lab) labHint.hidden = !lab;
     if (Number(input.value) !== speed) input.value = String(speed);
-    out.textContent = lab ? String(labSamplesPerFrame(speed)) : String(speed);
+    const shown = lab ? String(labSamplesPerFrame(speed)) : String(speed);
+    if (setText(out, shown)) input.setAttribute('aria-valuetext', lab ? `N = ${shown}` : `${shown} ${t('unit.speed')}`);
   });
   return h('div', { class: 'field', 'data-timing': row.key }, [
     h('label', { for: 'car-speed' }, [label, ' ', out]),
@@ -106,7 +109,9 @@ function numberField(t, row, on, updaters) {
   let rewrite = false;
   input.addEventListener('change', () => {
     rewrite = true;
-    if (input.value !== '' && !input.validity.badInput) on.setTiming({ [row.key]: Number(input.value) }, false);
+    // Text that is no number reaches us as '': sent as NaN, it is refused with a message, and
+    // the frame the refusal asks for writes the value back.
+    on.setTiming({ [row.key]: input.value === '' || input.validity.badInput ? NaN : Number(input.value) }, false);
   });
   updaters.push((state) => {
     const value = /** @type {number} */ (/** @type {Record<string, unknown>} */ (state.doc.timing)[row.key]);
@@ -162,7 +167,7 @@ function knotSpeedField(t, on, updaters) {
   input.addEventListener('input', () => on.setKnotSpeed(index, Number(input.value)));
   exact.addEventListener('change', () => {
     rewrite = true;
-    if (exact.value !== '' && !exact.validity.badInput) on.setKnotSpeed(index, Number(exact.value));
+    on.setKnotSpeed(index, exact.value === '' || exact.validity.badInput ? NaN : Number(exact.value), false);
   });
   reset.addEventListener('click', () => on.setKnotSpeed(index, undefined));
   const own = h('div', {}, [
@@ -175,8 +180,8 @@ function knotSpeedField(t, on, updaters) {
     const shown = !lab && state.doc.timing.kind === 'keys';
     if (field.hidden === shown) field.hidden = !shown;
     index = state.selected;
-    own.hidden = index < 0;
-    none.hidden = index >= 0;
+    if (own.hidden !== index < 0) own.hidden = index < 0;
+    if (none.hidden !== index >= 0) none.hidden = index >= 0;
     if (!shown || index < 0) return;
     const mine = state.doc.points[index]?.speed;
     const value = mine ?? state.doc.timing.speed;
@@ -190,8 +195,8 @@ function knotSpeedField(t, on, updaters) {
       name.textContent = text;
       exact.setAttribute('aria-label', t('knot.number', { name: text }));
     }
-    readout.textContent = t(mine === undefined ? 'timing.knotSpeed.global' : 'timing.knotSpeed.own', { value });
-    reset.disabled = mine === undefined;
+    setText(readout, t(mine === undefined ? 'timing.knotSpeed.global' : 'timing.knotSpeed.own', { value }));
+    if (reset.disabled !== (mine === undefined)) reset.disabled = mine === undefined;
   });
   return field;
 }

@@ -24,6 +24,18 @@ export function createTimingPlots(canvases, win, on) {
   let axis = { key: null, doc: null, floor: 0, top: 0 };
   /** @type {{ distance: import('../render/plotAxes.js').PlotScale | null, speed: import('../render/plotAxes.js').PlotScale | null }} */
   const scales = { distance: null, speed: null };
+  // Sizes from a ResizeObserver, so a frame never reads layout after the panel's writes; a
+  // collapsed section's plots (size 0) are not drawn.
+  const sizes = new Map();
+  const observer =
+    typeof ResizeObserver === 'function'
+      ? new ResizeObserver((entries) => {
+          for (const e of entries) sizes.set(e.target, { width: e.contentRect.width, height: e.contentRect.height });
+        })
+      : null;
+  for (const c of [canvases.distance, canvases.speed]) observer?.observe(c);
+  /** @param {HTMLCanvasElement} c */
+  const sizeOf = (c) => sizes.get(c) ?? { width: c.clientWidth, height: c.clientHeight };
 
   canvases.distance.addEventListener('click', (e) => {
     const { timing, length } = shown;
@@ -51,15 +63,16 @@ export function createTimingPlots(canvases, win, on) {
       const samples = /** @type {ReturnType<typeof sampleTiming>} */ (shown.samples);
       const tau = carTime(state.car, derived.path, timing);
       const distance = state.car.fraction * length;
-      canvases.distance.hidden = lab;
-      if (!lab) {
-        const frame = prepare(canvases.distance, win);
+      if (canvases.distance.hidden !== lab) canvases.distance.hidden = lab;
+      if (!lab && sizeOf(canvases.distance).width > 0) {
+        const frame = prepare(canvases.distance, sizeOf(canvases.distance), win);
         const now = length > 0 ? { time: tau, distance } : null;
         const text = { title: t('plot.distance'), x: t('plot.axis.time'), y: t('plot.axis.distance') };
         scales.distance = drawDistancePlot(frame.ctx, frame, { samples, duration: timing.duration, now }, text);
       }
       axis = speedAxis(axis, state, derived, samples, trace, lab);
-      const frame = prepare(canvases.speed, win);
+      if (!(sizeOf(canvases.speed).width > 0)) return;
+      const frame = prepare(canvases.speed, sizeOf(canvases.speed), win);
       const now = length > 0 && !lab ? { distance, speed: timing.speedAt(distance) } : null;
       const text = { title: t('plot.speed'), x: t('plot.axis.distance'), y: t('plot.axis.speed') };
       const data = { samples: lab ? null : samples, trace, length, top: axis.top, now };
@@ -96,11 +109,12 @@ function speedAxis(axis, state, derived, samples, trace, lab) {
 
 /**
  * Sizes a canvas's store to its CSS box × devicePixelRatio and returns a context drawing in CSS px.
- * @param {HTMLCanvasElement} canvas @param {Window} win
+ * @param {HTMLCanvasElement} canvas @param {{ width: number, height: number }} size CSS px, inside the border
+ * @param {Window} win
  */
-function prepare(canvas, win) {
-  const width = canvas.clientWidth || 300;
-  const height = canvas.clientHeight || 150;
+function prepare(canvas, size, win) {
+  const width = size.width || 300;
+  const height = size.height || 150;
   const dpr = win.devicePixelRatio || 1;
   if (canvas.width !== Math.round(width * dpr)) canvas.width = Math.round(width * dpr);
   if (canvas.height !== Math.round(height * dpr)) canvas.height = Math.round(height * dpr);
@@ -109,11 +123,16 @@ function prepare(canvas, win) {
   return { ctx, width, height };
 }
 
-/** @param {HTMLCanvasElement} canvas @param {MouseEvent} e CSS px from the canvas's left edge */
+/**
+ * CSS px of a click from the left of the canvas's content box (inside its border, where it draws).
+ * @param {HTMLCanvasElement} canvas @param {MouseEvent} e
+ */
 function offsetX(canvas, e) {
   const rect = canvas.getBoundingClientRect();
-  const scale = rect.width > 0 ? (canvas.clientWidth || rect.width) / rect.width : 1;
-  return (e.clientX - rect.left) * scale;
+  const border = canvas.clientLeft || 0;
+  const inner = rect.width - 2 * border;
+  const scale = inner > 0 ? (canvas.clientWidth || inner) / inner : 1;
+  return (e.clientX - rect.left - border) * scale;
 }
 
 /** The widest gap between consecutive samples, px. @param {Float64Array} s */

@@ -264,6 +264,36 @@ describe('advance in time, by the timing', () => {
     expect(car.fraction).toBeCloseTo(0.5, 9);
   });
 
+  it('after an edit keeps its time where the new timing still puts it at its place, else finds it again', () => {
+    const steps = createTiming(path, { kind: 'eased', duration: 4, easing: 'steps(4, jump-end)' });
+    // On a step's flat, an edit each frame (a drag) must not throw the car back to the flat's start.
+    let car = { ...createCar({ loop: 'once' }), playing: true };
+    for (let i = 0; i < 150; i++) car = advanceTimed({ ...car, resync: true }, 1 / 60, path, { ...options, timing: steps });
+    expect(car.time).toBeCloseTo(2.5, 9);
+    expect(car.fraction).toBeCloseTo(0.5, 12);
+    // A constant speed changed under it: its place is kept, its time found there again.
+    const slow = createTiming(path, { kind: 'constant', speed: 100 });
+    const placed = { ...car, fraction: 0.5, time: 3.1, resync: true };
+    expect(carTime(placed, path, slow)).toBeCloseTo((0.5 * path.length) / 100, 9);
+    // In an overshoot's wait at the end (fraction 1 from 0.3 s on), its time is kept too.
+    const over = createTiming(path, { kind: 'eased', duration: 1, easing: 'cubic-bezier(0.3, 2, 0.7, 2)' });
+    const waiting = { ...car, fraction: 1, time: 0.5, resync: true };
+    expect(carTime(waiting, path, over)).toBe(0.5);
+  });
+
+  it('ends a once drive exactly at the end, so Play starts it over', () => {
+    // A length whose constant-speed pass does not divide into a whole fraction (the reviewer's case).
+    const odd = createPath([
+      { x: 0, y: 0 },
+      { x: 134, y: 0 },
+      { x: 134, y: 77 },
+    ]);
+    const timing = createTiming(odd, { kind: 'constant', speed: 200 });
+    let car = { ...createCar({ loop: 'once' }), playing: true };
+    for (let i = 0; i < 200 && car.playing; i++) car = advanceTimed(car, 1 / 60, odd, { ...options, timing });
+    expect(car).toMatchObject({ fraction: 1, playing: false, ended: true });
+  });
+
   it('stays put with a timing of no duration (a path of no length drives nowhere)', () => {
     const none = createTiming(createPath([{ x: 1, y: 1 }]), { kind: 'eased', duration: 4, easing: 'ease' });
     expect(none.duration).toBe(0);

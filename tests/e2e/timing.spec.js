@@ -75,16 +75,24 @@ test.describe('the car follows the timing', () => {
     }, speeds);
     expect((await car(page)).duration).toBeCloseTo(expected, 6);
     await page.click('[data-action=play]');
-    // Most of the lap at once, the last 0.2 s frame by frame.
-    let ran = Math.floor((expected - 0.2) * 1000);
-    await page.clock.runFor(ran);
-    expect((await car(page)).playing).toBe(true);
+    // After the first frame (which starts the car's clock), the car's time follows the page's
+    // clock within a frame all the way round, and the lap ends when it reaches the closed form.
+    await page.clock.runFor(100);
+    const start = await car(page);
+    let ran = 0;
+    while (ran + 500 < expected * 1000 - 300) {
+      await page.clock.runFor(500);
+      ran += 500;
+      expect(Math.abs((await car(page)).time - start.time - ran / 1000)).toBeLessThanOrEqual(1 / 60 + 1e-6);
+    }
     while ((await car(page)).playing && ran < 60000) {
       await page.clock.runFor(16);
       ran += 16;
     }
-    // The lap ends within the frame it is due in (and the first frame only starts the clock).
-    expect(Math.abs(ran / 1000 - expected)).toBeLessThanOrEqual(2 * 0.017);
+    const end = await car(page);
+    expect(end.time).toBeCloseTo(expected, 6);
+    // it stopped in the frame the lap was due in (found within the 16 ms steps taken)
+    expect(Math.abs(start.time + ran / 1000 - expected)).toBeLessThanOrEqual(1 / 60 + 0.016 + 1e-6);
     expect((await car(page)).fraction).toBe(1);
   });
 

@@ -45,6 +45,11 @@ describe('CSS easing functions (CSS Easing Level 2)', () => {
   it('the named easings are the cubic-béziers the spec gives them, and keep their own names', () => {
     expect(NAMED_EASINGS.ease).toBe('cubic-bezier(0.25, 0.1, 0.25, 1)');
     expect(parseEasing(' ease-in-out ').text).toBe('ease-in-out');
+    // The text is canonical ASCII: files, links (base64 of Latin-1) and CSS exports carry it.
+    expect(parseEasing('EASE-IN').text).toBe('ease-in');
+    expect(parseEasing(' cubic-bezier(0.25,\u20090.1, .25, 1e0) ').text).toBe('cubic-bezier(0.25, 0.1, 0.25, 1)');
+    expect(parseEasing('steps(4,JUMP-none)').text).toBe('steps(4, jump-none)');
+    expect(parseEasing('linear(0,\u00a00.25  50%, 1)').text).toBe('linear(0, 0.25 50%, 1)');
     for (const x of [0.1, 0.3, 0.6, 0.95]) {
       expect(parseEasing('ease').at(x)).toBe(parseEasing('cubic-bezier(0.25, 0.1, 0.25, 1)').at(x));
       // ease-in and ease-out mirror each other through (0.5, 0.5).

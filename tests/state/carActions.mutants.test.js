@@ -26,6 +26,16 @@ describe('play', () => {
     expect(backward.car()).toMatchObject({ playing: true, fraction: 1 });
   });
 
+  it('starts over after a drive that ended, and goes on from an overshoot’s wait at the end', () => {
+    const ended = setup({ loop: 'once', fraction: 0.9999999, time: 4, ended: true, direction: 1 });
+    ended.a.play();
+    expect(ended.car()).toMatchObject({ playing: true, fraction: 0, time: null, ended: false });
+    // Paused at 2 s of a 4 s pass whose easing overshoots: at the end of the path, not of the pass.
+    const waiting = setup({ loop: 'once', fraction: 1, time: 2, ended: false, direction: 1 });
+    waiting.a.play();
+    expect(waiting.car()).toMatchObject({ playing: true, fraction: 1, time: 2 });
+  });
+
   it('goes on from where the car is when the drive is not finished, or loops', () => {
     for (const car of [
       { loop: 'once', fraction: 0.4, direction: 1 },

@@ -120,7 +120,8 @@ describe('setTiming', () => {
     const { a, store } = setup();
     a.stepCar(Object.freeze({ ...store.getState().car, fraction: 0.4, time: 1.2 }));
     a.setTiming({ speed: 500 });
-    expect(store.getState().car).toMatchObject({ fraction: 0.4, time: null });
+    // its time is kept as a hint, to be checked against the new timing (see advance.test.js)
+    expect(store.getState().car).toMatchObject({ fraction: 0.4, time: 1.2, resync: true });
   });
 });
 
