@@ -56,9 +56,9 @@ export function limitsTiming(path, profile) {
  * Samples of the path on a grid of u (SAMPLES_TOTAL over the path, at least 2 a quarter
  * segment): distance s[i] and |κ| there. Distances are the path's own (distanceAt), so the
  * curvature of a sample is the curvature where pointAt puts its distance. Where |κ| has a
- * local maximum on the grid and the turn is tight enough to matter, the true peak is found
- * (golden section) and the samples around it take its curvature, so the speed bound holds
- * between samples too, even at a cusp narrower than a step.
+ * local maximum on the grid, the true peak is found (golden section) and a sample moved onto
+ * it, so the tightest turn is a sample even where it is a cusp narrower than a step; then the
+ * chords between samples are kept under the bound (chordsUnder).
  * @param {import('../spline/createPath.js').Path} path
  * @param {number} gentle 1/√|κ| above this: a turn so gentle that the speed limit holds there
  */
@@ -70,6 +70,7 @@ function sample(path, gentle) {
   const kappa = new Float64Array(segments * perSegment + 1);
   const speed = new Float64Array(perSegment + 1);
   const scratch = new Float64Array(perSegment + 1);
+  const us = new Float64Array(perSegment + 1);
   const floor = directionFloor(path);
   const h = 1 / perSegment;
   const tight = 1 / (gentle * gentle);
@@ -77,6 +78,7 @@ function sample(path, gentle) {
     const o = STRIDE * k;
     const base = k * perSegment;
     gridBends(coeffs, o, h, floor, speed, kappa, base);
+    for (let j = 0; j <= perSegment; j++) us[j] = j * h;
     // The path's own distances, so that a sample's curvature is where pointAt puts that distance.
     // (Kept from going back: a refined quarter's adaptive partial lengths wobble by ~1e-8 of it.)
     for (let j = 1; j < perSegment; j++) s[base + j] = Math.max(s[base + j - 1], path.distanceAt(k, j * h));
@@ -89,11 +91,25 @@ function sample(path, gentle) {
       // where the grid's own value is gentle: a hairpin narrower than a step hides between samples.
       if (left > a || right > a) continue;
       const peak = peakBend(coeffs, o, Math.max(0, (j - 1) * h), Math.min(1, (j + 1) * h), floor);
+      // At the sample itself (a knot, where |κ| jumps and one side is the tighter): it holds there.
+      if (Math.abs(peak.u - j * h) < 1e-3 * h) {
+        kappa[base + j] = Math.max(a, peak.k);
+        continue;
+      }
+      // Between samples: the sample moves to the peak, and its neighbours keep their own |κ|.
+      // (Giving a neighbour the peak's |κ| instead held the speed flat over a whole step at every
+      // turn: first order in the step, 5e-3 of the duration on a 200-point wiggle.)
+      if (j > 0 && j < perSegment && peak.k > a) {
+        kappa[base + j] = peak.k;
+        s[base + j] = Math.min(s[base + j + 1], Math.max(s[base + j - 1], path.distanceAt(k, peak.u)));
+        us[j] = peak.u;
+        continue;
+      }
       const side = peak.u < j * h ? Math.max(0, j - 1) : Math.min(perSegment, j + 1);
       kappa[base + side] = Math.max(kappa[base + side], peak.k);
       kappa[base + j] = Math.max(a, peak.k);
     }
-    widen(coeffs, o, kappa, base, perSegment, tight, floor, scratch);
+    chordsUnder(coeffs, o, kappa, base, perSegment, tight, floor, scratch, us);
   }
   return { s, kappa };
 }
@@ -127,31 +143,45 @@ function gridBends(coeffs, o, h, floor, speed, kappa, base) {
   }
 }
 
-/** |κ| changing by more than this between neighbouring samples, relative, is steep. */
-const STEEP = 0.005;
+/** A chord of v² between samples above the bound by less than this, relative, is no matter. */
+const SMOOTH = 1e-4;
 
 /**
- * Where a tight turn's |κ| changes steeply between samples, each sample takes the largest |κ| of
- * the steps either side (ends and middles): v² is linear between samples and the bound
- * maxLateral/|κ| is not, so a chord between two bounded samples could cross the bound there.
- * Elsewhere the change is too small for that to matter (and the samples keep their own |κ|).
+ * Between samples v² is linear in distance and the bound f = maxLateral/|κ| is not: where f is
+ * convex (around every tight turn) the chord rises above it, most in the middle of the step.
+ * Where the samples' f bends (a second difference past SMOOTH), f is measured in the middle, and
+ * if the chord is above it the least lowering brings it under: the higher end down to
+ * 2·f_mid − f_low, or both ends to f_mid where the middle is below both. Second order in the
+ * step: taking the neighbours' largest |κ| instead (as this did) held each turn's slowest speed a
+ * step too long, first order, 5e-3 of the duration on a 200-point wiggle.
  * @param {Float64Array} coeffs @param {number} o @param {Float64Array} kappa
  * @param {number} base @param {number} count samples in the segment @param {number} tight |κ| that matters
  * @param {number} floor @param {Float64Array} own scratch, count + 1 long: the samples' own |κ|
+ * @param {Float64Array} us the samples' u (a sample moved onto a peak is off the grid)
  */
-function widen(coeffs, o, kappa, base, count, tight, floor, own) {
-  const h = 1 / count;
+function chordsUnder(coeffs, o, kappa, base, count, tight, floor, own, us) {
   for (let j = 0; j <= count; j++) own[j] = kappa[base + j];
-  for (let j = 0; j <= count; j++) {
-    const a = own[j];
-    if (a < tight) continue;
-    const left = j > 0 ? own[j - 1] : a;
-    const right = j < count ? own[j + 1] : a;
-    if (Math.abs(left - a) <= STEEP * a && Math.abs(right - a) <= STEEP * a) continue;
-    let most = Math.max(a, left, right);
-    if (j > 0) most = Math.max(most, bend(coeffs, o, (j - 0.5) * h, floor));
-    if (j < count) most = Math.max(most, bend(coeffs, o, (j + 0.5) * h, floor));
-    kappa[base + j] = Math.max(kappa[base + j], most);
+  const g = (/** @type {number} */ i) => 1 / Math.max(own[i], 1e-300);
+  const bent = (/** @type {number} */ i) => (i > 0 && i < count ? Math.abs(g(i - 1) - 2 * g(i) + g(i + 1)) / 8 : Infinity);
+  for (let j = 0; j < count; j++) {
+    if (own[j] < tight && own[j + 1] < tight) continue;
+    // Where v² ∝ 1/|κ| is nearly straight across the samples, the chord cannot rise above it.
+    if (Math.max(bent(j), bent(j + 1)) <= SMOOTH * Math.min(g(j), g(j + 1))) continue;
+    const fm = 1 / Math.max(bend(coeffs, o, (us[j] + us[j + 1]) / 2, floor), 1e-300);
+    const [fj, fk] = [g(j), g(j + 1)];
+    // v² ∝ f = 1/|κ|: the chord between the samples, at the middle, against the bound there.
+    if ((fj + fk) / 2 <= fm * (1 + SMOOTH)) continue;
+    // The least change that brings the chord under it: the higher end down to 2·f_mid − f_low;
+    // where the middle is below both ends, both down to it.
+    const low = Math.min(fj, fk);
+    const high = 2 * fm - low;
+    if (high >= low) {
+      const at = fj > fk ? base + j : base + j + 1;
+      kappa[at] = Math.max(kappa[at], 1 / high);
+    } else {
+      kappa[base + j] = Math.max(kappa[base + j], 1 / fm);
+      kappa[base + j + 1] = Math.max(kappa[base + j + 1], 1 / fm);
+    }
   }
 }
 

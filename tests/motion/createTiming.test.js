@@ -215,6 +215,28 @@ describe('limits', () => {
     for (const k of [1, 2, 3]) expect(sq.speedAt(square.distanceAt(k, 0))).toBe(0);
   });
 
+  it('stays within 1e-4 of the continuum on a path of many segments (a 100-point wiggle)', () => {
+    const wiggle = createPath(Array.from({ length: 100 }, (_, i) => ({ x: i * 40, y: 60 * Math.sin(i * 1.3) })));
+    /** A reference profile on n equal arc-length steps: it is first order in the step (it sees
+     * the bound only at its samples), so two of them are extrapolated (Richardson). */
+    const reference = (n) => {
+      const h = wiggle.length / n;
+      const v = new Float64Array(n + 1);
+      for (let i = 0; i <= n; i++)
+        v[i] = Math.min(limits.maxSpeed, Math.sqrt(limits.maxLateral / Math.abs(wiggle.curvatureAt(i * h))));
+      v[0] = v[n] = 0;
+      for (let i = 0; i < n; i++) v[i + 1] = Math.min(v[i + 1], Math.sqrt(v[i] ** 2 + 2 * limits.maxAccel * h));
+      for (let i = n; i > 0; i--) v[i - 1] = Math.min(v[i - 1], Math.sqrt(v[i] ** 2 + 2 * limits.maxDecel * h));
+      let total = 0;
+      for (let i = 0; i < n; i++) total += (2 * h) / (v[i] + v[i + 1]);
+      return total;
+    };
+    const continuum = 2 * reference(600000) - reference(300000);
+    const t = createTiming(wiggle, limits);
+    expect(Math.abs(t.duration - continuum) / continuum).toBeLessThan(1e-4);
+    expectWithinLimits(wiggle, t, limits);
+  }, 60000);
+
   it('on a closed path it is periodic: the same speed where the lap ends and begins', () => {
     const t = createTiming(loop, limits);
     expect(t.speedAt(0)).toBeGreaterThan(0);
