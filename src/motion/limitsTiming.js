@@ -84,6 +84,7 @@ function sample(path, gentle) {
     for (let j = 1; j < perSegment; j++) s[base + j] = Math.max(s[base + j - 1], path.distanceAt(k, j * h));
     s[base + perSegment] = Math.max(s[base + perSegment - 1], k + 1 < segments ? path.distanceAt(k + 1, 0) : path.length);
     for (let j = 0; j <= perSegment; j++) {
+      if (us[j] !== j * h) continue; // already moved onto a peak found from its neighbour
       const a = kappa[base + j];
       const left = j > 0 ? kappa[base + j - 1] : 0;
       const right = j < perSegment ? kappa[base + j + 1] : 0;
@@ -96,15 +97,18 @@ function sample(path, gentle) {
         kappa[base + j] = Math.max(a, peak.k);
         continue;
       }
-      // Between samples: the sample moves to the peak, and its neighbours keep their own |κ|.
-      // (Giving a neighbour the peak's |κ| instead held the speed flat over a whole step at every
-      // turn: first order in the step, 5e-3 of the duration on a 200-point wiggle.)
-      if (j > 0 && j < perSegment && peak.k > a) {
-        kappa[base + j] = peak.k;
-        s[base + j] = Math.min(s[base + j + 1], Math.max(s[base + j - 1], path.distanceAt(k, peak.u)));
-        us[j] = peak.u;
+      // Between samples: a sample moves to the peak (this one, or beside a knot, which stays
+      // where it is, the one next to it), and the others keep their own |κ|. (Giving a neighbour
+      // the peak's |κ| instead held the speed flat over a whole step at every turn: first order
+      // in the step, 5e-3 of the duration on a 200-point wiggle.)
+      const m = j === 0 ? 1 : j === perSegment ? perSegment - 1 : j;
+      if (peak.u > us[m - 1] && peak.u < us[m + 1]) {
+        kappa[base + m] = Math.max(kappa[base + m], peak.k);
+        s[base + m] = Math.min(s[base + m + 1], Math.max(s[base + m - 1], path.distanceAt(k, peak.u)));
+        us[m] = peak.u;
         continue;
       }
+      // (Never reached in practice: the peak is within a step of the sample.) Both sides hold it.
       const side = peak.u < j * h ? Math.max(0, j - 1) : Math.min(perSegment, j + 1);
       kappa[base + side] = Math.max(kappa[base + side], peak.k);
       kappa[base + j] = Math.max(a, peak.k);
