@@ -1,3 +1,4 @@
+import { exportCss } from './exportCss.js';
 import { exportJson } from './exportJson.js';
 import { exportPng } from './exportPng.js';
 import { exportShareLink } from './exportShareLink.js';
@@ -20,15 +21,19 @@ import { importJson } from './importJson.js';
  * @property {number} height the canvas's height, CSS px
  * @property {{ toBlob: (callback: (blob: Blob | null) => void, type?: string) => void }} canvas the drawn canvas
  * @property {string} address this page's address, without its hash
+ * @property {{ loop: 'once' | 'loop' | 'pingpong', size: number }} car what the car does at the end,
+ *   and its length (px): what a motion export plays
  */
 
 /**
  * @typedef {object} ExportRow
  * @property {string} key the button's `data-action`
+ * @property {string} name the format's name for `cardinal.exportAs(name, options)`
  * @property {string} label the button's text: an i18n key (en and zh in src/ui/i18n.js)
  * @property {'download' | 'copyLink'} kind how the page hands the result over: a download, or the
  *   clipboard (shown in a field to copy by hand when the clipboard refuses)
- * @property {(context: ExportContext) => ExportFile | Promise<ExportFile | null>} run pure: no DOM
+ * @property {(context: ExportContext, options?: Record<string, unknown>) => ExportFile | Promise<ExportFile | null>} run
+ *   pure: no DOM; options are the format's own (a motion export's page, selector, loop, size)
  */
 
 /**
@@ -53,9 +58,19 @@ import { importJson } from './importJson.js';
  * @type {ReadonlyArray<FormatRow>}
  */
 export const EXPORT_FORMATS = Object.freeze([
-  { key: 'export.json', label: 'export.json', kind: 'download', run: exportJson },
-  { key: 'export.svg', label: 'export.svg', kind: 'download', run: exportSvg },
-  { key: 'export.png', label: 'export.png', kind: 'download', run: exportPng },
+  { key: 'export.json', name: 'json', label: 'export.json', kind: 'download', run: exportJson },
+  { key: 'export.svg', name: 'svg', label: 'export.svg', kind: 'download', run: exportSvg },
+  { key: 'export.png', name: 'png', label: 'export.png', kind: 'download', run: exportPng },
+  {
+    // The car's motion as a page that plays it (CSS offset-path and @keyframes); a snippet with
+    // { page: false, selector } through cardinal.exportAs('css', …).
+    key: 'export.css',
+    name: 'css',
+    label: 'export.css',
+    kind: 'download',
+    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
+      exportCss(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+  },
   {
     key: 'import.json',
     label: 'import.json',
@@ -64,7 +79,7 @@ export const EXPORT_FORMATS = Object.freeze([
     inputId: 'import-file',
     run: importJson,
   },
-  { key: 'share', label: 'share', kind: 'copyLink', run: exportShareLink },
+  { key: 'share', name: 'share', label: 'share', kind: 'copyLink', run: exportShareLink },
 ]);
 
 /**
@@ -72,7 +87,7 @@ export const EXPORT_FORMATS = Object.freeze([
  * @returns {ExportRow | undefined}
  */
 export function exportFormat(key) {
-  const row = EXPORT_FORMATS.find((r) => r.key === key);
+  const row = EXPORT_FORMATS.find((r) => r.key === key || ('name' in r && r.name === key));
   return row && row.kind !== 'import' ? row : undefined;
 }
 

@@ -103,7 +103,7 @@ export function startApp(page, win) {
   const requestFrame = frames.request;
   const drawFrame = createDrawFrame({ store, derived, canvas, stage, camera, t, grain, chrome, motion, requestFrame });
 
-  /** @type {any} */ (win).cardinal = createAutomation({ store, work, links, car, camera });
+  /** @type {any} */ (win).cardinal = createAutomation({ store, work, links, car, camera, files });
   if (opening.message) notify(opening.message);
   links.start(opening);
   hint.watch();

@@ -11,11 +11,13 @@ import { checkTiming, DEFAULT_TIMING, KNOT_SPEED } from '../state/timingSettings
  * @param {{ loadExample: (name: string) => void, list: () => object[], openRecent: (index: number) => void }} deps.work
  *   replacing the work: an example, a Recent entry (list: the Recent list, newest first)
  * @param {{ shareLink: () => string }} deps.links
+ * @param {{ makeFile: (name: string, options?: Record<string, unknown>) => Promise<unknown> }} [deps.files]
+ *   the exports (src/ui/fileActions.js)
  * @param {{ drivable: () => boolean, report: () => Record<string, unknown> }} deps.car whether the
  *   path has a length to drive, and the car as getState() reports it
  * @param {import('./viewCamera.js').ViewCamera} deps.camera
  */
-export function createAutomation({ store, work, links, car, camera }) {
+export function createAutomation({ store, work, links, car, camera, files }) {
   const canPlay = car.drivable;
   return Object.freeze({
     /** @returns {Record<string, unknown>} a plain, detached copy of the state */
@@ -91,6 +93,17 @@ export function createAutomation({ store, work, links, car, camera }) {
     /** Reopens Recent entry `index` (0 = newest) as one undoable edit. @param {number} index */
     openRecent(index) {
       work.openRecent(index);
+    },
+    /**
+     * The current work as export `name` makes it: { filename, mime, text } (bytes for PNG).
+     * @param {string} name json | svg | png | css | share
+     * @param {Record<string, unknown>} [options] the format's own: for css { page (default true),
+     *   selector (a snippet's, '.car'), loop (the car's), size (px) }
+     */
+    exportAs: async (name, options) => {
+      if (!files) throw new Error('exports are not available here');
+      const file = await files.makeFile(name, options);
+      return file && typeof file === 'object' && 'bytes' in file ? file : structuredClone(file);
     },
     /** @returns {string} the share link of the current work (the address bar is left alone) */
     shareLink: () => links.shareLink(),

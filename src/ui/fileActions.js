@@ -1,4 +1,5 @@
-import { exportFormat, importFormat } from '../export/formats.js';
+import { EXPORT_FORMATS, exportFormat, importFormat } from '../export/formats.js';
+import { UserError, valueOf } from '../state/userError.js';
 import { errorText } from './errorText.js';
 import { download } from './files.js';
 import { pageAddress } from './links.js';
@@ -22,6 +23,11 @@ import { pageAddress } from './links.js';
  * @param {(url: string) => void} deps.showByHand shows a link to copy by hand ('' hides it)
  */
 export function createFileActions({ win, page, store, canvas, size, work, notify, t, showByHand }) {
+  /** What every export may read, now. @returns {import('../export/formats.js').ExportContext} */
+  const context = () => {
+    const { doc, view, car } = store.getState();
+    return { doc, view, ...size(), canvas, address: pageAddress(win), car: { loop: car.loop, size: car.size } };
+  };
   /** @type {Record<import('../export/formats.js').ExportRow['kind'], (file: ExportFile) => void>} */
   const deliver = {
     download: (file) => download(page, file),
@@ -32,9 +38,25 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
     exportAs(key) {
       const row = exportFormat(key);
       if (!row) return;
-      const { doc, view } = store.getState();
-      const made = row.run({ doc, view, ...size(), canvas, address: pageAddress(win) });
-      void Promise.resolve(made).then((file) => file && deliver[row.kind](file));
+      void Promise.resolve(row.run(context())).then((file) => file && deliver[row.kind](file));
+    },
+    /**
+     * Makes export `name`'s file from the current work and returns it (`cardinal.exportAs`).
+     * @param {string} name e.g. 'css' @param {Record<string, unknown>} [options] the format's own
+     * @returns {Promise<ExportFile | null>}
+     * @throws {UserError} for an unknown format or a bad option
+     */
+    async makeFile(name, options) {
+      const row = exportFormat(name);
+      if (!row) {
+        const names = EXPORT_FORMATS.flatMap((r) => ('name' in r ? [r.name] : [])).join(', ');
+        throw new UserError(
+          'export.unknown',
+          { name: valueOf(name), names },
+          `there is no export ${String(name)}: use one of ${names}`,
+        );
+      }
+      return row.run(context(), options);
     },
     /**
      * Reads a file with import `key` (the first import when not given) and opens its work;

@@ -15,11 +15,19 @@ const context = {
   height: 300,
   canvas: { toBlob: (/** @type {(b: Blob | null) => void} */ cb) => cb(new Blob(['png'], { type: 'image/png' })) },
   address: 'http://127.0.0.1/',
+  car: { loop: 'pingpong', size: 48 },
 };
 
 describe('EXPORT_FORMATS', () => {
   it("is the File section's rows, in its order, each key once", () => {
-    expect(EXPORT_FORMATS.map((r) => r.key)).toEqual(['export.json', 'export.svg', 'export.png', 'import.json', 'share']);
+    expect(EXPORT_FORMATS.map((r) => r.key)).toEqual([
+      'export.json',
+      'export.svg',
+      'export.png',
+      'export.css',
+      'import.json',
+      'share',
+    ]);
   });
 
   it.each(EXPORT_FORMATS.map((r) => [r.key, r]))('%s has its label in English and Chinese', (_, row) => {
@@ -40,6 +48,9 @@ describe('EXPORT_FORMATS', () => {
 
   it('finds rows by key: exports by exportFormat, imports by importFormat (the first by default)', () => {
     expect(exportFormat('export.svg')?.key).toBe('export.svg');
+    // and exports by the name cardinal.exportAs takes
+    expect(exportFormat('css')?.key).toBe('export.css');
+    expect(exportFormat('json')?.key).toBe('export.json');
     expect(exportFormat('import.json')).toBeUndefined();
     expect(exportFormat('nothing')).toBeUndefined();
     expect(importFormat()?.key).toBe('import.json');

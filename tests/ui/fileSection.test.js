@@ -27,6 +27,7 @@ describe('fileSection', () => {
       'export.json',
       'export.svg',
       'export.png',
+      'export.css',
       'label:import-file',
       'share',
     ]);
@@ -35,10 +36,10 @@ describe('fileSection', () => {
 
   it('calls exportAs with the row key of the button clicked', () => {
     const { on, row } = build();
-    for (const key of ['export.json', 'export.svg', 'export.png', 'share']) {
+    for (const key of ['export.json', 'export.svg', 'export.png', 'export.css', 'share']) {
       /** @type {HTMLButtonElement} */ (row.querySelector(`[data-action="${key}"]`)).click();
     }
-    expect(on.exportAs.mock.calls).toEqual([['export.json'], ['export.svg'], ['export.png'], ['share']]);
+    expect(on.exportAs.mock.calls).toEqual([['export.json'], ['export.svg'], ['export.png'], ['export.css'], ['share']]);
   });
 
   it('has a file picker for the import: its label is the Tab stop, the input is hidden and out of the Tab order', () => {

@@ -1,0 +1,113 @@
+import { UserError, valueOf } from '../state/userError.js';
+import { pointBounds } from '../view/camera.js';
+import { carMarkup } from './carMarkup.js';
+import { motionPlan, num } from './motionPlan.js';
+
+/**
+ * @typedef {object} MotionOptions what an animation export is asked for
+ * @property {boolean} [page] a whole HTML page (the path drawn, the car moving on it) instead of a snippet
+ * @property {string} [selector] the element a snippet moves ('.car' by default); a page moves `#follower`
+ * @property {'once' | 'loop' | 'pingpong'} [loop] what happens at the end (the car's setting)
+ * @property {number} [size] the car's length, px (its height is half), for a page
+ */
+
+/**
+ * The car's motion as CSS: `offset-path` on the exact Bézier path, `@keyframes` on
+ * `offset-distance` with the timing as the easing (linear, the CSS easing itself, or linear()
+ * stops for the speeds per point and the physical limits), `offset-rotate: auto` so it faces its
+ * way. Ping-pong alternates, which replays the timing backwards as the app does; a second
+ * animation turns the car round for the way back, which `alternate` alone would drive in reverse.
+ * @param {{ doc: import('../state/document.js').Doc }} work
+ * @param {MotionOptions} [options]
+ * @returns {{ filename: string, mime: string, text: string }}
+ */
+export function exportCss({ doc }, options = {}) {
+  const plan = motionPlan(doc, { loop: options.loop });
+  if (!options.page) {
+    const selector = checkSelector(options.selector ?? '.car');
+    return { filename: 'cardinal-path.css', mime: 'text/css', text: motionCss(plan, selector) };
+  }
+  return {
+    filename: 'cardinal-path.html',
+    mime: 'text/html',
+    text: motionPage(doc, plan, motionCss(plan, '#follower'), options),
+  };
+}
+
+/**
+ * @param {ReturnType<typeof motionPlan>} plan
+ * @param {string} selector
+ */
+export function motionCss(plan, selector) {
+  const T = `${num(plan.duration)}s`;
+  const moves = plan.duration > 0;
+  const iterations = plan.loop === 'once' ? '1 normal forwards' : plan.loop === 'loop' ? 'infinite normal' : 'infinite alternate';
+  const animations = [`cps-move ${T} ${plan.easing} 0s ${iterations}`];
+  if (plan.loop === 'pingpong') animations.push(`cps-turn ${num(2 * plan.duration)}s step-end 0s infinite`);
+  return [
+    `/* Cardinal Path Studio: the car's motion, one pass in ${T}, ${plan.loop}. Coordinates are px of the`,
+    ` * element's containing block; the element's centre follows the path and faces its way. */`,
+    `${selector} {`,
+    `  offset-path: path('${plan.d || 'M0,0'}');`,
+    '  offset-anchor: 50% 50%;',
+    '  offset-rotate: auto;',
+    '  offset-distance: 0%;',
+    moves ? `  animation: ${animations.join(', ')};` : '',
+    '}',
+    '@keyframes cps-move {',
+    '  from { offset-distance: 0%; }',
+    '  to { offset-distance: 100%; }',
+    '}',
+    plan.loop === 'pingpong'
+      ? '@keyframes cps-turn {\n  0% { offset-rotate: auto; }\n  50%, 100% { offset-rotate: reverse; }\n}'
+      : '',
+  ]
+    .filter(Boolean)
+    .join('\n');
+}
+
+/**
+ * A page that plays the motion from `file://`: the stage's CSS px are world units, the path drawn
+ * on it, the car (`#follower`, its centre on the path) moving.
+ * @param {import('../state/document.js').Doc} doc @param {ReturnType<typeof motionPlan>} plan
+ * @param {string} css the motion's rules for #follower @param {MotionOptions} options
+ */
+export function motionPage(doc, plan, css, options) {
+  const size = options.size ?? 48;
+  const b = pointBounds(doc.points) ?? { minX: 0, minY: 0, maxX: 0, maxY: 0 };
+  const pad = 80;
+  // The stage's origin is the world's: shifted in so that a path at negative coordinates shows.
+  const left = pad - Math.min(0, b.minX);
+  const top = pad - Math.min(0, b.minY);
+  const width = Math.max(0, b.maxX) + pad;
+  const height = Math.max(0, b.maxY) + pad;
+  return `<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>Cardinal Path Studio: motion</title>
+<style>
+body { margin: 0; background: #fbfaf7; }
+#stage { position: relative; left: ${num(left)}px; top: ${num(top)}px; width: ${num(width)}px; height: ${num(height)}px; }
+#stage > svg.road { position: absolute; left: 0; top: 0; overflow: visible; }
+#follower { position: absolute; left: 0; top: 0; width: ${num(size)}px; height: ${num(size / 2)}px; line-height: 0; }
+${css}
+</style>
+</head>
+<body>
+<div id="stage">
+<svg class="road" width="1" height="1" aria-hidden="true"><path d="${plan.d}" fill="none" stroke="#1d4ed8" stroke-width="3"/></svg>
+<div id="follower">${carMarkup(size)}</div>
+</div>
+</body>
+</html>
+`;
+}
+
+/** A CSS selector to write into a rule: nothing that could end the rule or the style. @param {unknown} s */
+function checkSelector(s) {
+  if (typeof s !== 'string' || !/^[^{}<>;/\\@]+$/.test(s) || s.trim() === '') {
+    throw new UserError('export.badSelector', { got: valueOf(s) }, `selector must be a CSS selector, got ${String(s)}`);
+  }
+  return s.trim();
+}

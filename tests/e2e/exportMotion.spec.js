@@ -1,0 +1,163 @@
+// The motion exports proven in the browser: each exported page is paused at many times across a
+// pass (and across ping-pong's turn), and its follower must be where the app's own car is then
+// (createTiming + pointAt), within 0.5 px, facing the same way within 1°.
+import { writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { expect, test } from '@playwright/test';
+import { openApp, test as appTest } from './fixtures.js';
+import { exportCss } from '../../src/export/exportCss.js';
+import { createTiming } from '../../src/motion/createTiming.js';
+import { createPath } from '../../src/spline/index.js';
+import { makeDoc } from '../../src/state/document.js';
+import { DEFAULT_TIMING, timingProfile } from '../../src/state/timingSettings.js';
+
+const OPEN = [
+  { x: 60, y: 300 },
+  { x: 220, y: 110 },
+  { x: 380, y: 320 },
+  { x: 560, y: 120, speed: 420 },
+  { x: 720, y: 300 },
+];
+const CLOSED = [
+  { x: 120, y: 120 },
+  { x: 520, y: 90, speed: 380 },
+  { x: 640, y: 330 },
+  { x: 300, y: 420 },
+  { x: 90, y: 300 },
+];
+const TIMINGS = {
+  constant: { ...DEFAULT_TIMING, kind: 'constant', speed: 260 },
+  eased: { ...DEFAULT_TIMING, kind: 'eased', duration: 3, easing: 'ease-in-out' },
+  keys: { ...DEFAULT_TIMING, kind: 'keys', speed: 150 },
+  limits: { ...DEFAULT_TIMING, kind: 'limits' },
+};
+
+/**
+ * Where the app's car is at time t (s) of the animation: the pass time under the loop mode, the
+ * distance the timing gives there, and the heading (turned round on ping-pong's way back).
+ */
+function appCar(doc, loop, t) {
+  const path = createPath(doc.points, doc);
+  const timing = createTiming(path, timingProfile(doc.timing, doc.points));
+  const T = timing.duration;
+  const k = Math.floor(t / T);
+  let tau = t - k * T;
+  let back = false;
+  if (loop === 'once') tau = Math.min(t, T);
+  if (loop === 'pingpong' && k % 2 === 1) {
+    tau = T - tau;
+    back = true;
+  }
+  const d = Math.min(path.length, Math.max(0, timing.distanceAt(tau)));
+  const p = path.pointAt(d);
+  return { x: p.x, y: p.y, angle: p.angle + (back ? Math.PI : 0), T };
+}
+
+/** The follower's centre in stage px and its heading, with the page's animations at `ms`. */
+async function follower(page, ms) {
+  return page.evaluate((time) => {
+    for (const a of document.getAnimations()) a.currentTime = time;
+    const stage = /** @type {HTMLElement} */ (document.getElementById('stage')).getBoundingClientRect();
+    const at = (/** @type {string} */ id) => {
+      const r = /** @type {HTMLElement} */ (document.getElementById(id)).getBoundingClientRect();
+      return { x: (r.left + r.right) / 2 - stage.left, y: (r.top + r.bottom) / 2 - stage.top };
+    };
+    const c = at('follower');
+    const front = at('probe-front');
+    const back = at('probe-back');
+    return { x: c.x, y: c.y, angle: Math.atan2(front.y - back.y, front.x - back.x) };
+  }, ms);
+}
+
+/** Opens an exported page, paused, with two probes in the follower to read its heading. */
+async function open(page, html) {
+  await page.setContent(html);
+  await page.evaluate(() => {
+    for (const a of document.getAnimations()) a.pause();
+    const f = /** @type {HTMLElement} */ (document.getElementById('follower'));
+    for (const [id, left] of [
+      ['probe-front', '100%'],
+      ['probe-back', '0%'],
+    ]) {
+      const probe = document.createElement('div');
+      probe.id = id;
+      probe.style.cssText = `position:absolute;width:0;height:0;left:${left};top:50%`;
+      f.append(probe);
+    }
+  });
+}
+
+const turn = (a) => Math.abs(Math.atan2(Math.sin(a), Math.cos(a)));
+
+for (const [shape, points] of [
+  ['open', OPEN],
+  ['closed', CLOSED],
+]) {
+  for (const [kind, timing] of Object.entries(TIMINGS)) {
+    for (const loop of /** @type {const} */ (['once', 'loop', 'pingpong'])) {
+      test(`css: ${kind} timing, ${shape} path, ${loop}: the follower is where the app's car is (0.5 px, 1°)`, async ({
+        page,
+      }) => {
+        const doc = makeDoc(points, { closed: shape === 'closed', timing });
+        await open(page, exportCss({ doc }, { page: true, loop }).text);
+        const { T } = appCar(doc, loop, 0);
+        // 24 times over two passes (the turn of a ping-pong, the start over of a loop), off the
+        // pass's ends themselves, where a page and the app may each be at either end.
+        let worst = { gap: 0, angle: 0 };
+        for (let i = 0; i < 24; i++) {
+          const t = ((i + 0.37) / 24) * 2 * T;
+          const want = appCar(doc, loop, t);
+          const got = await follower(page, t * 1000);
+          const gap = Math.hypot(got.x - want.x, got.y - want.y);
+          const angle = turn(got.angle - want.angle);
+          worst = { gap: Math.max(worst.gap, gap), angle: Math.max(worst.angle, angle) };
+          expect(gap, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(0.5);
+          expect(angle, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(Math.PI / 180);
+        }
+        console.log(
+          `css ${kind} ${shape} ${loop}: worst ${worst.gap.toFixed(3)} px, ${((worst.angle * 180) / Math.PI).toFixed(3)}°`,
+        );
+      });
+    }
+  }
+}
+
+appTest(
+  'cardinal.exportAs("css") gives the work as a page that plays from file://, and a snippet for a selector',
+  async ({ page }) => {
+    await openApp(page);
+    await page.evaluate(() =>
+      /** @type {any} */ (window).cardinal.setState({ car: { loop: 'pingpong', timing: { kind: 'eased', duration: 2 } } }),
+    );
+    const file = await page.evaluate(() => /** @type {any} */ (window).cardinal.exportAs('css'));
+    expect(file).toMatchObject({ filename: 'cardinal-path.html', mime: 'text/html' });
+    expect(file.text).toContain('cps-turn 4s step-end 0s infinite');
+    const snippet = await page.evaluate(() =>
+      /** @type {any} */ (window).cardinal.exportAs('css', { page: false, selector: '#my-car' }),
+    );
+    expect(snippet.text).toContain('#my-car {');
+    const refused = await page.evaluate(() =>
+      /** @type {any} */ (window).cardinal.exportAs('gif').then(
+        () => '',
+        (e) => String(e.message),
+      ),
+    );
+    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, share');
+    const where = join(tmpdir(), `cps-motion-${process.pid}.html`);
+    writeFileSync(where, file.text);
+    await page.goto(pathToFileURL(where).href);
+    const moved = await page.evaluate(() => {
+      const f = /** @type {HTMLElement} */ (document.getElementById('follower'));
+      const at = (/** @type {number} */ ms) => {
+        for (const a of document.getAnimations()) a.currentTime = ms;
+        const r = f.getBoundingClientRect();
+        return [r.left, r.top];
+      };
+      return { animations: document.getAnimations().length, a: at(0), b: at(1000) };
+    });
+    expect(moved.animations).toBe(2);
+    expect(moved.a).not.toEqual(moved.b);
+  },
+);

@@ -1,0 +1,68 @@
+import { describe, expect, it } from 'vitest';
+import { exportCss } from '../../src/export/exportCss.js';
+import { motionPlan } from '../../src/export/motionPlan.js';
+import { makeDoc } from '../../src/state/document.js';
+import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
+
+const points = [
+  { x: 0, y: 0 },
+  { x: 200, y: 100 },
+  { x: 400, y: 0 },
+];
+const doc = (timing = {}, extra = {}) => makeDoc(points, { timing: { ...DEFAULT_TIMING, ...timing }, ...extra });
+
+describe('exportCss', () => {
+  it('writes the exact path, the car centred and facing its way, and a pass of the timing', () => {
+    const { text, mime, filename } = exportCss(
+      { doc: doc({ kind: 'eased', duration: 2.5, easing: 'EASE-OUT' }) },
+      { selector: '.car' },
+    );
+    expect([mime, filename]).toEqual(['text/css', 'cardinal-path.css']);
+    expect(text).toContain(`offset-path: path('${motionPlan(doc()).d}');`);
+    expect(text).toContain('offset-anchor: 50% 50%;');
+    expect(text).toContain('offset-rotate: auto;');
+    expect(text).toContain('animation: cps-move 2.5s ease-out 0s infinite normal;');
+    expect(text).toMatch(/@keyframes cps-move \{\n {2}from \{ offset-distance: 0%; \}\n {2}to \{ offset-distance: 100%; \}\n\}/);
+  });
+
+  it('maps the loop modes: once stays at the end, ping-pong alternates and turns the car round', () => {
+    const once = exportCss({ doc: doc() }, { loop: 'once' }).text;
+    expect(once).toMatch(/animation: cps-move [\d.]+s linear 0s 1 normal forwards;/);
+    const pingpong = exportCss({ doc: doc() }, { loop: 'pingpong' }).text;
+    const T = Number(/cps-move ([\d.]+)s/.exec(pingpong)?.[1]);
+    expect(T).toBeCloseTo(motionPlan(doc()).length / 200, 6);
+    expect(pingpong).toContain(
+      `cps-move ${T}s linear 0s infinite alternate, cps-turn ${Number((2 * T).toPrecision(9))}s step-end 0s infinite`,
+    );
+    expect(pingpong).toContain('50%, 100% { offset-rotate: reverse; }');
+    expect(once).not.toContain('cps-turn');
+  });
+
+  it('carries the speeds per point and the limits as linear() stops', () => {
+    const keys = motionPlan(
+      doc({ kind: 'keys', speed: 100 }, { points: points.map((p, i) => (i === 1 ? { ...p, speed: 600 } : p)) }),
+    );
+    expect(keys.easing).toMatch(/^linear\(0 0%, [^)]*, 1 100%\)$/);
+    expect(keys.stops).toBeGreaterThan(3);
+    const limits = motionPlan(doc({ kind: 'limits' }));
+    expect(limits.easing.startsWith('linear(0 0%')).toBe(true);
+    expect(exportCss({ doc: doc({ kind: 'limits' }) }).text).toContain(limits.easing);
+  });
+
+  it('moves nothing on a path of no length, and refuses a selector that could end the rule', () => {
+    const still = exportCss({ doc: makeDoc([{ x: 5, y: 5 }]) }).text;
+    expect(still).not.toContain('animation:');
+    for (const bad of ['.car { color: red }', 'a;b', '', '</style>'])
+      expect(() => exportCss({ doc: doc() }, { selector: bad })).toThrow('selector must be a CSS selector');
+  });
+
+  it('makes a page: the stage in world px, the path drawn, the car as #follower', () => {
+    const { text, mime, filename } = exportCss({ doc: doc({}, { closed: true }) }, { page: true, size: 60 });
+    expect([mime, filename]).toEqual(['text/html', 'cardinal-path.html']);
+    expect(text.startsWith('<!doctype html>')).toBe(true);
+    expect(text).toContain('#follower {');
+    expect(text).toContain('width: 60px; height: 30px;');
+    expect(text).toMatch(/<path d="M[^"]+Z" fill="none"/);
+    expect(text).not.toContain('<script');
+  });
+});
