@@ -3,6 +3,7 @@ import { exportJson } from './exportJson.js';
 import { exportPng } from './exportPng.js';
 import { exportShareLink } from './exportShareLink.js';
 import { exportSvg } from './exportSvg.js';
+import { exportWaapi } from './exportWaapi.js';
 import { importJson } from './importJson.js';
 
 /**
@@ -70,6 +71,15 @@ export const EXPORT_FORMATS = Object.freeze([
     kind: 'download',
     run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
       exportCss(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+  },
+  {
+    // The same motion through element.animate() (a script), for projects that drive it from code.
+    key: 'export.waapi',
+    name: 'waapi',
+    label: 'export.waapi',
+    kind: 'download',
+    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
+      exportWaapi(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
   },
   {
     key: 'import.json',

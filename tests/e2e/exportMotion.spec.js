@@ -8,6 +8,7 @@ import { pathToFileURL } from 'node:url';
 import { expect, test } from '@playwright/test';
 import { openApp, test as appTest } from './fixtures.js';
 import { exportCss } from '../../src/export/exportCss.js';
+import { exportWaapi } from '../../src/export/exportWaapi.js';
 import { createTiming } from '../../src/motion/createTiming.js';
 import { createPath } from '../../src/spline/index.js';
 import { makeDoc } from '../../src/state/document.js';
@@ -91,35 +92,38 @@ async function open(page, html) {
 
 const turn = (a) => Math.abs(Math.atan2(Math.sin(a), Math.cos(a)));
 
-for (const [shape, points] of [
-  ['open', OPEN],
-  ['closed', CLOSED],
-]) {
-  for (const [kind, timing] of Object.entries(TIMINGS)) {
-    for (const loop of /** @type {const} */ (['once', 'loop', 'pingpong'])) {
-      test(`css: ${kind} timing, ${shape} path, ${loop}: the follower is where the app's car is (0.5 px, 1°)`, async ({
-        page,
-      }) => {
-        const doc = makeDoc(points, { closed: shape === 'closed', timing });
-        await open(page, exportCss({ doc }, { page: true, loop }).text);
-        const { T } = appCar(doc, loop, 0);
-        // 24 times over two passes (the turn of a ping-pong, the start over of a loop), off the
-        // pass's ends themselves, where a page and the app may each be at either end.
-        let worst = { gap: 0, angle: 0 };
-        for (let i = 0; i < 24; i++) {
-          const t = ((i + 0.37) / 24) * 2 * T;
-          const want = appCar(doc, loop, t);
-          const got = await follower(page, t * 1000);
-          const gap = Math.hypot(got.x - want.x, got.y - want.y);
-          const angle = turn(got.angle - want.angle);
-          worst = { gap: Math.max(worst.gap, gap), angle: Math.max(worst.angle, angle) };
-          expect(gap, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(0.5);
-          expect(angle, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(Math.PI / 180);
-        }
-        console.log(
-          `css ${kind} ${shape} ${loop}: worst ${worst.gap.toFixed(3)} px, ${((worst.angle * 180) / Math.PI).toFixed(3)}°`,
-        );
-      });
+const EXPORTS = { css: exportCss, waapi: exportWaapi };
+for (const [format, exporter] of Object.entries(EXPORTS)) {
+  for (const [shape, points] of [
+    ['open', OPEN],
+    ['closed', CLOSED],
+  ]) {
+    for (const [kind, timing] of Object.entries(TIMINGS)) {
+      for (const loop of /** @type {const} */ (['once', 'loop', 'pingpong'])) {
+        test(`${format}: ${kind} timing, ${shape} path, ${loop}: the follower is where the app's car is (0.5 px, 1°)`, async ({
+          page,
+        }) => {
+          const doc = makeDoc(points, { closed: shape === 'closed', timing });
+          await open(page, exporter({ doc }, { page: true, loop }).text);
+          const { T } = appCar(doc, loop, 0);
+          // 24 times over two passes (the turn of a ping-pong, the start over of a loop), off the
+          // pass's ends themselves, where a page and the app may each be at either end.
+          let worst = { gap: 0, angle: 0 };
+          for (let i = 0; i < 24; i++) {
+            const t = ((i + 0.37) / 24) * 2 * T;
+            const want = appCar(doc, loop, t);
+            const got = await follower(page, t * 1000);
+            const gap = Math.hypot(got.x - want.x, got.y - want.y);
+            const angle = turn(got.angle - want.angle);
+            worst = { gap: Math.max(worst.gap, gap), angle: Math.max(worst.angle, angle) };
+            expect(gap, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(0.5);
+            expect(angle, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(Math.PI / 180);
+          }
+          console.log(
+            `${format} ${kind} ${shape} ${loop}: worst ${worst.gap.toFixed(3)} px, ${((worst.angle * 180) / Math.PI).toFixed(3)}°`,
+          );
+        });
+      }
     }
   }
 }
@@ -144,7 +148,7 @@ appTest(
         (e) => String(e.message),
       ),
     );
-    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, share');
+    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, waapi, share');
     const where = join(tmpdir(), `cps-motion-${process.pid}.html`);
     writeFileSync(where, file.text);
     await page.goto(pathToFileURL(where).href);

@@ -66,3 +66,25 @@ describe('exportCss', () => {
     expect(text).not.toContain('<script');
   });
 });
+
+describe('exportWaapi', () => {
+  it('writes element.animate on offset-distance with the same easing, iterations and turn', async () => {
+    const { exportWaapi } = await import('../../src/export/exportWaapi.js');
+    const { text, mime, filename } = exportWaapi(
+      { doc: doc({ kind: 'eased', duration: 2, easing: 'ease-in' }) },
+      { loop: 'pingpong', selector: '#car' },
+    );
+    expect([mime, filename]).toEqual(['text/javascript', 'cardinal-path.js']);
+    expect(text).toContain('const car = document.querySelector("#car");');
+    expect(text).toContain(`car.style.offsetPath = "path('${motionPlan(doc()).d}')";`);
+    expect(text).toContain(
+      `car.animate([{ offsetDistance: '0%' }, { offsetDistance: '100%' }], { duration: 2000, easing: "ease-in", iterations: Infinity, direction: 'alternate', fill: 'none' });`,
+    );
+    expect(text).toContain("{ offsetRotate: 'reverse', offset: 0.5 }");
+    const once = exportWaapi({ doc: doc() }, { loop: 'once' }).text;
+    expect(once).toMatch(/iterations: 1, direction: 'normal', fill: 'forwards'/);
+    expect(() => exportWaapi({ doc: doc() }, { selector: '<b>' })).toThrow('selector must be a CSS selector');
+    const page = exportWaapi({ doc: doc() }, { page: true }).text;
+    expect(page).toMatch(/<script type="module">\nconst|<script type="module">\n\/\//);
+  });
+});

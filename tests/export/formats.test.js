@@ -25,6 +25,7 @@ describe('EXPORT_FORMATS', () => {
       'export.svg',
       'export.png',
       'export.css',
+      'export.waapi',
       'import.json',
       'share',
     ]);

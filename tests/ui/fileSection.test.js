@@ -28,6 +28,7 @@ describe('fileSection', () => {
       'export.svg',
       'export.png',
       'export.css',
+      'export.waapi',
       'label:import-file',
       'share',
     ]);
@@ -36,10 +37,17 @@ describe('fileSection', () => {
 
   it('calls exportAs with the row key of the button clicked', () => {
     const { on, row } = build();
-    for (const key of ['export.json', 'export.svg', 'export.png', 'export.css', 'share']) {
+    for (const key of ['export.json', 'export.svg', 'export.png', 'export.css', 'export.waapi', 'share']) {
       /** @type {HTMLButtonElement} */ (row.querySelector(`[data-action="${key}"]`)).click();
     }
-    expect(on.exportAs.mock.calls).toEqual([['export.json'], ['export.svg'], ['export.png'], ['export.css'], ['share']]);
+    expect(on.exportAs.mock.calls).toEqual([
+      ['export.json'],
+      ['export.svg'],
+      ['export.png'],
+      ['export.css'],
+      ['export.waapi'],
+      ['share'],
+    ]);
   });
 
   it('has a file picker for the import: its label is the Tab stop, the input is hidden and out of the Tab order', () => {
