@@ -1,4 +1,5 @@
 import { exportCss } from './exportCss.js';
+import { exportCsv, exportJsonFrames } from './exportFrames.js';
 import { exportJson } from './exportJson.js';
 import { exportPng } from './exportPng.js';
 import { exportShareLink } from './exportShareLink.js';
@@ -81,6 +82,9 @@ export const EXPORT_FORMATS = Object.freeze([
     run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
       exportWaapi(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
   },
+  // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
+  { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },
+  { key: 'export.frames', name: 'json-frames', label: 'export.frames', kind: 'download', run: exportJsonFrames },
   {
     key: 'import.json',
     label: 'import.json',

@@ -148,7 +148,7 @@ appTest(
         (e) => String(e.message),
       ),
     );
-    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, waapi, share');
+    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, waapi, csv, json-frames, share');
     const where = join(tmpdir(), `cps-motion-${process.pid}.html`);
     writeFileSync(where, file.text);
     await page.goto(pathToFileURL(where).href);

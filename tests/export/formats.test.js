@@ -26,6 +26,8 @@ describe('EXPORT_FORMATS', () => {
       'export.png',
       'export.css',
       'export.waapi',
+      'export.csv',
+      'export.frames',
       'import.json',
       'share',
     ]);
@@ -43,7 +45,7 @@ describe('EXPORT_FORMATS', () => {
       const file = await /** @type {import('../../src/export/formats.js').ExportRow} */ (row).run(context);
       expect(file?.mime).toMatch(/^[a-z]+\/[a-z+.-]+$/);
       expect(typeof file?.text === 'string' || file?.bytes instanceof Blob).toBe(true);
-      if (row.kind === 'download') expect(file?.filename).toMatch(/^cardinal-path\.\w+$/);
+      if (row.kind === 'download') expect(file?.filename).toMatch(/^cardinal-path(\.\w+)+$/);
     },
   );
 

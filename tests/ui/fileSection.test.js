@@ -29,6 +29,8 @@ describe('fileSection', () => {
       'export.png',
       'export.css',
       'export.waapi',
+      'export.csv',
+      'export.frames',
       'label:import-file',
       'share',
     ]);
