@@ -3,6 +3,7 @@ import { exportCsv, exportJsonFrames } from './exportFrames.js';
 import { exportJson } from './exportJson.js';
 import { exportPng } from './exportPng.js';
 import { exportShareLink } from './exportShareLink.js';
+import { exportSmil } from './exportSmil.js';
 import { exportSvg } from './exportSvg.js';
 import { exportWaapi } from './exportWaapi.js';
 import { importJson } from './importJson.js';
@@ -81,6 +82,15 @@ export const EXPORT_FORMATS = Object.freeze([
     kind: 'download',
     run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
       exportWaapi(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+  },
+  {
+    // An SVG that plays the motion by itself (SMIL animateMotion), in any browser or viewer.
+    key: 'export.smil',
+    name: 'svg-smil',
+    label: 'export.smil',
+    kind: 'download',
+    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
+      exportSmil(context, { loop: context.car.loop, size: context.car.size, ...options }),
   },
   // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
   { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },

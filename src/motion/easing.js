@@ -190,3 +190,18 @@ function number(text, name) {
   if (!Number.isFinite(v)) throw new TypeError(`easing: ${name} must be a finite number, got ${text === '' ? 'nothing' : text}`);
   return v;
 }
+
+/**
+ * The control points of an easing that is a cubic Bézier (a named one included; linear is the
+ * straight cubic-bezier(0, 0, 1, 1)), or null for steps() and linear() with stops.
+ * @param {string} easing @returns {number[] | null}
+ */
+export function bezierOf(easing) {
+  const name = easing.trim().toLowerCase();
+  if (name === 'linear') return [0, 0, 1, 1];
+  const text = name in NAMED_EASINGS ? NAMED_EASINGS[/** @type {keyof typeof NAMED_EASINGS} */ (name)] : name;
+  const m = /^cubic-bezier\(([^()]*)\)$/.exec(text);
+  if (!m) return null;
+  const v = m[1].split(',').map(Number);
+  return v.length === 4 && v.every(Number.isFinite) ? v : null;
+}

@@ -1,4 +1,4 @@
-import { NAMED_EASINGS, parseEasing } from '../motion/easing.js';
+import { bezierOf, parseEasing } from '../motion/easing.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 /** The five named curves offered as buttons: the ones every CSS author knows. */
@@ -112,21 +112,6 @@ export function createEasingPicker(t, choose) {
 
 /** @param {number[] | null} a @param {number[] | null} b */
 const sameCurve = (a, b) => a !== null && b !== null && a.every((v, i) => v === b[i]);
-
-/**
- * The control points of an easing that is a cubic Bézier (a named one included; linear is the
- * straight cubic-bezier(0, 0, 1, 1)), or null for steps() and linear() with stops.
- * @param {string} easing @returns {number[] | null}
- */
-export function bezierOf(easing) {
-  const name = easing.trim().toLowerCase();
-  if (name === 'linear') return [0, 0, 1, 1];
-  const text = name in NAMED_EASINGS ? NAMED_EASINGS[/** @type {keyof typeof NAMED_EASINGS} */ (name)] : name;
-  const m = /^cubic-bezier\(([^()]*)\)$/.exec(text);
-  if (!m) return null;
-  const v = m[1].split(',').map(Number);
-  return v.length === 4 && v.every(Number.isFinite) ? v : null;
-}
 
 /**
  * The easing as an SVG path in unit coordinates (y up is −y), sampled evenly in time.

@@ -8,6 +8,7 @@ import { pathToFileURL } from 'node:url';
 import { expect, test } from '@playwright/test';
 import { openApp, test as appTest } from './fixtures.js';
 import { exportCss } from '../../src/export/exportCss.js';
+import { exportSmil } from '../../src/export/exportSmil.js';
 import { exportWaapi } from '../../src/export/exportWaapi.js';
 import { createTiming } from '../../src/motion/createTiming.js';
 import { createPath } from '../../src/spline/index.js';
@@ -56,26 +57,49 @@ function appCar(doc, loop, t) {
   return { x: p.x, y: p.y, angle: p.angle + (back ? Math.PI : 0), T };
 }
 
-/** The follower's centre in stage px and its heading, with the page's animations at `ms`. */
+/** The follower's centre in world px and its heading, with the page's animations at `ms`. */
 async function follower(page, ms) {
   return page.evaluate((time) => {
-    for (const a of document.getAnimations()) a.currentTime = time;
-    const stage = /** @type {HTMLElement} */ (document.getElementById('stage')).getBoundingClientRect();
+    const svg = document.querySelector('svg#motion');
+    if (svg) /** @type {SVGSVGElement} */ (svg).setCurrentTime(time / 1000);
+    else for (const a of document.getAnimations()) a.currentTime = time;
+    // The world's origin on the page: the stage's corner, or the SVG's viewBox corner (1:1).
+    const stage = document.getElementById('stage');
+    const r0 = (stage ?? /** @type {Element} */ (svg)).getBoundingClientRect();
+    const vb = svg ? /** @type {SVGSVGElement} */ (svg).viewBox.baseVal : { x: 0, y: 0 };
     const at = (/** @type {string} */ id) => {
-      const r = /** @type {HTMLElement} */ (document.getElementById(id)).getBoundingClientRect();
-      return { x: (r.left + r.right) / 2 - stage.left, y: (r.top + r.bottom) / 2 - stage.top };
+      const r = /** @type {Element} */ (document.getElementById(id)).getBoundingClientRect();
+      return { x: (r.left + r.right) / 2 - r0.left + vb.x, y: (r.top + r.bottom) / 2 - r0.top + vb.y };
     };
-    const c = at('follower');
+    const c = at(svg ? 'probe-centre' : 'follower');
     const front = at('probe-front');
     const back = at('probe-back');
     return { x: c.x, y: c.y, angle: Math.atan2(front.y - back.y, front.x - back.x) };
   }, ms);
 }
 
-/** Opens an exported page, paused, with two probes in the follower to read its heading. */
+/** Opens an exported page, paused, with probes in the follower to read its centre and heading. */
 async function open(page, html) {
-  await page.setContent(html);
+  await page.setContent(html.startsWith('<svg') ? html.replace('<svg ', '<svg id="motion" ') : html);
   await page.evaluate(() => {
+    const svg = /** @type {SVGSVGElement | null} */ (document.querySelector('svg#motion'));
+    if (svg) {
+      svg.pauseAnimations();
+      // In the car's own group, which the turn rotates: centre, front and back.
+      const car = /** @type {Element} */ (document.getElementById('car'));
+      for (const [id, x] of /** @type {const} */ ([
+        ['probe-centre', 0],
+        ['probe-front', 10],
+        ['probe-back', -10],
+      ])) {
+        const c = document.createElementNS('http://www.w3.org/2000/svg', 'circle');
+        c.setAttribute('id', id);
+        c.setAttribute('cx', String(x));
+        c.setAttribute('r', '0.5');
+        car.append(c);
+      }
+      return;
+    }
     for (const a of document.getAnimations()) a.pause();
     const f = /** @type {HTMLElement} */ (document.getElementById('follower'));
     for (const [id, left] of [
@@ -92,7 +116,7 @@ async function open(page, html) {
 
 const turn = (a) => Math.abs(Math.atan2(Math.sin(a), Math.cos(a)));
 
-const EXPORTS = { css: exportCss, waapi: exportWaapi };
+const EXPORTS = { css: exportCss, waapi: exportWaapi, smil: exportSmil };
 for (const [format, exporter] of Object.entries(EXPORTS)) {
   for (const [shape, points] of [
     ['open', OPEN],
@@ -148,7 +172,7 @@ appTest(
         (e) => String(e.message),
       ),
     );
-    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, waapi, csv, json-frames, share');
+    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, waapi, svg-smil, csv, json-frames, share');
     const where = join(tmpdir(), `cps-motion-${process.pid}.html`);
     writeFileSync(where, file.text);
     await page.goto(pathToFileURL(where).href);

@@ -88,3 +88,25 @@ describe('exportWaapi', () => {
     expect(page).toMatch(/<script type="module">\nconst|<script type="module">\n\/\//);
   });
 });
+
+describe('exportSmil', () => {
+  it('plays by keyTimes: the easing as a keySpline, reversed for ping-pong’s way back, with the turn', async () => {
+    const { exportSmil } = await import('../../src/export/exportSmil.js');
+    const eased = exportSmil({ doc: doc({ kind: 'eased', duration: 2, easing: 'ease-in' }) }, { loop: 'pingpong' }).text;
+    expect(eased).toContain(
+      'dur="4s" begin="0s" repeatCount="indefinite" rotate="auto" calcMode="spline" keyTimes="0;0.5;1" keyPoints="0;1;0" keySplines="0.42 0 1 1;0 0 0.58 1"',
+    );
+    expect(eased).toContain('type="rotate" values="0;180" keyTimes="0;0.5" calcMode="discrete"');
+    expect(eased).toContain('<mpath href="#cps-road"/>');
+    expect(eased).not.toContain('paced');
+    // An overshoot cannot be a keySpline (its values must be in [0, 1]): linear stops instead.
+    const over = exportSmil({ doc: doc({ kind: 'eased', easing: 'cubic-bezier(0.3, 1.6, 0.6, 1)' }) }, { loop: 'once' }).text;
+    expect(over).toMatch(/fill="freeze" rotate="auto" calcMode="linear" keyTimes="0;[^"]+;1" keyPoints="0;[^"]+;1"/);
+    const keys = exportSmil({ doc: doc({ kind: 'keys' }) }, { loop: 'pingpong' }).text;
+    const times = /<animateMotion[^>]*keyTimes="([^"]+)"/.exec(keys)?.[1].split(';').map(Number) ?? [];
+    const points = /<animateMotion[^>]*keyPoints="([^"]+)"/.exec(keys)?.[1].split(';').map(Number) ?? [];
+    expect(times.length).toBe(points.length);
+    expect([times[0], times.at(-1), points[0], points.at(-1)]).toEqual([0, 1, 0, 0]);
+    expect(Math.max(...points)).toBe(1);
+  });
+});

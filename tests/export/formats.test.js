@@ -26,6 +26,7 @@ describe('EXPORT_FORMATS', () => {
       'export.png',
       'export.css',
       'export.waapi',
+      'export.smil',
       'export.csv',
       'export.frames',
       'import.json',

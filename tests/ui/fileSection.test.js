@@ -29,6 +29,7 @@ describe('fileSection', () => {
       'export.png',
       'export.css',
       'export.waapi',
+      'export.smil',
       'export.csv',
       'export.frames',
       'label:import-file',
