@@ -1,4 +1,5 @@
 import { exportCss } from './exportCss.js';
+import { codeCardinalSplineJs, codeD3, codeExport, codeThree } from './exportCode.js';
 import { exportCsv, exportJsonFrames } from './exportFrames.js';
 import { exportJson } from './exportJson.js';
 import { exportPng } from './exportPng.js';
@@ -33,8 +34,9 @@ import { importJson } from './importJson.js';
  * @property {string} key the button's `data-action`
  * @property {string} name the format's name for `cardinal.exportAs(name, options)`
  * @property {string} label the button's text: an i18n key (en and zh in src/ui/i18n.js)
- * @property {'download' | 'copyLink'} kind how the page hands the result over: a download, or the
- *   clipboard (shown in a field to copy by hand when the clipboard refuses)
+ * @property {'download' | 'copyLink' | 'code'} kind how the page hands the result over: a download,
+ *   or the clipboard (shown in a field to copy by hand when the clipboard refuses); 'code' is
+ *   code for another library, which only cardinal.exportAs gives (no button)
  * @property {(context: ExportContext, options?: Record<string, unknown>) => ExportFile | Promise<ExportFile | null>} run
  *   pure: no DOM; options are the format's own (a motion export's page, selector, loop, size)
  */
@@ -95,6 +97,16 @@ export const EXPORT_FORMATS = Object.freeze([
   // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
   { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },
   { key: 'export.frames', name: 'json-frames', label: 'export.frames', kind: 'download', run: exportJsonFrames },
+  // The curve as code for other libraries, the tension translated (a comment says if it is exact).
+  { key: 'code.d3', name: 'd3', label: 'code.d3', kind: 'code', run: codeExport(codeD3, 'cardinal-path.d3.js') },
+  { key: 'code.three', name: 'three', label: 'code.three', kind: 'code', run: codeExport(codeThree, 'cardinal-path.three.js') },
+  {
+    key: 'code.cardinal-spline-js',
+    name: 'cardinal-spline-js',
+    label: 'code.cardinalSplineJs',
+    kind: 'code',
+    run: codeExport(codeCardinalSplineJs, 'cardinal-path.cardinal-spline.js'),
+  },
   {
     key: 'import.json',
     label: 'import.json',

@@ -31,6 +31,7 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
   /** @type {Record<import('../export/formats.js').ExportRow['kind'], (file: ExportFile) => void>} */
   const deliver = {
     download: (file) => download(page, file),
+    code: (file) => download(page, file),
     copyLink: (file) => copyLink(win, file.text ?? '', { notify, t, showByHand }),
   };
   return {

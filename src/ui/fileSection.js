@@ -15,7 +15,8 @@ import { h } from './dom.js';
  */
 export function fileSection(t, on, button, number) {
   const { exportAs, importFile } = on;
-  const controls = EXPORT_FORMATS.flatMap((row) =>
+  // Code for other libraries is for scripts (cardinal.exportAs) and the export dialog to come.
+  const controls = EXPORT_FORMATS.filter((row) => row.kind !== 'code').flatMap((row) =>
     row.kind === 'import'
       ? filePicker(t, row, (file) => importFile(file, row.key))
       : [button(row.key, () => exportAs(row.key), { text: t(row.label) })],

@@ -172,7 +172,9 @@ appTest(
         (e) => String(e.message),
       ),
     );
-    expect(refused).toBe('there is no export gif: use one of json, svg, png, css, waapi, svg-smil, csv, json-frames, share');
+    expect(refused).toBe(
+      'there is no export gif: use one of json, svg, png, css, waapi, svg-smil, csv, json-frames, d3, three, cardinal-spline-js, share',
+    );
     const where = join(tmpdir(), `cps-motion-${process.pid}.html`);
     writeFileSync(where, file.text);
     await page.goto(pathToFileURL(where).href);

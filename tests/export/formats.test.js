@@ -29,6 +29,9 @@ describe('EXPORT_FORMATS', () => {
       'export.smil',
       'export.csv',
       'export.frames',
+      'code.d3',
+      'code.three',
+      'code.cardinal-spline-js',
       'import.json',
       'share',
     ]);
@@ -42,7 +45,7 @@ describe('EXPORT_FORMATS', () => {
   it.each(EXPORT_FORMATS.filter((r) => r.kind !== 'import').map((r) => [r.key, r]))(
     '%s makes a file with a type and contents from the context alone',
     async (_, row) => {
-      expect(['download', 'copyLink']).toContain(row.kind);
+      expect(['download', 'copyLink', 'code']).toContain(row.kind);
       const file = await /** @type {import('../../src/export/formats.js').ExportRow} */ (row).run(context);
       expect(file?.mime).toMatch(/^[a-z]+\/[a-z+.-]+$/);
       expect(typeof file?.text === 'string' || file?.bytes instanceof Blob).toBe(true);

@@ -35,7 +35,9 @@ describe('fileSection', () => {
       'label:import-file',
       'share',
     ]);
-    expect(controls.map((el) => el.textContent)).toEqual(EXPORT_FORMATS.map((r) => `«${r.label}»`));
+    expect(controls.map((el) => el.textContent)).toEqual(
+      EXPORT_FORMATS.filter((r) => r.kind !== 'code').map((r) => `«${r.label}»`),
+    );
   });
 
   it('calls exportAs with the row key of the button clicked', () => {
