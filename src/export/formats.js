@@ -1,6 +1,7 @@
 import { exportCss } from './exportCss.js';
 import { codeCardinalSplineJs, codeD3, codeExport, codeThree } from './exportCode.js';
 import { exportCsv, exportJsonFrames } from './exportFrames.js';
+import { exportGsap } from './exportGsap.js';
 import { exportJson } from './exportJson.js';
 import { exportPng } from './exportPng.js';
 import { exportShareLink } from './exportShareLink.js';
@@ -93,6 +94,15 @@ export const EXPORT_FORMATS = Object.freeze([
     kind: 'download',
     run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
       exportSmil(context, { loop: context.car.loop, size: context.car.size, ...options }),
+  },
+  {
+    // GSAP's MotionPathPlugin and CustomEase; the page loads GSAP from an address at its top.
+    key: 'export.gsap',
+    name: 'gsap',
+    label: 'export.gsap',
+    kind: 'download',
+    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
+      exportGsap(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
   },
   // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
   { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },

@@ -27,6 +27,7 @@ describe('EXPORT_FORMATS', () => {
       'export.css',
       'export.waapi',
       'export.smil',
+      'export.gsap',
       'export.csv',
       'export.frames',
       'code.d3',

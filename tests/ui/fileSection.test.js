@@ -30,6 +30,7 @@ describe('fileSection', () => {
       'export.css',
       'export.waapi',
       'export.smil',
+      'export.gsap',
       'export.csv',
       'export.frames',
       'label:import-file',
