@@ -24,7 +24,8 @@ test('the canvas names the number of points and the settings', async ({ page }) 
 test('every control is reachable from the keyboard, with a visible focus', async ({ page }) => {
   await openApp(page);
   const seen = new Set();
-  for (let i = 0; i < 60; i++) {
+  // Enough presses for every control of the open sections (the File section has grown).
+  for (let i = 0; i < 100; i++) {
     await page.keyboard.press('Tab');
     const info = await page.evaluate(() => {
       const el = /** @type {HTMLElement} */ (document.activeElement);
@@ -49,6 +50,7 @@ test('every control is reachable from the keyboard, with a visible focus', async
     'car-progress',
     'clear',
     'export.json',
+    'export.css',
     'share',
   ])
     expect(seen, id).toContain(id);
