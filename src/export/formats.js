@@ -1,6 +1,7 @@
 import { exportCss } from './exportCss.js';
 import { codeCardinalSplineJs, codeD3, codeExport, codeThree } from './exportCode.js';
 import { exportCsv, exportJsonFrames } from './exportFrames.js';
+import { exportAnime } from './exportAnime.js';
 import { exportGsap } from './exportGsap.js';
 import { exportJson } from './exportJson.js';
 import { exportPng } from './exportPng.js';
@@ -103,6 +104,15 @@ export const EXPORT_FORMATS = Object.freeze([
     kind: 'download',
     run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
       exportGsap(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+  },
+  {
+    // anime.js v4's svg.createMotionPath; the page loads anime.js from an address at its top.
+    key: 'export.anime',
+    name: 'anime',
+    label: 'export.anime',
+    kind: 'download',
+    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
+      exportAnime(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
   },
   // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
   { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },

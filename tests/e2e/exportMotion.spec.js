@@ -8,6 +8,7 @@ import { pathToFileURL } from 'node:url';
 import { expect, test } from '@playwright/test';
 import { openApp, test as appTest } from './fixtures.js';
 import { exportCss } from '../../src/export/exportCss.js';
+import { exportAnime } from '../../src/export/exportAnime.js';
 import { exportGsap } from '../../src/export/exportGsap.js';
 import { exportSmil } from '../../src/export/exportSmil.js';
 import { exportWaapi } from '../../src/export/exportWaapi.js';
@@ -63,7 +64,9 @@ async function follower(page, ms) {
   return page.evaluate((time) => {
     const svg = document.querySelector('svg#motion');
     const timeline = /** @type {any} */ (window).cpsTimeline;
+    const animations = /** @type {any} */ (window).cpsAnimations;
     if (timeline) timeline.seek(time / 1000);
+    else if (animations) for (const a of animations) a.seek(time);
     else if (svg) /** @type {SVGSVGElement} */ (svg).setCurrentTime(time / 1000);
     else for (const a of document.getAnimations()) a.currentTime = time;
     // The world's origin on the page: the stage's corner, or the SVG's viewBox corner (1:1).
@@ -84,11 +87,13 @@ async function follower(page, ms) {
 /** Opens an exported page, paused, with probes in the follower to read its centre and heading. */
 async function open(page, html) {
   // GSAP from node_modules, never from the network: the page's library address is served locally.
-  await page.route('https://cdn.jsdelivr.net/**', (route) =>
-    route.fulfill({
-      path: join(process.cwd(), 'node_modules/gsap/dist', new URL(route.request().url()).pathname.split('/').pop() ?? ''),
-    }),
-  );
+  await page.route('https://cdn.jsdelivr.net/**', (route) => {
+    const url = route.request().url();
+    const file = url.includes('animejs')
+      ? 'node_modules/animejs/dist/bundles/anime.umd.min.js'
+      : join('node_modules/gsap/dist', new URL(url).pathname.split('/').pop() ?? '');
+    return route.fulfill({ path: join(process.cwd(), file) });
+  });
   await page.setContent(html.startsWith('<svg') ? html.replace('<svg ', '<svg id="motion" ') : html);
   await page.evaluate(() => {
     const svg = /** @type {SVGSVGElement | null} */ (document.querySelector('svg#motion'));
@@ -110,8 +115,10 @@ async function open(page, html) {
       return;
     }
     /** @type {any} */ (window).cpsTimeline?.pause();
+    for (const a of /** @type {any} */ (window).cpsAnimations ?? []) a.pause();
     for (const a of document.getAnimations()) a.pause();
-    const f = /** @type {HTMLElement} */ (document.getElementById('follower'));
+    // In the car itself where it turns apart from the follower (anime.js), else the follower.
+    const f = /** @type {HTMLElement} */ (document.getElementById('car') ?? document.getElementById('follower'));
     for (const [id, left] of [
       ['probe-front', '100%'],
       ['probe-back', '0%'],
@@ -126,7 +133,7 @@ async function open(page, html) {
 
 const turn = (a) => Math.abs(Math.atan2(Math.sin(a), Math.cos(a)));
 
-const EXPORTS = { css: exportCss, waapi: exportWaapi, smil: exportSmil, gsap: exportGsap };
+const EXPORTS = { css: exportCss, waapi: exportWaapi, smil: exportSmil, gsap: exportGsap, anime: exportAnime };
 for (const [format, exporter] of Object.entries(EXPORTS)) {
   for (const [shape, points] of [
     ['open', OPEN],
@@ -183,7 +190,7 @@ appTest(
       ),
     );
     expect(refused).toBe(
-      'there is no export gif: use one of json, svg, png, css, waapi, svg-smil, gsap, csv, json-frames, d3, three, cardinal-spline-js, share',
+      'there is no export gif: use one of json, svg, png, css, waapi, svg-smil, gsap, anime, csv, json-frames, d3, three, cardinal-spline-js, share',
     );
     const where = join(tmpdir(), `cps-motion-${process.pid}.html`);
     writeFileSync(where, file.text);

@@ -28,6 +28,7 @@ describe('EXPORT_FORMATS', () => {
       'export.waapi',
       'export.smil',
       'export.gsap',
+      'export.anime',
       'export.csv',
       'export.frames',
       'code.d3',

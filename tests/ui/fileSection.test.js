@@ -31,6 +31,7 @@ describe('fileSection', () => {
       'export.waapi',
       'export.smil',
       'export.gsap',
+      'export.anime',
       'export.csv',
       'export.frames',
       'label:import-file',
