@@ -4,7 +4,7 @@ import { progressStops } from '../motion/progressStops.js';
 import { createPath } from '../spline/index.js';
 import { timingProfile } from '../state/timingSettings.js';
 import { motionPage } from './exportCss.js';
-import { motionPlan, num } from './motionPlan.js';
+import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
 /** Where an exported page loads anime.js from: written at the top of the page, for the user to change. */
 export const ANIME_URL = 'https://cdn.jsdelivr.net/npm/animejs@4.5.0/dist/bundles/anime.umd.min.js';
@@ -20,6 +20,7 @@ export const ANIME_URL = 'https://cdn.jsdelivr.net/npm/animejs@4.5.0/dist/bundle
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportAnime({ doc }, options = {}) {
+  checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   const size = options.size ?? 48;
   const target = options.page ? '#follower' : (options.selector ?? '.car');

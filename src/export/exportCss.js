@@ -1,7 +1,7 @@
 import { UserError, valueOf } from '../state/userError.js';
 import { pointBounds } from '../view/camera.js';
 import { carMarkup } from './carMarkup.js';
-import { motionPlan, num } from './motionPlan.js';
+import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
 /**
  * @typedef {object} MotionOptions what an animation export is asked for
@@ -22,6 +22,7 @@ import { motionPlan, num } from './motionPlan.js';
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportCss({ doc }, options = {}) {
+  checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   if (!options.page) {
     const selector = checkSelector(options.selector ?? '.car');

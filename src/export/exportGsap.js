@@ -4,7 +4,7 @@ import { progressStops } from '../motion/progressStops.js';
 import { createPath } from '../spline/index.js';
 import { timingProfile } from '../state/timingSettings.js';
 import { motionPage } from './exportCss.js';
-import { motionPlan, num } from './motionPlan.js';
+import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
 /** Where an exported page loads GSAP from: written at the top of the page, for the user to change. */
 export const GSAP_URL = 'https://cdn.jsdelivr.net/npm/gsap@3.15.1/dist';
@@ -20,6 +20,7 @@ export const GSAP_URL = 'https://cdn.jsdelivr.net/npm/gsap@3.15.1/dist';
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportGsap({ doc }, options = {}) {
+  checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   const script = gsapScript(
     doc,

@@ -5,7 +5,7 @@ import { createPath } from '../spline/index.js';
 import { timingProfile } from '../state/timingSettings.js';
 import { pointBounds } from '../view/camera.js';
 import { carMarkup } from './carMarkup.js';
-import { motionPlan, num } from './motionPlan.js';
+import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
 /**
  * The car's motion as an SVG file that plays by itself (SMIL): `<animateMotion>` along the path
@@ -19,6 +19,7 @@ import { motionPlan, num } from './motionPlan.js';
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportSmil({ doc }, options = {}) {
+  checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   const size = options.size ?? 48;
   const b = pointBounds(doc.points) ?? { minX: 0, minY: 0, maxX: 0, maxY: 0 };

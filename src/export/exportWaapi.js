@@ -1,6 +1,6 @@
 import { UserError, valueOf } from '../state/userError.js';
 import { motionPage } from './exportCss.js';
-import { motionPlan, num } from './motionPlan.js';
+import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
 /**
  * The car's motion as Web Animations: a script that puts the element on the exact Bézier path
@@ -12,6 +12,7 @@ import { motionPlan, num } from './motionPlan.js';
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportWaapi({ doc }, options = {}) {
+  checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   if (!options.page) {
     const selector = checkSelector(options.selector ?? '.car');

@@ -3,6 +3,7 @@ import { parseEasing } from '../motion/easing.js';
 import { progressStops } from '../motion/progressStops.js';
 import { createPath, splineToSvgPath } from '../spline/index.js';
 import { timingProfile } from '../state/timingSettings.js';
+import { show, UserError, valueOf } from '../state/userError.js';
 
 /**
  * What every animation export says about the car's motion, worked out once from the work: the
@@ -22,7 +23,7 @@ export function motionPlan(doc, options = {}) {
   const path = createPath(doc.points, doc);
   const timing = createTiming(path, timingProfile(doc.timing, doc.points));
   const d = splineToSvgPath(doc.points, doc);
-  const loop = options.loop ?? 'loop';
+  const loop = checkLoop(options.loop ?? 'loop');
   const base = { d, closed: path.spline.closed, length: path.length, duration: timing.duration, loop, stops: 0 };
   if (!(timing.duration > 0) || !(path.length > 0)) return { ...base, duration: 0, easing: 'linear' };
   const { kind } = doc.timing;
@@ -37,4 +38,49 @@ export function motionPlan(doc, options = {}) {
 export function num(v) {
   const r = Number(v.toPrecision(9));
   return Object.is(r, -0) ? '0' : String(r);
+}
+
+const LOOPS = Object.freeze(['once', 'loop', 'pingpong']);
+
+/** @param {unknown} loop @returns {'once' | 'loop' | 'pingpong'} */
+function checkLoop(loop) {
+  if (!LOOPS.includes(/** @type {string} */ (loop))) {
+    throw new UserError(
+      'option.notOneOf',
+      { name: 'loop', values: LOOPS.join('|'), got: valueOf(loop) },
+      `loop must be "once", "loop" or "pingpong", got ${show(loop)}`,
+    );
+  }
+  return /** @type {'once' | 'loop' | 'pingpong'} */ (loop);
+}
+
+/**
+ * Checks what an animation export is given beyond the work (from cardinal.exportAs): the car's
+ * length, a library's address, a selector. Each goes into markup or code, so anything that could
+ * leave its place there is refused, naming it.
+ * @param {{ size?: unknown, url?: unknown, selector?: unknown }} options
+ * @returns {{ size: number }}
+ * @throws {UserError}
+ */
+export function checkMotionOptions(options) {
+  const size = options.size ?? 48;
+  if (typeof size !== 'number' || !Number.isFinite(size) || size < 4 || size > 1000) {
+    throw new UserError(
+      'number.outOfRange',
+      { name: 'size', min: 4, max: 1000, value: valueOf(size) },
+      `size must be a number in [4, 1000], got ${show(size)}`,
+    );
+  }
+  const { url, selector } = options;
+  if (url !== undefined && (typeof url !== 'string' || !/^(https?:\/\/|\.{0,2}\/)[^\s"'<>`\\]*$/.test(url))) {
+    throw new UserError('export.badUrl', { got: valueOf(url) }, `url must be an http(s) or relative address, got ${show(url)}`);
+  }
+  if (selector !== undefined && (typeof selector !== 'string' || selector.trim() === '' || /[{}<>;'"\\`\n\r]/.test(selector))) {
+    throw new UserError(
+      'export.badSelector',
+      { got: valueOf(selector) },
+      `selector must be a CSS selector, got ${show(selector)}`,
+    );
+  }
+  return { size };
 }

@@ -110,3 +110,31 @@ describe('exportSmil', () => {
     expect(Math.max(...points)).toBe(1);
   });
 });
+
+describe('what the motion exports are given beyond the work', () => {
+  it.each([
+    ['css', { loop: '</style><script>alert(1)</script>' }, 'loop must be "once", "loop" or "pingpong"'],
+    ['smil', { size: '48"/><script>' }, 'size must be a number in [4, 1000]'],
+    ['gsap', { page: true, url: 'x"></script><script>alert(1)</script>' }, 'url must be an http(s) or relative address'],
+    ['anime', { page: true, url: 'javascript:alert(1)' }, 'url must be an http(s) or relative address'],
+    ['waapi', { selector: "a'); alert(1); ('" }, 'selector must be a CSS selector'],
+    ['gsap', { selector: '.car\nalert(1)' }, 'selector must be a CSS selector'],
+  ])('%s refuses %j, naming it, before writing anything', async (format, options, message) => {
+    const modules = {
+      css: () => import('../../src/export/exportCss.js').then((m) => m.exportCss),
+      smil: () => import('../../src/export/exportSmil.js').then((m) => m.exportSmil),
+      gsap: () => import('../../src/export/exportGsap.js').then((m) => m.exportGsap),
+      anime: () => import('../../src/export/exportAnime.js').then((m) => m.exportAnime),
+      waapi: () => import('../../src/export/exportWaapi.js').then((m) => m.exportWaapi),
+    };
+    const exporter = await modules[format]();
+    expect(() => exporter({ doc: doc() }, options)).toThrow(message);
+  });
+
+  it('takes a library address that is http(s) or relative', async () => {
+    const { exportGsap } = await import('../../src/export/exportGsap.js');
+    expect(exportGsap({ doc: doc() }, { page: true, url: './vendor/gsap' }).text).toContain(
+      '<script src="./vendor/gsap/gsap.min.js">',
+    );
+  });
+});
