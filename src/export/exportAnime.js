@@ -1,8 +1,3 @@
-import { bezierOf } from '../motion/easing.js';
-import { createTiming } from '../motion/createTiming.js';
-import { progressStops } from '../motion/progressStops.js';
-import { createPath } from '../spline/index.js';
-import { timingProfile } from '../state/timingSettings.js';
 import { motionPage } from './exportCss.js';
 import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
@@ -65,13 +60,9 @@ function animeScript(doc, plan, target, road) {
 /** anime.js's ease for the timing. @param {import('../state/document.js').Doc} doc @param {ReturnType<typeof motionPlan>} plan */
 function ease(doc, plan) {
   if (doc.timing.kind === 'constant') return "'linear'";
-  const bezier = doc.timing.kind === 'eased' ? bezierOf(doc.timing.easing) : null;
+  const { bezier } = plan;
   if (bezier) return `anime.cubicBezier(${bezier.map(num).join(', ')})`;
-  const path = createPath(doc.points, doc);
-  const { t, d } =
-    plan.duration > 0
-      ? progressStops(createTiming(path, timingProfile(doc.timing, doc.points)), path.length, 0.25)
-      : { t: [0, 1], d: [0, 1] };
+  const { t, d } = plan.progress();
   const middle = Array.from(t, (x, i) => `'${num(d[i])} ${num(100 * x)}%'`).slice(1, -1);
   return `anime.linear(${[num(d[0]), ...middle, num(d[d.length - 1])].join(', ')})`;
 }

@@ -1,8 +1,3 @@
-import { bezierOf } from '../motion/easing.js';
-import { createTiming } from '../motion/createTiming.js';
-import { progressStops } from '../motion/progressStops.js';
-import { createPath } from '../spline/index.js';
-import { timingProfile } from '../state/timingSettings.js';
 import { motionPage } from './exportCss.js';
 import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
@@ -75,17 +70,13 @@ function gsapScript(doc, plan, target, road) {
  * @returns {[string, string]}
  */
 function easePaths(doc, plan) {
-  const bezier = doc.timing.kind === 'constant' ? [0, 0, 1, 1] : doc.timing.kind === 'eased' ? bezierOf(doc.timing.easing) : null;
+  const { bezier } = plan;
   if (bezier) {
     const [x1, y1, x2, y2] = bezier.map(num);
     const [r1, s1, r2, s2] = [1 - bezier[2], 1 - bezier[3], 1 - bezier[0], 1 - bezier[1]].map(num);
     return [`M0,0 C${x1},${y1} ${x2},${y2} 1,1`, `M0,0 C${r1},${s1} ${r2},${s2} 1,1`];
   }
-  const path = createPath(doc.points, doc);
-  const { t, d } =
-    plan.duration > 0
-      ? progressStops(createTiming(path, timingProfile(doc.timing, doc.points)), path.length, 0.25)
-      : { t: [0, 1], d: [0, 1] };
+  const { t, d } = plan.progress();
   const out = Array.from(t, (x, i) => `${i === 0 ? 'M' : 'L'}${num(x)},${num(d[i])}`).join(' ');
   const back = Array.from(t, (_, i) => t.length - 1 - i)
     .map((j, i) => `${i === 0 ? 'M' : 'L'}${num(1 - t[j])},${num(1 - d[j])}`)

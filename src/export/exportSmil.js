@@ -1,8 +1,3 @@
-import { bezierOf } from '../motion/easing.js';
-import { createTiming } from '../motion/createTiming.js';
-import { progressStops } from '../motion/progressStops.js';
-import { createPath } from '../spline/index.js';
-import { timingProfile } from '../state/timingSettings.js';
 import { pointBounds } from '../view/camera.js';
 import { carMarkup } from './carMarkup.js';
 import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
@@ -61,7 +56,7 @@ function animation(doc, plan) {
  * @param {import('../state/document.js').Doc} doc @param {ReturnType<typeof motionPlan>} plan
  */
 function keyFrames(doc, plan) {
-  const bezier = doc.timing.kind === 'constant' ? [0, 0, 1, 1] : doc.timing.kind === 'eased' ? bezierOf(doc.timing.easing) : null;
+  const { bezier } = plan;
   const pingpong = plan.loop === 'pingpong';
   if (bezier && bezier.every((v) => v >= 0 && v <= 1)) {
     const [x1, y1, x2, y2] = bezier;
@@ -71,8 +66,7 @@ function keyFrames(doc, plan) {
       ? { calcMode: 'spline', times: '0;0.5;1', points: '0;1;0', splines: `${out};${back}` }
       : { calcMode: 'spline', times: '0;1', points: '0;1', splines: out };
   }
-  const path = createPath(doc.points, doc);
-  const { t, d } = progressStops(createTiming(path, timingProfile(doc.timing, doc.points)), path.length, 0.25);
+  const { t, d } = plan.progress();
   let times = Array.from(t);
   let points = Array.from(d);
   if (pingpong) {

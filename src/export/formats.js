@@ -57,6 +57,16 @@ import { importJson } from './importJson.js';
 /** @typedef {ExportRow | ImportRow} FormatRow */
 
 /**
+ * A motion export's run: as a page by default (a format may ignore it), playing what the car does
+ * at the end at its length, unless the options say otherwise.
+ * @param {(work: ExportContext, options: Record<string, unknown>) => ExportFile} exporter
+ */
+const motion =
+  (exporter) =>
+  (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
+    exporter(context, { page: true, loop: context.car.loop, size: context.car.size, ...options });
+
+/**
  * Every way work leaves or enters the page through a file or a link, in the File section's
  * order: one row per format, and the section's buttons are built from these rows. Import is a
  * row too (its control is a file picker, and a file dropped on the canvas goes to the first
@@ -75,8 +85,7 @@ export const EXPORT_FORMATS = Object.freeze([
     name: 'css',
     label: 'export.css',
     kind: 'download',
-    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
-      exportCss(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+    run: motion(exportCss),
   },
   {
     // The same motion through element.animate() (a script), for projects that drive it from code.
@@ -84,8 +93,7 @@ export const EXPORT_FORMATS = Object.freeze([
     name: 'waapi',
     label: 'export.waapi',
     kind: 'download',
-    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
-      exportWaapi(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+    run: motion(exportWaapi),
   },
   {
     // An SVG that plays the motion by itself (SMIL animateMotion), in any browser or viewer.
@@ -93,8 +101,7 @@ export const EXPORT_FORMATS = Object.freeze([
     name: 'svg-smil',
     label: 'export.smil',
     kind: 'download',
-    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
-      exportSmil(context, { loop: context.car.loop, size: context.car.size, ...options }),
+    run: motion(exportSmil),
   },
   {
     // GSAP's MotionPathPlugin and CustomEase; the page loads GSAP from an address at its top.
@@ -102,8 +109,7 @@ export const EXPORT_FORMATS = Object.freeze([
     name: 'gsap',
     label: 'export.gsap',
     kind: 'download',
-    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
-      exportGsap(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+    run: motion(exportGsap),
   },
   {
     // anime.js v4's svg.createMotionPath; the page loads anime.js from an address at its top.
@@ -111,8 +117,7 @@ export const EXPORT_FORMATS = Object.freeze([
     name: 'anime',
     label: 'export.anime',
     kind: 'download',
-    run: (/** @type {ExportContext} */ context, /** @type {Record<string, unknown>} */ options = {}) =>
-      exportAnime(context, { page: true, loop: context.car.loop, size: context.car.size, ...options }),
+    run: motion(exportAnime),
   },
   // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
   { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },

@@ -1,5 +1,5 @@
 import { createTiming } from '../motion/createTiming.js';
-import { parseEasing } from '../motion/easing.js';
+import { bezierOf, parseEasing } from '../motion/easing.js';
 import { progressStops } from '../motion/progressStops.js';
 import { createPath, splineToSvgPath } from '../spline/index.js';
 import { timingProfile } from '../state/timingSettings.js';
@@ -16,20 +16,39 @@ import { show, UserError, valueOf } from '../state/userError.js';
  *   progress may stray from the timing (0.25 by default: half of what the exports promise, the
  *   rest for the browser's own measure of the path)
  * @returns {{ d: string, closed: boolean, length: number, duration: number, easing: string,
- *   loop: 'once' | 'loop' | 'pingpong', stops: number }}
- *   duration s (0: nothing moves); easing a CSS <easing-function>; stops: how many linear() has
+ *   loop: 'once' | 'loop' | 'pingpong', stops: number, bezier: number[] | null,
+ *   progress: () => { t: ArrayLike<number>, d: ArrayLike<number> } }}
+ *   duration s (0: nothing moves); easing a CSS <easing-function>; stops: how many linear() has;
+ *   bezier: the timing's cubic Bézier (x1, y1, x2, y2) when it is one (constant: the straight one);
+ *   progress: the piecewise-linear progress within the tolerance, for formats that cannot say the
+ *   Bézier (made when first asked for, once)
  */
 export function motionPlan(doc, options = {}) {
   const path = createPath(doc.points, doc);
   const timing = createTiming(path, timingProfile(doc.timing, doc.points));
   const d = splineToSvgPath(doc.points, doc);
   const loop = checkLoop(options.loop ?? 'loop');
-  const base = { d, closed: path.spline.closed, length: path.length, duration: timing.duration, loop, stops: 0 };
-  if (!(timing.duration > 0) || !(path.length > 0)) return { ...base, duration: 0, easing: 'linear' };
+  const moves = timing.duration > 0 && path.length > 0;
+  /** @type {{ t: ArrayLike<number>, d: ArrayLike<number> } | null} */
+  let made = null;
+  const progress = () =>
+    (made ??= moves ? progressStops(timing, path.length, options.tolerance ?? 0.25) : { t: [0, 1], d: [0, 1] });
   const { kind } = doc.timing;
+  const bezier = kind === 'constant' ? [0, 0, 1, 1] : kind === 'eased' ? bezierOf(doc.timing.easing) : null;
+  const base = {
+    d,
+    closed: path.spline.closed,
+    length: path.length,
+    duration: timing.duration,
+    loop,
+    stops: 0,
+    bezier,
+    progress,
+  };
+  if (!moves) return { ...base, duration: 0, easing: 'linear' };
   if (kind === 'constant') return { ...base, easing: 'linear' };
   if (kind === 'eased') return { ...base, easing: parseEasing(doc.timing.easing).text };
-  const { t, d: ds } = progressStops(timing, path.length, options.tolerance ?? 0.25);
+  const { t, d: ds } = progress();
   const stops = Array.from(t, (x, i) => `${num(ds[i])} ${num(100 * x)}%`);
   return { ...base, easing: `linear(${stops.join(', ')})`, stops: t.length };
 }
