@@ -39,7 +39,7 @@ export function motionFrames(doc, options = {}) {
     const distance = path.length > 0 ? Math.min(path.length, Math.max(0, timing.distanceAt(tau))) : 0;
     path.pointAt(distance, p);
     const angle = ((p.angle + (back ? Math.PI : 0)) * 180) / Math.PI;
-    const speed = path.length > 0 ? Math.abs(timing.speedAt(distance)) : 0;
+    const speed = path.length > 0 ? Math.abs(timing.velocityAt(tau)) : 0;
     frames.push({ t, distance, x: p.x, y: p.y, angle_deg: ((angle + 540) % 360) - 180, speed });
   }
   return frames;
@@ -57,12 +57,16 @@ export function exportCsv({ doc, car }, options = {}) {
 }
 
 /**
- * The frames as JSON: `{ fps, duration, frames: [{ t, distance, x, y, angle_deg, speed }] }`.
+ * The frames as JSON: `{ fps, duration, frames: [{ t, distance, x, y, angle_deg, speed }] }`,
+ * duration: one pass, s (ping-pong's frames run over two).
  * @param {{ doc: import('../state/document.js').Doc, car?: { loop: 'once' | 'loop' | 'pingpong' } }} work
  * @param {{ fps?: number, loop?: 'once' | 'loop' | 'pingpong' }} [options]
  */
 export function exportJsonFrames({ doc, car }, options = {}) {
   const fps = options.fps ?? 60;
   const frames = motionFrames(doc, { loop: car?.loop, ...options });
-  return { filename: 'cardinal-path.frames.json', mime: 'application/json', text: JSON.stringify({ fps, frames }, null, 1) };
+  const path = createPath(doc.points, doc);
+  const { duration } = createTiming(path, timingProfile(doc.timing, doc.points));
+  const text = JSON.stringify({ fps, duration, frames }, null, 1);
+  return { filename: 'cardinal-path.frames.json', mime: 'application/json', text };
 }

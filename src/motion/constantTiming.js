@@ -10,6 +10,7 @@ export function constantTiming(length, { speed }) {
     distanceAt: (t) => Math.min(length, Math.max(0, speed * t)),
     timeAt: (d) => Math.min(length, Math.max(0, d)) / speed,
     speedAt: () => (length > 0 ? speed : 0),
+    velocityAt: (t) => (length > 0 && t >= 0 && t <= length / speed ? speed : 0),
   };
 }
 
@@ -19,3 +20,11 @@ export function positive(v, name) {
   if (!(v > 0)) throw new RangeError(`${name} must be > 0, got ${v}`);
   return v;
 }
+
+/**
+ * The velocity of a timing whose distance only grows (all but an overshooting easing): the
+ * speed at the distance reached then, 0 outside the pass.
+ * @param {Pick<import('./createTiming.js').Timing, 'duration' | 'distanceAt' | 'speedAt'>} timing
+ * @returns {(t: number) => number} px/s at t s
+ */
+export const forwardVelocity = (timing) => (t) => (t < 0 || t > timing.duration ? 0 : timing.speedAt(timing.distanceAt(t)));

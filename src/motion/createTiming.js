@@ -9,6 +9,9 @@ import { limitsTiming } from './limitsTiming.js';
  * @property {(t: number) => number} distanceAt px from the start at t s into the pass (t clamped to [0, duration])
  * @property {(distance: number) => number} timeAt s at which the pass first reaches a distance (px, clamped)
  * @property {(distance: number) => number} speedAt px/s at a distance
+ * @property {(t: number) => number} velocityAt px/s at t s into the pass, signed (< 0 while an
+ *   overshooting easing comes back; 0 outside [0, duration]): what a frame's speed is, which
+ *   speedAt cannot say where a distance is passed twice
  * @property {(distance: number) => string} [limitAt] which limit holds the speed there ('limits' only)
  */
 

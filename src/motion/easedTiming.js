@@ -16,7 +16,7 @@ export function easedTiming(length, { duration, easing }) {
   positive(duration, 'duration');
   const e = parseEasing(easing);
   // A path of no length takes no time, whatever the duration set.
-  if (!(length > 0)) return { duration: 0, distanceAt: () => 0, timeAt: () => 0, speedAt: () => 0 };
+  if (!(length > 0)) return { duration: 0, distanceAt: () => 0, timeAt: () => 0, speedAt: () => 0, velocityAt: () => 0 };
   const distanceAt = (/** @type {number} */ t) => length * e.at(Math.min(1, Math.max(0, t / duration)));
   /** @param {number} d */
   const timeAt = (d) => {
@@ -46,5 +46,11 @@ export function easedTiming(length, { duration, easing }) {
     distanceAt,
     timeAt,
     speedAt: (d) => (length > 0 ? (length / duration) * e.slope(timeAt(d) / duration) : 0),
+    // Signed: an overshoot comes back. Past an end the car waits there, so it does not move.
+    velocityAt(t) {
+      const d = distanceAt(t);
+      if (t < 0 || t > duration || d < 0 || d > length) return 0;
+      return (length / duration) * e.slope(t / duration);
+    },
   };
 }

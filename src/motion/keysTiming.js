@@ -1,4 +1,4 @@
-import { positive } from './constantTiming.js';
+import { forwardVelocity, positive } from './constantTiming.js';
 import { createCursor } from './cursor.js';
 
 /**
@@ -33,7 +33,8 @@ export function keysTiming(path, { speeds }) {
   const byDistance = createCursor(d);
   const slope = (/** @type {number} */ i) => (d[i + 1] > d[i] ? (v[i + 1] - v[i]) / (d[i + 1] - d[i]) : 0);
   const clampD = (/** @type {number} */ x) => Math.min(path.length, Math.max(0, x));
-  return {
+  /** @type {Omit<import('./createTiming.js').Timing, 'velocityAt'>} */
+  const timing = {
     duration: t[m],
     distanceAt(time) {
       const tt = Math.min(t[m], Math.max(0, time));
@@ -51,6 +52,7 @@ export function keysTiming(path, { speeds }) {
       return v[i] + slope(i) * (s - d[i]);
     },
   };
+  return { ...timing, velocityAt: forwardVelocity(timing) };
 }
 
 /**
@@ -92,5 +94,5 @@ function timeIn(s, a, b, delta) {
 
 /** A path of no length: no time, no distance, the car stays. @param {number} speed */
 function stopped(speed) {
-  return { duration: 0, distanceAt: () => 0, timeAt: () => 0, speedAt: () => speed };
+  return { duration: 0, distanceAt: () => 0, timeAt: () => 0, speedAt: () => speed, velocityAt: () => 0 };
 }

@@ -1,7 +1,7 @@
 import { STRIDE } from '../spline/stride.js';
 import { curvatureNear, directionFloor } from '../spline/curvature.js';
 import { headingAt } from '../spline/heading.js';
-import { positive } from './constantTiming.js';
+import { forwardVelocity, positive } from './constantTiming.js';
 import { createCursor } from './cursor.js';
 
 /** Samples over the whole path: dense for a short path, ≥ 2 a quarter segment for a long one. */
@@ -32,7 +32,7 @@ export function limitsTiming(path, profile) {
   const { s, kappa } = sample(path, maxSpeed / Math.sqrt(maxLateral));
   const m = s.length - 1;
   if (!(path.length > 0) || m < 1)
-    return { duration: 0, distanceAt: () => 0, timeAt: () => 0, speedAt: () => 0, limitAt: () => 'speed' };
+    return { duration: 0, distanceAt: () => 0, timeAt: () => 0, speedAt: () => 0, velocityAt: () => 0, limitAt: () => 'speed' };
   const v = new Float64Array(m + 1);
   const bind = new Uint8Array(m + 1);
   for (let i = 0; i <= m; i++) {
@@ -317,7 +317,8 @@ function profileFrom(s, v, bind, length) {
     return delta > 0 ? (v[i + 1] * v[i + 1] - v[i] * v[i]) / (2 * delta) : 0;
   };
   const clampD = (/** @type {number} */ d) => Math.min(length, Math.max(0, d));
-  return {
+  /** @type {Omit<import('./createTiming.js').Timing, 'velocityAt'> & { limitAt: (distance: number) => string }} */
+  const timing = {
     duration: t[m],
     distanceAt(time) {
       const tt = Math.min(t[m], Math.max(0, time));
@@ -344,4 +345,5 @@ function profileFrom(s, v, bind, length) {
       return LIMITS[bind[d - s[i] < s[i + 1] - d ? i : i + 1]];
     },
   };
+  return { ...timing, velocityAt: forwardVelocity(timing) };
 }

@@ -300,7 +300,23 @@ describe('every profile', () => {
     expect(t.duration).toBe(0);
     for (const v of [t.distanceAt(0), t.distanceAt(1), t.timeAt(0), t.speedAt(0)]) expect(Number.isNaN(v)).toBe(false);
     expect(t.distanceAt(1)).toBe(0);
+    expect(t.velocityAt(0)).toBe(0);
   });
+
+  it.each([...profiles.filter((p) => p.kind !== 'keys'), { kind: 'keys', speeds: [80, 300, 40, 200, 120, 60, 250] }])(
+    'velocityAt(t) is the rate of distanceAt at t, and 0 outside the pass ($kind)',
+    (profile) => {
+      const t = createTiming(road, profile);
+      const h = 1e-5 * t.duration;
+      for (let i = 1; i < 40; i++) {
+        const at = (t.duration * i) / 40;
+        const rate = (t.distanceAt(at + h) - t.distanceAt(at - h)) / (2 * h);
+        expect(Math.abs(t.velocityAt(at) - rate)).toBeLessThan(1e-3 * Math.max(1, Math.abs(rate)));
+      }
+      expect(t.velocityAt(-1)).toBe(0);
+      expect(t.velocityAt(t.duration + 1)).toBe(0);
+    },
+  );
 
   it.each([
     [{ kind: 'warp' }, TypeError, 'timing kind must be one of constant, eased, keys, limits, got warp'],
