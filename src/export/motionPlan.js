@@ -19,7 +19,8 @@ import { show, UserError, valueOf } from '../state/userError.js';
  *   loop: 'once' | 'loop' | 'pingpong', stops: number, bezier: number[] | null,
  *   progress: () => { t: ArrayLike<number>, d: ArrayLike<number> } }}
  *   duration s (0: nothing moves); easing a CSS <easing-function>; stops: how many linear() has;
- *   bezier: the timing's cubic Bézier (x1, y1, x2, y2) when it is one (constant: the straight one);
+ *   bezier: the timing's cubic Bézier (x1, y1, x2, y2) when it is one and stays within the path
+ *   (constant: the straight one);
  *   progress: the piecewise-linear progress within the tolerance, for formats that cannot say the
  *   Bézier (made when first asked for, once)
  */
@@ -34,7 +35,12 @@ export function motionPlan(doc, options = {}) {
   const progress = () =>
     (made ??= moves ? progressStops(timing, path.length, options.tolerance ?? 0.25) : { t: [0, 1], d: [0, 1] });
   const { kind } = doc.timing;
-  const bezier = kind === 'constant' ? [0, 0, 1, 1] : kind === 'eased' ? bezierOf(doc.timing.easing) : null;
+  const eased = kind === 'eased' ? bezierOf(doc.timing.easing) : null;
+  // An easing that overshoots takes the distance past an end, where the app's car waits; a
+  // browser would wrap round a closed path there and the libraries extrapolate, so such an
+  // easing goes out as its progress, clamped, like the timings no easing names.
+  const overshoots = kind === 'eased' && overshooting(parseEasing(doc.timing.easing).text, eased);
+  const bezier = kind === 'constant' ? [0, 0, 1, 1] : overshoots ? null : eased;
   const base = {
     d,
     closed: path.spline.closed,
@@ -47,10 +53,25 @@ export function motionPlan(doc, options = {}) {
   };
   if (!moves) return { ...base, duration: 0, easing: 'linear' };
   if (kind === 'constant') return { ...base, easing: 'linear' };
-  if (kind === 'eased') return { ...base, easing: parseEasing(doc.timing.easing).text };
+  if (kind === 'eased' && !overshoots) return { ...base, easing: parseEasing(doc.timing.easing).text };
   const { t, d: ds } = progress();
   const stops = Array.from(t, (x, i) => `${num(ds[i])} ${num(100 * x)}%`);
   return { ...base, easing: `linear(${stops.join(', ')})`, stops: t.length };
+}
+
+/**
+ * Whether an easing's output leaves [0, 1]: a cubic Bézier's y handles, or a linear() stop's
+ * output (steps() never does).
+ * @param {string} text the easing, canonical @param {number[] | null} bezier its Bézier, if one
+ */
+function overshooting(text, bezier) {
+  if (bezier) return bezier[1] < 0 || bezier[1] > 1 || bezier[3] < 0 || bezier[3] > 1;
+  if (!text.startsWith('linear(')) return false;
+  const outputs = text
+    .slice(7, -1)
+    .split(',')
+    .map((stop) => Number(stop.trim().split(' ')[0]));
+  return outputs.some((y) => y < 0 || y > 1);
 }
 
 /** A number for CSS: up to 9 significant digits, no exponent for the sizes that occur. @param {number} v */

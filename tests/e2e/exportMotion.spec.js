@@ -133,6 +133,27 @@ async function open(page, html) {
 
 const turn = (a) => Math.abs(Math.atan2(Math.sin(a), Math.cos(a)));
 
+/**
+ * Pauses the page at 24 times over two passes (the turn of a ping-pong, the start over of a loop),
+ * off the pass's ends themselves, where a page and the app may each be at either end, and checks
+ * the follower against the app's car there.
+ */
+async function proveFollower(page, doc, loop, label, tolerance = 0.5) {
+  const { T } = appCar(doc, loop, 0);
+  let worst = { gap: 0, angle: 0 };
+  for (let i = 0; i < 24; i++) {
+    const t = ((i + 0.37) / 24) * 2 * T;
+    const want = appCar(doc, loop, t);
+    const got = await follower(page, t * 1000);
+    const gap = Math.hypot(got.x - want.x, got.y - want.y);
+    const angle = turn(got.angle - want.angle);
+    worst = { gap: Math.max(worst.gap, gap), angle: Math.max(worst.angle, angle) };
+    expect(gap, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(tolerance);
+    expect(angle, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(Math.PI / 180);
+  }
+  console.log(`${label}: worst ${worst.gap.toFixed(3)} px, ${((worst.angle * 180) / Math.PI).toFixed(3)}°`);
+}
+
 const EXPORTS = { css: exportCss, waapi: exportWaapi, smil: exportSmil, gsap: exportGsap, anime: exportAnime };
 for (const [format, exporter] of Object.entries(EXPORTS)) {
   for (const [shape, points] of [
@@ -146,27 +167,19 @@ for (const [format, exporter] of Object.entries(EXPORTS)) {
         }) => {
           const doc = makeDoc(points, { closed: shape === 'closed', timing });
           await open(page, exporter({ doc }, { page: true, loop }).text);
-          const { T } = appCar(doc, loop, 0);
-          // 24 times over two passes (the turn of a ping-pong, the start over of a loop), off the
-          // pass's ends themselves, where a page and the app may each be at either end.
-          let worst = { gap: 0, angle: 0 };
-          for (let i = 0; i < 24; i++) {
-            const t = ((i + 0.37) / 24) * 2 * T;
-            const want = appCar(doc, loop, t);
-            const got = await follower(page, t * 1000);
-            const gap = Math.hypot(got.x - want.x, got.y - want.y);
-            const angle = turn(got.angle - want.angle);
-            worst = { gap: Math.max(worst.gap, gap), angle: Math.max(worst.angle, angle) };
-            expect(gap, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(0.5);
-            expect(angle, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(Math.PI / 180);
-          }
-          console.log(
-            `${format} ${kind} ${shape} ${loop}: worst ${worst.gap.toFixed(3)} px, ${((worst.angle * 180) / Math.PI).toFixed(3)}°`,
-          );
+          await proveFollower(page, doc, loop, `${format} ${kind} ${shape} ${loop}`);
         });
       }
     }
   }
+  // Past the end of a closed path a browser wraps round to its start, and the libraries run on;
+  // the app's car waits at the end while the easing overshoots.
+  test(`${format}: an easing that overshoots, on a closed path, waits at the end as the app's car does`, async ({ page }) => {
+    const timing = { ...DEFAULT_TIMING, kind: 'eased', duration: 3, easing: 'cubic-bezier(0.5, -0.4, 0.4, 1.5)' };
+    const doc = makeDoc(CLOSED, { closed: true, timing });
+    await open(page, exporter({ doc }, { page: true, loop: 'loop' }).text);
+    await proveFollower(page, doc, 'loop', `${format} overshoot closed loop`);
+  });
 }
 
 appTest(
