@@ -1,4 +1,5 @@
 import { motionPage } from './exportCss.js';
+import { snippet } from './exportGsap.js';
 import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
 /** Where an exported page loads anime.js from: written at the top of the page, for the user to change. */
@@ -19,8 +20,11 @@ export function exportAnime({ doc }, options = {}) {
   const plan = motionPlan(doc, { loop: options.loop });
   const size = options.size ?? 48;
   const target = options.page ? '#follower' : (options.selector ?? '.car');
-  const script = animeScript(doc, plan, target, options.page ? '#cps-road' : `${target}-path`);
-  if (!options.page) return { filename: 'cardinal-path.anime.js', mime: 'text/javascript', text: script };
+  const script = animeScript(doc, plan, target, options.page ? '#cps-road' : `${target}-path`, options.page ? '#car' : '> *');
+  if (!options.page) {
+    const imports = ["import { animate, cubicBezier, linear, svg } from 'animejs';"];
+    return { filename: 'cardinal-path.anime.js', mime: 'text/javascript', text: snippet(plan, target, imports, script) };
+  }
   // The follower's centre at the stage's origin, so that anime's translate puts it on the path.
   const centre = `#follower { margin-left: ${num(-size / 2)}px; margin-top: ${num(-size / 4)}px; }\n#car { width: 100%; height: 100%; position: relative; }`;
   const page = motionPage(doc, plan, centre, options)
@@ -30,15 +34,16 @@ export function exportAnime({ doc }, options = {}) {
       '<meta charset="utf-8">',
       `<meta charset="utf-8">\n<!-- anime.js: change this address to load it from elsewhere -->\n<script src="${options.url ?? ANIME_URL}"></script>`,
     )
-    .replace('</body>', `<script>\nconst { animate, svg } = anime;\n${script}\n</script>\n</body>`);
+    .replace('</body>', `<script>\nconst { animate, cubicBezier, linear, svg } = anime;\n${script}\n</script>\n</body>`);
   return { filename: 'cardinal-path.anime.html', mime: 'text/html', text: page };
 }
 
 /**
  * @param {import('../state/document.js').Doc} doc @param {ReturnType<typeof motionPlan>} plan
  * @param {string} target @param {string} road
+ * @param {string} turned what turns round on ping-pong's way back, inside the target (its child)
  */
-function animeScript(doc, plan, target, road) {
+function animeScript(doc, plan, target, road, turned) {
   const ms = num(plan.duration * 1000);
   const loop = plan.loop === 'once' ? 'false' : 'true';
   const lines = [
@@ -49,8 +54,8 @@ function animeScript(doc, plan, target, road) {
   ];
   if (plan.loop === 'pingpong') {
     lines.push(
-      '// Turned round for the way back: createMotionPath faces the path, not the way travelled.',
-      `animations.push(animate(${JSON.stringify(target)} + ' #car', { rotate: { from: 0, to: 180 }, ease: (t) => (t < 0.5 ? 0 : 1), duration: ${num(2 * plan.duration * 1000)}, loop: true }));`,
+      `// ${turned} turned round for the way back: createMotionPath faces the path, not the way travelled.`,
+      `animations.push(animate(${JSON.stringify(`${target} ${turned}`)}, { rotate: { from: 0, to: 180 }, ease: (t) => (t < 0.5 ? 0 : 1), duration: ${num(2 * plan.duration * 1000)}, loop: true }));`,
     );
   }
   lines.push('window.cpsAnimations = animations;');
@@ -61,8 +66,8 @@ function animeScript(doc, plan, target, road) {
 function ease(doc, plan) {
   if (doc.timing.kind === 'constant') return "'linear'";
   const { bezier } = plan;
-  if (bezier) return `anime.cubicBezier(${bezier.map(num).join(', ')})`;
+  if (bezier) return `cubicBezier(${bezier.map(num).join(', ')})`;
   const { t, d } = plan.progress();
   const middle = Array.from(t, (x, i) => `'${num(d[i])} ${num(100 * x)}%'`).slice(1, -1);
-  return `anime.linear(${[num(d[0]), ...middle, num(d[d.length - 1])].join(', ')})`;
+  return `linear(${[num(d[0]), ...middle, num(d[d.length - 1])].join(', ')})`;
 }

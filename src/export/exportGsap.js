@@ -23,7 +23,15 @@ export function exportGsap({ doc }, options = {}) {
     options.page ? '#follower' : (options.selector ?? '.car'),
     options.page ? '#cps-road' : (options.selector ?? '.car') + '-path',
   );
-  if (!options.page) return { filename: 'cardinal-path.gsap.js', mime: 'text/javascript', text: script };
+  if (!options.page) {
+    const selector = options.selector ?? '.car';
+    const imports = [
+      "import { gsap } from 'gsap';",
+      "import { MotionPathPlugin } from 'gsap/MotionPathPlugin';",
+      "import { CustomEase } from 'gsap/CustomEase';",
+    ];
+    return { filename: 'cardinal-path.gsap.js', mime: 'text/javascript', text: snippet(plan, selector, imports, script) };
+  }
   const url = options.url ?? GSAP_URL;
   const libraries = ['gsap.min.js', 'MotionPathPlugin.min.js', 'CustomEase.min.js']
     .map((f) => `<script src="${url}/${f}"></script>`)
@@ -62,6 +70,25 @@ function gsapScript(doc, plan, target, road) {
   }
   lines.push('window.cpsTimeline = tl;');
   return lines.join('\n');
+}
+
+/**
+ * A snippet for the user's own project: the module imports, the markup it expects (the path data
+ * written out, to put in an SVG path with the selector's class and '-path'), then the script.
+ * @param {ReturnType<typeof motionPlan>} plan @param {string} selector the element moved
+ * @param {string[]} imports @param {string} script
+ */
+export function snippet(plan, selector, imports, script) {
+  return [
+    ...imports,
+    '',
+    `// It moves ${selector} along the SVG path ${selector}-path, which must have this d (the exact`,
+    `// curve, in px of the SVG's user space), in an <svg> whose origin is the car's containing block's:`,
+    `//   <svg style="position: absolute; left: 0; top: 0; overflow: visible"><path class="…-path" d="…"/></svg>`,
+    `export const pathData = ${JSON.stringify(plan.d)};`,
+    '',
+    script,
+  ].join('\n');
 }
 
 /**

@@ -112,23 +112,27 @@ async function open(page, html) {
         c.setAttribute('r', '0.5');
         car.append(c);
       }
-      return;
-    }
-    /** @type {any} */ (window).cpsTimeline?.pause();
-    for (const a of /** @type {any} */ (window).cpsAnimations ?? []) a.pause();
-    for (const a of document.getAnimations()) a.pause();
-    // In the car itself where it turns apart from the follower (anime.js), else the follower.
-    const f = /** @type {HTMLElement} */ (document.getElementById('car') ?? document.getElementById('follower'));
-    for (const [id, left] of [
-      ['probe-front', '100%'],
-      ['probe-back', '0%'],
-    ]) {
-      const probe = document.createElement('div');
-      probe.id = id;
-      probe.style.cssText = `position:absolute;width:0;height:0;left:${left};top:50%`;
-      f.append(probe);
     }
   });
+  if (!html.startsWith('<svg')) await page.evaluate(pauseHtml);
+}
+
+/** In the page: pauses an HTML page's animations and puts the probes in its car. */
+function pauseHtml() {
+  /** @type {any} */ (window).cpsTimeline?.pause();
+  for (const a of /** @type {any} */ (window).cpsAnimations ?? []) a.pause();
+  for (const a of document.getAnimations()) a.pause();
+  // In the car itself where it turns apart from the follower (anime.js), else the follower.
+  const f = /** @type {HTMLElement} */ (document.getElementById('car') ?? document.getElementById('follower'));
+  for (const [id, left] of [
+    ['probe-front', '100%'],
+    ['probe-back', '0%'],
+  ]) {
+    const probe = document.createElement('div');
+    probe.id = id;
+    probe.style.cssText = `position:absolute;width:0;height:0;left:${left};top:50%`;
+    f.append(probe);
+  }
 }
 
 const turn = (a) => Math.abs(Math.atan2(Math.sin(a), Math.cos(a)));
@@ -179,6 +183,49 @@ for (const [format, exporter] of Object.entries(EXPORTS)) {
     const doc = makeDoc(CLOSED, { closed: true, timing });
     await open(page, exporter({ doc }, { page: true, loop: 'loop' }).text);
     await proveFollower(page, doc, 'loop', `${format} overshoot closed loop`);
+  });
+}
+
+// The snippets a user pastes into a project that imports the library as a module: each runs in
+// a page whose import map points at node_modules, on markup made as its comment says.
+const MODULES = {
+  gsap: {
+    gsap: '/gsap/index.js',
+    'gsap/MotionPathPlugin': '/gsap/MotionPathPlugin.js',
+    'gsap/CustomEase': '/gsap/CustomEase.js',
+  },
+  anime: { animejs: '/animejs/dist/modules/index.js' },
+};
+for (const [format, imports] of Object.entries(MODULES)) {
+  test(`${format}: the snippet, imported as a module, moves .car along .car-path as the app's car (keys, closed, ping-pong)`, async ({
+    page,
+  }) => {
+    const doc = makeDoc(CLOSED, { closed: true, timing: TIMINGS.keys });
+    const code = EXPORTS[format]({ doc }, { page: false, loop: 'pingpong', selector: '.car' }).text;
+    expect(code).toMatch(/^import /);
+    const pathData = JSON.parse(/export const pathData = (".*");/.exec(code)[1]);
+    const html = EXPORTS[format]({ doc }, { page: true, loop: 'pingpong' })
+      .text.replace(/<script[\s\S]*?<\/script>\n?/g, '')
+      .replace(/<path id="cps-road" d="[^"]*"/, `<path class="car-path" d="${pathData}"`)
+      .replace('<div id="follower">', '<div id="follower" class="car">')
+      .replace('</body>', '<script type="importmap">IMPORTS</script>\n<script type="module">CODE</script>\n</body>')
+      .replace('IMPORTS', JSON.stringify({ imports }))
+      .replace('CODE', () => code);
+    await page.route('https://cps.test/**', (route) => {
+      const url = new URL(route.request().url());
+      if (url.pathname === '/') return route.fulfill({ body: html, contentType: 'text/html' });
+      return route.fulfill({ path: join(process.cwd(), 'node_modules', url.pathname) });
+    });
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto('https://cps.test/');
+    // A boolean: a GSAP timeline is a thenable, which the wait would await to its (endless) end.
+    await page.waitForFunction(() =>
+      Boolean(/** @type {any} */ (window).cpsTimeline ?? /** @type {any} */ (window).cpsAnimations),
+    );
+    expect(errors).toEqual([]);
+    await page.evaluate(pauseHtml);
+    await proveFollower(page, doc, 'pingpong', `${format} snippet keys closed pingpong`);
   });
 }
 
