@@ -16,6 +16,14 @@ import { limitsTiming } from './limitsTiming.js';
  */
 
 /**
+ * @typedef {{ kind: 'constant', speed: number }
+ *   | { kind: 'eased', duration: number, easing: string }
+ *   | { kind: 'keys', speeds: ArrayLike<number> }
+ *   | { kind: 'limits', maxSpeed: number, maxLateral: number, maxAccel: number, maxDecel: number }} TimingProfile
+ *   px/s, s, a CSS easing, px/s per control point, px/s and px/s² (all > 0)
+ */
+
+/**
  * The timing profiles, one row each: the kind, what it needs, and what makes it.
  * @type {Readonly<Record<string, { fields: readonly string[], make: (path: import('../spline/createPath.js').Path, profile: any) => Timing }>>}
  */
@@ -29,7 +37,7 @@ export const TIMING_KINDS = Object.freeze({
 /**
  * How the car moves along a path in time: exact by arc length, for one of the profiles.
  * @param {import('../spline/createPath.js').Path} path as createPath returns it
- * @param {{ kind: string } & Record<string, unknown>} profile
+ * @param {TimingProfile} profile
  *   { kind: 'constant', speed } · { kind: 'eased', duration, easing } · { kind: 'keys', speeds }
  *   · { kind: 'limits', maxSpeed, maxLateral, maxAccel, maxDecel }: s, px, px/s, px/s²
  * @returns {Timing}

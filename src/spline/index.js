@@ -29,3 +29,8 @@ export { splineToSvgPath } from './splineToSvgPath.js';
 export { createPath, createPathFromSpline, updatePath } from './createPath.js';
 export { headingAt } from './heading.js';
 export { affectedSegments, moveSplinePoint, setKnotValue, updateSamples } from './localUpdate.js';
+
+/** @typedef {import('./createPath.js').Path} Path */
+/** @typedef {import('./createPath.js').PathPoint} PathPoint */
+/** @typedef {import('./readPoints.js').PointLike} PointLike */
+/** @typedef {import('./resolveOptions.js').SplineOptions} SplineOptions */

@@ -199,7 +199,7 @@ function checkField(r, v, name) {
  * point's own speed under 'keys', else the settings' speed).
  * @param {Readonly<TimingSettings>} timing
  * @param {ReadonlyArray<{ speed?: number }>} points
- * @returns {{ kind: string } & Record<string, unknown>}
+ * @returns {import('../motion/createTiming.js').TimingProfile}
  */
 export function timingProfile(timing, points) {
   switch (timing.kind) {
