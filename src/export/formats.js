@@ -4,6 +4,7 @@ import { exportCsv, exportJsonFrames } from './exportFrames.js';
 import { exportAnime } from './exportAnime.js';
 import { exportGsap } from './exportGsap.js';
 import { exportJson } from './exportJson.js';
+import { exportLottie } from './exportLottie.js';
 import { exportPng } from './exportPng.js';
 import { exportShareLink } from './exportShareLink.js';
 import { exportSmil } from './exportSmil.js';
@@ -118,6 +119,15 @@ export const EXPORT_FORMATS = Object.freeze([
     label: 'export.anime',
     kind: 'download',
     run: motion(exportAnime),
+  },
+  {
+    // A Lottie animation (lottie-web, After Effects): the page plays it with lottie-web, loaded
+    // from an address at its top; { page: false } is the JSON itself.
+    key: 'export.lottie',
+    name: 'lottie',
+    label: 'export.lottie',
+    kind: 'download',
+    run: motion(exportLottie),
   },
   // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
   { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },

@@ -15,14 +15,16 @@ import { show, UserError, valueOf } from '../state/userError.js';
  *   (the car's; 'loop' by default) and, for 'keys' and 'limits', how far (px) the piecewise-linear
  *   progress may stray from the timing (0.25 by default: half of what the exports promise, the
  *   rest for the browser's own measure of the path)
- * @returns {{ d: string, closed: boolean, length: number, duration: number, easing: string,
+ * @returns {{ path: import('../spline/createPath.js').Path, d: string, closed: boolean, length: number,
+ *   duration: number, easing: string,
  *   loop: 'once' | 'loop' | 'pingpong', stops: number, bezier: number[] | null,
  *   progress: () => { t: ArrayLike<number>, d: ArrayLike<number> } }}
  *   duration s (0: nothing moves); easing a CSS <easing-function>; stops: how many linear() has;
  *   bezier: the timing's cubic Bézier (x1, y1, x2, y2) when it is one and stays within the path
  *   (constant: the straight one);
  *   progress: the piecewise-linear progress within the tolerance, for formats that cannot say the
- *   Bézier (made when first asked for, once)
+ *   Bézier (made when first asked for, once); path: the path measured, for formats that place
+ *   keyframes along it
  */
 export function motionPlan(doc, options = {}) {
   const path = createPath(doc.points, doc);
@@ -42,6 +44,7 @@ export function motionPlan(doc, options = {}) {
   const overshoots = kind === 'eased' && overshooting(parseEasing(doc.timing.easing).text, eased);
   const bezier = kind === 'constant' ? [0, 0, 1, 1] : overshoots ? null : eased;
   const base = {
+    path,
     d,
     closed: path.spline.closed,
     length: path.length,

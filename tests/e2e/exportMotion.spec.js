@@ -10,6 +10,7 @@ import { openApp, test as appTest } from './fixtures.js';
 import { exportCss } from '../../src/export/exportCss.js';
 import { exportAnime } from '../../src/export/exportAnime.js';
 import { exportGsap } from '../../src/export/exportGsap.js';
+import { exportLottie } from '../../src/export/exportLottie.js';
 import { exportSmil } from '../../src/export/exportSmil.js';
 import { exportWaapi } from '../../src/export/exportWaapi.js';
 import { createTiming } from '../../src/motion/createTiming.js';
@@ -65,7 +66,12 @@ async function follower(page, ms) {
     const svg = document.querySelector('svg#motion');
     const timeline = /** @type {any} */ (window).cpsTimeline;
     const animations = /** @type {any} */ (window).cpsAnimations;
-    if (timeline) timeline.seek(time / 1000);
+    const lottie = /** @type {any} */ (window).cpsLottie;
+    if (lottie) {
+      // The player's frame at that time: looping round its frames, or held on the last it shows.
+      const f = (time / 1000) * lottie.frameRate;
+      lottie.goToAndStop(lottie.loop ? f % lottie.totalFrames : Math.min(f, lottie.totalFrames - 1), true);
+    } else if (timeline) timeline.seek(time / 1000);
     else if (animations) for (const a of animations) a.seek(time);
     else if (svg) /** @type {SVGSVGElement} */ (svg).setCurrentTime(time / 1000);
     else for (const a of document.getAnimations()) a.currentTime = time;
@@ -77,7 +83,7 @@ async function follower(page, ms) {
       const r = /** @type {Element} */ (document.getElementById(id)).getBoundingClientRect();
       return { x: (r.left + r.right) / 2 - r0.left + vb.x, y: (r.top + r.bottom) / 2 - r0.top + vb.y };
     };
-    const c = at(svg ? 'probe-centre' : 'follower');
+    const c = at(svg || lottie ? 'probe-centre' : 'follower');
     const front = at('probe-front');
     const back = at('probe-back');
     return { x: c.x, y: c.y, angle: Math.atan2(front.y - back.y, front.x - back.x) };
@@ -91,7 +97,9 @@ async function open(page, html) {
     const url = route.request().url();
     const file = url.includes('animejs')
       ? 'node_modules/animejs/dist/bundles/anime.umd.min.js'
-      : join('node_modules/gsap/dist', new URL(url).pathname.split('/').pop() ?? '');
+      : url.includes('lottie-web')
+        ? 'node_modules/lottie-web/build/player/lottie.min.js'
+        : join('node_modules/gsap/dist', new URL(url).pathname.split('/').pop() ?? '');
     return route.fulfill({ path: join(process.cwd(), file) });
   });
   await page.setContent(html.startsWith('<svg') ? html.replace('<svg ', '<svg id="motion" ') : html);
@@ -114,7 +122,26 @@ async function open(page, html) {
       }
     }
   });
-  if (!html.startsWith('<svg')) await page.evaluate(pauseHtml);
+  if (html.includes('cpsLottie')) await page.evaluate(pauseLottie);
+  else if (!html.startsWith('<svg')) await page.evaluate(pauseHtml);
+}
+
+/** In the page: pauses the Lottie player and puts probes in the car's layer (front towards +x). */
+function pauseLottie() {
+  const player = /** @type {any} */ (window).cpsLottie;
+  player.pause();
+  const car = /** @type {Element} */ (document.getElementById('follower'));
+  for (const [id, x] of /** @type {const} */ ([
+    ['probe-centre', 0],
+    ['probe-front', 10],
+    ['probe-back', -10],
+  ])) {
+    const c = document.createElementNS('http://www.w3.org/2000/svg', 'circle');
+    c.setAttribute('id', id);
+    c.setAttribute('cx', String(x));
+    c.setAttribute('r', '0.5');
+    car.append(c);
+  }
 }
 
 /** In the page: pauses an HTML page's animations and puts the probes in its car. */
@@ -158,7 +185,16 @@ async function proveFollower(page, doc, loop, label, tolerance = 0.5) {
   console.log(`${label}: worst ${worst.gap.toFixed(3)} px, ${((worst.angle * 180) / Math.PI).toFixed(3)}°`);
 }
 
-const EXPORTS = { css: exportCss, waapi: exportWaapi, smil: exportSmil, gsap: exportGsap, anime: exportAnime };
+const EXPORTS = {
+  css: exportCss,
+  waapi: exportWaapi,
+  smil: exportSmil,
+  gsap: exportGsap,
+  anime: exportAnime,
+  lottie: exportLottie,
+};
+// lottie-web measures each keyframe span's Bézier with a polyline of its own: 1 px, as promised.
+const TOLERANCE = { lottie: 1 };
 for (const [format, exporter] of Object.entries(EXPORTS)) {
   for (const [shape, points] of [
     ['open', OPEN],
@@ -171,7 +207,7 @@ for (const [format, exporter] of Object.entries(EXPORTS)) {
         }) => {
           const doc = makeDoc(points, { closed: shape === 'closed', timing });
           await open(page, exporter({ doc }, { page: true, loop }).text);
-          await proveFollower(page, doc, loop, `${format} ${kind} ${shape} ${loop}`);
+          await proveFollower(page, doc, loop, `${format} ${kind} ${shape} ${loop}`, TOLERANCE[format]);
         });
       }
     }
@@ -182,7 +218,7 @@ for (const [format, exporter] of Object.entries(EXPORTS)) {
     const timing = { ...DEFAULT_TIMING, kind: 'eased', duration: 3, easing: 'cubic-bezier(0.5, -0.4, 0.4, 1.5)' };
     const doc = makeDoc(CLOSED, { closed: true, timing });
     await open(page, exporter({ doc }, { page: true, loop: 'loop' }).text);
-    await proveFollower(page, doc, 'loop', `${format} overshoot closed loop`);
+    await proveFollower(page, doc, 'loop', `${format} overshoot closed loop`, TOLERANCE[format]);
   });
 }
 
@@ -250,7 +286,7 @@ appTest(
       ),
     );
     expect(refused).toBe(
-      'there is no export gif: use one of json, svg, png, css, waapi, svg-smil, gsap, anime, csv, json-frames, d3, three, cardinal-spline-js, share',
+      'there is no export gif: use one of json, svg, png, css, waapi, svg-smil, gsap, anime, lottie, csv, json-frames, d3, three, cardinal-spline-js, share',
     );
     const where = join(tmpdir(), `cps-motion-${process.pid}.html`);
     writeFileSync(where, file.text);

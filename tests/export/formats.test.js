@@ -29,6 +29,7 @@ describe('EXPORT_FORMATS', () => {
       'export.smil',
       'export.gsap',
       'export.anime',
+      'export.lottie',
       'export.csv',
       'export.frames',
       'code.d3',

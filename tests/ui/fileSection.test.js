@@ -32,6 +32,7 @@ describe('fileSection', () => {
       'export.smil',
       'export.gsap',
       'export.anime',
+      'export.lottie',
       'export.csv',
       'export.frames',
       'label:import-file',

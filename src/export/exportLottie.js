@@ -1,0 +1,300 @@
+import { pointOnSegment, tangentOnSegment } from '../spline/index.js';
+import { pointBounds } from '../view/camera.js';
+import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
+
+/** Where an exported page loads lottie-web from: written at the top of the page, for the user to change. */
+export const LOTTIE_URL = 'https://cdn.jsdelivr.net/npm/lottie-web@5.13.0/build/player/lottie.min.js';
+
+/** Room round the control points in the composition, px: the curve and the car swing out past them. */
+const PAD = 80;
+/** The longest keyframe span, px: see shorten(). */
+const SPAN = 40;
+
+/**
+ * The car's motion as a Lottie animation (bodymovin JSON, as lottie-web and After Effects read
+ * it): a shape layer for the car, auto-oriented, whose position keyframes sit at the control
+ * points and wherever the piecewise-linear progress bends, each span carrying the exact Bézier
+ * of its stretch of the path as spatial tangents and a linear ease in time; and a shape layer
+ * for the road. The frame rate is as near 60 as makes the pass a whole number of frames, so a
+ * player's loop starts over exactly. Ping-pong is both passes in one animation (the car faces
+ * its way back by itself, auto-orient following its travel); loop or once is the player's
+ * setting, which the page sets.
+ * @param {{ doc: import('../state/document.js').Doc }} work
+ * @param {import('./exportCss.js').MotionOptions & { url?: string }} [options] page: a page
+ *   that plays it with lottie-web (loaded from url); otherwise the JSON
+ * @returns {{ filename: string, mime: string, text: string }}
+ */
+export function exportLottie({ doc }, options = {}) {
+  const { size } = checkMotionOptions(options);
+  const plan = motionPlan(doc, { loop: options.loop });
+  const b = pointBounds(doc.points) ?? { minX: 0, minY: 0, maxX: 0, maxY: 0 };
+  // The composition's origin: the world's, shifted in so that negative coordinates show.
+  const off = { x: PAD - Math.min(0, b.minX), y: PAD - Math.min(0, b.minY) };
+  const w = Math.ceil(off.x + Math.max(0, b.maxX) + PAD);
+  const h = Math.ceil(off.y + Math.max(0, b.maxY) + PAD);
+  const animation = lottieAnimation(plan, { off, w, h, size });
+  if (!options.page) {
+    return { filename: 'cardinal-path.lottie.json', mime: 'application/json', text: JSON.stringify(animation) };
+  }
+  return { filename: 'cardinal-path.lottie.html', mime: 'text/html', text: lottiePage(animation, plan, off, options) };
+}
+
+/**
+ * @param {ReturnType<typeof motionPlan>} plan
+ * @param {{ off: { x: number, y: number }, w: number, h: number, size: number }} frame
+ */
+function lottieAnimation(plan, { off, w, h, size }) {
+  const passes = plan.loop === 'pingpong' ? 2 : 1;
+  const T = plan.duration;
+  const frames = T > 0 ? Math.max(1, Math.ceil(T * 60)) : 1;
+  const fr = T > 0 ? frames / T : 60;
+  // A player shows frames [ip, op) and, playing once, stops on op − 1: one more frame there holds
+  // the end; looping, frame op is frame 0 of the next pass.
+  const op = passes * frames + (plan.loop === 'once' ? 1 : 0);
+  const keys = T > 0 ? positionKeys(plan, off, fr, passes) : still(plan, off);
+  const layer = (/** @type {number} */ ind, /** @type {string} */ name, /** @type {object[]} */ shapes, p = fixed([0, 0])) => ({
+    ddd: 0,
+    ind,
+    ty: 4,
+    nm: name,
+    ln: name,
+    sr: 1,
+    ks: { o: fixed(100), r: fixed(0), p, a: fixed([0, 0]), s: fixed([100, 100]) },
+    ao: name === 'follower' ? 1 : 0,
+    shapes,
+    ip: 0,
+    op,
+    st: 0,
+    bm: 0,
+  });
+  return {
+    v: '5.12.0',
+    nm: 'Cardinal Path Studio: motion',
+    fr,
+    ip: 0,
+    op,
+    w,
+    h,
+    ddd: 0,
+    assets: [],
+    layers: [layer(1, 'follower', carShapes(size), { a: 1, k: keys }), layer(2, 'road', [roadShape(plan, off)])],
+  };
+}
+
+/** A property that does not change. @param {unknown} k */
+const fixed = (k) => ({ a: 0, k });
+
+/**
+ * The car's position keyframes: the progress stops in time, split again where they cross a
+ * control point, so that each span lies on one segment and carries its exact Bézier.
+ * @param {ReturnType<typeof motionPlan>} plan @param {{ x: number, y: number }} off
+ * @param {number} fr frames a second @param {number} passes 2 for ping-pong (the way back mirrored)
+ */
+function positionKeys(plan, off, fr, passes) {
+  const { path, duration: T } = plan;
+  const L = path.length;
+  const { t, d } = plan.progress();
+  const knots = Array.from({ length: path.spline.segments }, (_, k) => path.distanceAt(k, 0)).concat(L);
+  /** @type {{ t: number, d: number }[]} */
+  const marks = [{ t: 0, d: d[0] * L }];
+  for (let i = 1; i < t.length; i++) {
+    const [d0, d1] = [d[i - 1] * L, d[i] * L];
+    const crossed = knots.filter((k) => k > Math.min(d0, d1) + 1e-9 && k < Math.max(d0, d1) - 1e-9);
+    if (d1 < d0) crossed.reverse();
+    for (const k of crossed) marks.push({ t: (t[i - 1] + ((t[i] - t[i - 1]) * (k - d0)) / (d1 - d0)) * T, d: k });
+    marks.push({ t: t[i] * T, d: d1 });
+  }
+  // Ping-pong's turn is between its passes, so it keeps its waits (see trimWaits).
+  const out = shorten(passes === 2 ? marks : trimWaits(marks));
+  if (passes === 2) {
+    for (let i = out.length - 2; i >= 0; i--) out.push({ t: 2 * T - out[i].t, d: out[i].d });
+  }
+  return out.map((m, i) => {
+    const at = place(path, m.d, off);
+    if (i === out.length - 1) return { t: m.t * fr, s: at };
+    const next = out[i + 1];
+    if (Math.abs(next.d - m.d) < 1e-9) return { t: m.t * fr, s: at, h: 1 };
+    const [c1, c2] = span(path, m.d, next.d);
+    return {
+      t: m.t * fr,
+      s: at,
+      o: { x: 0, y: 0 },
+      i: { x: 1, y: 1 },
+      to: [c1.x, c1.y],
+      ti: [c2.x, c2.y],
+    };
+  });
+}
+
+/**
+ * Spans no longer than SPAN: a player walks each span's Bézier as a polyline of a fixed number
+ * of pieces (150 in lottie-web) and auto-orient faces along the piece it is on, so a long span
+ * would turn the car in steps. Between marks the progress is linear, so the marks between are exact.
+ * @param {{ t: number, d: number }[]} marks
+ */
+function shorten(marks) {
+  const out = [marks[0]];
+  for (let i = 1; i < marks.length; i++) {
+    const [a, b] = [marks[i - 1], marks[i]];
+    const n = Math.ceil(Math.abs(b.d - a.d) / SPAN);
+    for (let j = 1; j < n; j++) out.push({ t: a.t + ((b.t - a.t) * j) / n, d: a.d + ((b.d - a.d) * j) / n });
+    out.push(b);
+  }
+  return out;
+}
+
+/**
+ * A wait at the start or the end of a single pass (an easing that overshoots) is left to the
+ * player: before its first keyframe and after its last it holds the car there, facing along the
+ * first or last span, as the app's car faces along the path. A wait between keyframes would face
+ * +x (auto-orient faces the car from how it moves), so it is not made one.
+ * @param {{ t: number, d: number }[]} marks
+ */
+function trimWaits(marks) {
+  // A wait is one span, from its first mark to its last: the marks between say nothing more.
+  const out = marks.filter((m, i) => i === 0 || i === marks.length - 1 || !(m.d === marks[i - 1].d && m.d === marks[i + 1].d));
+  if (out.length > 2 && out[0].d === out[1].d) out.shift();
+  if (out.length > 2 && out[out.length - 1].d === out[out.length - 2].d) out.pop();
+  return out;
+}
+
+/** A path that does not move: one keyframe where it stands. @param {ReturnType<typeof motionPlan>} plan @param {{ x: number, y: number }} off */
+function still(plan, off) {
+  return [{ t: 0, s: place(plan.path, 0, off), h: 1 }];
+}
+
+/**
+ * A distance along the path as a point in the composition.
+ * @param {import('../spline/createPath.js').Path} path @param {number} distance px @param {{ x: number, y: number }} off
+ */
+function place(path, distance, off) {
+  const p = path.pointAt(distance);
+  return [p.x + off.x, p.y + off.y];
+}
+
+/**
+ * The Bézier handles of the stretch of path from distance a to b (either way), relative to its
+ * ends as Lottie's `to` and `ti` are: the sub-curve of its segment on [u(a), u(b)], whose handles
+ * are the end tangents times (u(b) − u(a))/3.
+ * @param {import('../spline/createPath.js').Path} path @param {number} a @param {number} b px
+ * @returns {[{ x: number, y: number }, { x: number, y: number }]}
+ */
+function span(path, a, b) {
+  const k = path.pointAt((a + b) / 2).segment;
+  const u = (/** @type {number} */ d) => {
+    const p = path.pointAt(d);
+    return p.segment === k ? p.u : p.segment < k ? 0 : 1;
+  };
+  const [u0, u1] = [u(a), u(b)];
+  const { coeffs } = path.spline;
+  const t0 = tangentOnSegment(coeffs, k, u0);
+  const t1 = tangentOnSegment(coeffs, k, u1);
+  const f = (u1 - u0) / 3;
+  return [
+    { x: t0.x * f, y: t0.y * f },
+    { x: -t1.x * f, y: -t1.y * f },
+  ];
+}
+
+/**
+ * The road as a Lottie path: the control points as vertices, the exact Bézier handles as their
+ * in and out tangents, closed when the curve is, with the app's blue stroke.
+ * @param {ReturnType<typeof motionPlan>} plan @param {{ x: number, y: number }} off
+ */
+function roadShape(plan, off) {
+  const { spline } = plan.path;
+  const { coeffs, segments, closed } = spline;
+  const count = closed ? segments : segments + 1;
+  /** @type {number[][]} */
+  const v = [];
+  const ins = Array.from({ length: count }, () => [0, 0]);
+  const outs = Array.from({ length: count }, () => [0, 0]);
+  for (let k = 0; k < count; k++) {
+    const p = k < segments ? pointOnSegment(coeffs, k, 0) : pointOnSegment(coeffs, segments - 1, 1);
+    v.push([p.x + off.x, p.y + off.y]);
+  }
+  for (let k = 0; k < segments; k++) {
+    const m0 = tangentOnSegment(coeffs, k, 0);
+    const m1 = tangentOnSegment(coeffs, k, 1);
+    outs[k] = [m0.x / 3, m0.y / 3];
+    ins[(k + 1) % count] = [-m1.x / 3, -m1.y / 3];
+  }
+  const path = { ty: 'sh', ks: fixed({ c: closed, v, i: ins, o: outs }) };
+  const stroke = { ty: 'st', c: fixed([0.114, 0.306, 0.847, 1]), o: fixed(100), w: fixed(3), lc: 2, lj: 2 };
+  return group([path, stroke]);
+}
+
+/**
+ * The car as Lottie shapes, front towards +x and its centre at the layer's origin, drawn as the
+ * app's car is: a body, a windscreen, four wheels.
+ * @param {number} length px (the height is half)
+ */
+function carShapes(length) {
+  const k = length / 96;
+  /** @param {number} x @param {number} y @param {number} w @param {number} h @param {number} r @param {number[]} rgb */
+  const rect = (x, y, w, h, r, rgb, stroke = false) =>
+    group([
+      { ty: 'rc', d: 1, p: fixed([x * k, y * k]), s: fixed([w * k, h * k]), r: fixed(r * k) },
+      ...(stroke ? [{ ty: 'st', c: fixed([0.498, 0.114, 0.114, 1]), o: fixed(100), w: fixed(2 * k), lc: 2, lj: 2 }] : []),
+      { ty: 'fl', c: fixed([...rgb, 1]), o: fixed(100), r: 1 },
+    ]);
+  const tyre = [0.067, 0.094, 0.153];
+  // First drawn on top: the windscreen over the body over the wheels.
+  return [
+    rect(19, 0, 14, 24, 5, [0.749, 0.859, 0.996]),
+    rect(1.5, 0, 87, 34, 8, [0.882, 0.114, 0.282], true),
+    ...[
+      [-30, -17.5],
+      [24, -17.5],
+      [-30, 17.5],
+      [24, 17.5],
+    ].map(([x, y]) => rect(x, y, 16, 7, 2, tyre)),
+  ];
+}
+
+/** A shape group with its transform (Lottie requires one, last). @param {object[]} items */
+function group(items) {
+  const tr = { ty: 'tr', p: fixed([0, 0]), a: fixed([0, 0]), s: fixed([100, 100]), r: fixed(0), o: fixed(100) };
+  return { ty: 'gr', it: [...items, tr] };
+}
+
+/**
+ * A page that plays the animation with lottie-web from `file://`: the stage's CSS px are world
+ * units, the player's container the composition, shifted so the world's origin is the stage's
+ * corner. The player is `window.cpsLottie`, so a script can seek it.
+ * @param {object} animation @param {ReturnType<typeof motionPlan>} plan
+ * @param {{ x: number, y: number }} off @param {{ url?: string }} options
+ */
+function lottiePage(animation, plan, off, options) {
+  const { w, h } = /** @type {{ w: number, h: number }} */ (animation);
+  // In a <script>, "</" could end it: the JSON's text has none but a name could; escaped anyway.
+  const data = JSON.stringify(animation).replace(/</g, '\\u003c');
+  return `<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<!-- lottie-web: change this address to load it from elsewhere -->
+<script src="${options.url ?? LOTTIE_URL}"></script>
+<title>Cardinal Path Studio: motion (Lottie)</title>
+<style>
+body { margin: 0; background: #fbfaf7; }
+#stage { position: relative; left: ${num(off.x)}px; top: ${num(off.y)}px; }
+#lottie { position: absolute; left: ${num(-off.x)}px; top: ${num(-off.y)}px; width: ${w}px; height: ${h}px; }
+</style>
+</head>
+<body>
+<div id="stage"><div id="lottie"></div></div>
+<script>
+// Cardinal Path Studio: the car's motion as Lottie, one pass in ${num(plan.duration)} s, ${plan.loop}.
+window.cpsLottie = lottie.loadAnimation({
+  container: document.getElementById('lottie'),
+  renderer: 'svg',
+  loop: ${plan.loop !== 'once'},
+  autoplay: true,
+  animationData: ${data},
+});
+</script>
+</body>
+</html>
+`;
+}
