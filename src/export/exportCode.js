@@ -5,9 +5,21 @@ import { num } from './motionPlan.js';
  * parameter, and a comment at the top that says whether the library draws exactly this curve
  * and, where it does not, what differs (then the SVG export is the exact one).
  *
- * @typedef {{ text: string, exact: boolean, why: string }} Code
- *   why: what differs, in English ('' when exact)
+ * @typedef {{ text: string, exact: boolean, why: string, reasons: string[], call: string, value: number }} Code
+ *   why: what differs, in English ('' when exact), for the code's comment; reasons: the same as
+ *   message keys (src/ui/i18n.js), for the page; call: how the library is given the tension,
+ *   with {s} where the number goes; value: the number it is given
  */
+
+/**
+ * What differs, each as a message key for the page and its English for the code's comment; only
+ * those whose condition holds.
+ * @param {[boolean, string, string][]} rows [holds, key, English]
+ */
+function differences(rows) {
+  const held = rows.filter(([holds]) => holds);
+  return { why: held.map(([, , text]) => text), reasons: held.map(([, key]) => key) };
+}
 
 /** @param {import('../state/document.js').Doc} doc */
 const pointList = (doc) => `[${doc.points.map((p) => `[${num(p.x)}, ${num(p.y)}]`).join(', ')}]`;
@@ -24,20 +36,25 @@ const isClosed = (doc) => doc.closed && doc.points.length >= 3;
  * @returns {Code}
  */
 export function codeCardinalSplineJs(doc) {
-  const why = [
-    doc.alpha !== 0 ? 'it has only the uniform parametrization (α = 0)' : '',
-    !isClosed(doc) && doc.ends !== 'duplicate' ? 'it doubles the end points (our "duplicate" ends), not reflected ones' : '',
-    ownTension(doc) ? 'it has one tension for every point' : '',
-  ].filter(Boolean);
+  const { why, reasons } = differences([
+    [doc.alpha !== 0, 'libraries.why.uniformOnly', 'it has only the uniform parametrization (α = 0)'],
+    [
+      !isClosed(doc) && doc.ends !== 'duplicate',
+      'libraries.why.doubledEnds',
+      'it doubles the end points (our "duplicate" ends), not reflected ones',
+    ],
+    [ownTension(doc), 'libraries.why.oneTension', 'it has one tension for every point'],
+  ]);
+  const value = (1 - doc.tension) / 2;
   const text = [
     header('cardinal-spline-js', why),
     "import { getCurvePoints } from 'cardinal-spline-js';",
     `const points = ${pointList(doc)}.flat();`,
     `// tension = (1 − τ) / 2 with τ = ${num(doc.tension)}; ${doc.grain} samples a segment (our grain)`,
     `// (a Float32Array: each number to the nearest float32)`,
-    `export const samples = getCurvePoints(points, ${num((1 - doc.tension) / 2)}, ${doc.grain}, ${isClosed(doc)});`,
+    `export const samples = getCurvePoints(points, ${num(value)}, ${doc.grain}, ${isClosed(doc)});`,
   ].join('\n');
-  return { text, exact: why.length === 0, why: why.join('; ') };
+  return { text, exact: why.length === 0, why: why.join('; '), reasons, call: 'getCurvePoints(points, {s}, …)', value };
 }
 
 /**
@@ -47,11 +64,20 @@ export function codeCardinalSplineJs(doc) {
  * @returns {Code}
  */
 export function codeThree(doc) {
-  const why = [
-    doc.alpha !== 0 ? "its 'centripetal' and 'chordal' curves take no tension; this is the uniform one (α = 0)" : '',
-    !isClosed(doc) && doc.ends !== 'reflect' ? 'it reflects the end points (our "reflect" ends), not duplicates' : '',
-    ownTension(doc) ? 'it has one tension for every point' : '',
-  ].filter(Boolean);
+  const { why, reasons } = differences([
+    [
+      doc.alpha !== 0,
+      'libraries.why.noTensionCentripetal',
+      "its 'centripetal' and 'chordal' curves take no tension; this is the uniform one (α = 0)",
+    ],
+    [
+      !isClosed(doc) && doc.ends !== 'reflect',
+      'libraries.why.reflectedEnds',
+      'it reflects the end points (our "reflect" ends), not duplicates',
+    ],
+    [ownTension(doc), 'libraries.why.oneTension', 'it has one tension for every point'],
+  ]);
+  const value = (1 - doc.tension) / 2;
   const n = doc.points.length;
   const segments = isClosed(doc) ? n : Math.max(1, n - 1);
   const text = [
@@ -59,11 +85,12 @@ export function codeThree(doc) {
     "import { CatmullRomCurve3, Vector3 } from 'three';",
     `const points = ${pointList(doc)}.map(([x, y]) => new Vector3(x, y, 0));`,
     `// tension = (1 − τ) / 2 with τ = ${num(doc.tension)}`,
-    `export const curve = new CatmullRomCurve3(points, ${isClosed(doc)}, 'catmullrom', ${num((1 - doc.tension) / 2)});`,
+    `export const curve = new CatmullRomCurve3(points, ${isClosed(doc)}, 'catmullrom', ${num(value)});`,
     `// getPoint(t): t = (segment + u) / ${segments}, by the parameter (getPointAt is by arc length)`,
     `export const samples = curve.getPoints(${segments * doc.grain});`,
   ].join('\n');
-  return { text, exact: why.length === 0, why: why.join('; ') };
+  const call = "CatmullRomCurve3(…, 'catmullrom', {s})";
+  return { text, exact: why.length === 0, why: why.join('; '), reasons, call, value };
 }
 
 /**
@@ -75,13 +102,15 @@ export function codeThree(doc) {
  */
 export function codeD3(doc) {
   const closed = isClosed(doc);
-  const why = [
-    doc.alpha !== 0 ? 'curveCardinal is uniform (α = 0); curveCatmullRom.alpha() takes no tension' : '',
-    !closed
-      ? "an open curve's first and last segments end with a zero tangent in d3 (ours take the phantom points), the segments between are the same"
-      : '',
-    ownTension(doc) ? 'it has one tension for every point' : '',
-  ].filter(Boolean);
+  const { why, reasons } = differences([
+    [doc.alpha !== 0, 'libraries.why.d3Uniform', 'curveCardinal is uniform (α = 0); curveCatmullRom.alpha() takes no tension'],
+    [
+      !closed,
+      'libraries.why.d3OpenEnds',
+      "an open curve's first and last segments end with a zero tangent in d3 (ours take the phantom points), the segments between are the same",
+    ],
+    [ownTension(doc), 'libraries.why.oneTension', 'it has one tension for every point'],
+  ]);
   const curve = closed ? 'curveCardinalClosed' : 'curveCardinal';
   const text = [
     header('d3-shape', why),
@@ -90,7 +119,7 @@ export function codeD3(doc) {
     `// d3's tension is τ itself: τ = ${num(doc.tension)}`,
     `export const pathData = line().digits(null).curve(${curve}.tension(${num(doc.tension)}))(points);`,
   ].join('\n');
-  return { text, exact: why.length === 0, why: why.join('; ') };
+  return { text, exact: why.length === 0, why: why.join('; '), reasons, call: `${curve}.tension({s})`, value: doc.tension };
 }
 
 /** @param {string} library @param {string[]} why */
@@ -99,6 +128,17 @@ function header(library, why) {
     ? `// Cardinal Path Studio: this curve in ${library}, exactly (the same Bézier segments, to rounding).`
     : `// Cardinal Path Studio: this curve in ${library}, NOT exactly: ${why.join('; ')}.\n// The SVG export (cardinal.exportAs('svg')) is the exact curve.`;
 }
+
+/**
+ * The libraries the curve goes to as code, one row each, in the order the page lists them: the
+ * export's name, the library, and what makes its code (with the tension translated).
+ * @type {ReadonlyArray<{ name: string, library: string, make: (doc: import('../state/document.js').Doc) => Code }>}
+ */
+export const CODE_LIBRARIES = Object.freeze([
+  { name: 'd3', library: 'd3-shape', make: codeD3 },
+  { name: 'three', library: 'three.js', make: codeThree },
+  { name: 'cardinal-spline-js', library: 'cardinal-spline-js', make: codeCardinalSplineJs },
+]);
 
 /**
  * @param {(doc: import('../state/document.js').Doc) => Code} make

@@ -40,6 +40,10 @@ import { importJson } from './importJson.js';
  * @property {'download' | 'copyLink' | 'code'} kind how the page hands the result over: a download,
  *   or the clipboard (shown in a field to copy by hand when the clipboard refuses); 'code' is
  *   code for another library, which only cardinal.exportAs gives (no button)
+ * @property {'document' | 'motion' | 'frames' | 'code' | 'link'} group where the page offers it: the
+ *   File section has the document's own files and the link; the export dialog lists the document,
+ *   the motion, the frames and the code, with their text to read and copy
+ * @property {boolean} [binary] bytes, not text (PNG): a download only, nothing to read or copy
  * @property {(context: ExportContext, options?: Record<string, unknown>) => ExportFile | Promise<ExportFile | null>} run
  *   pure: no DOM; options are the format's own (a motion export's page, selector, loop, size)
  */
@@ -76,13 +80,14 @@ const motion =
  * @type {ReadonlyArray<FormatRow>}
  */
 export const EXPORT_FORMATS = Object.freeze([
-  { key: 'export.json', name: 'json', label: 'export.json', kind: 'download', run: exportJson },
-  { key: 'export.svg', name: 'svg', label: 'export.svg', kind: 'download', run: exportSvg },
-  { key: 'export.png', name: 'png', label: 'export.png', kind: 'download', run: exportPng },
+  { key: 'export.json', group: 'document', name: 'json', label: 'export.json', kind: 'download', run: exportJson },
+  { key: 'export.svg', group: 'document', name: 'svg', label: 'export.svg', kind: 'download', run: exportSvg },
+  { key: 'export.png', group: 'document', binary: true, name: 'png', label: 'export.png', kind: 'download', run: exportPng },
   {
     // The car's motion as a page that plays it (CSS offset-path and @keyframes); a snippet with
     // { page: false, selector } through cardinal.exportAs('css', …).
     key: 'export.css',
+    group: 'motion',
     name: 'css',
     label: 'export.css',
     kind: 'download',
@@ -91,6 +96,7 @@ export const EXPORT_FORMATS = Object.freeze([
   {
     // The same motion through element.animate() (a script), for projects that drive it from code.
     key: 'export.waapi',
+    group: 'motion',
     name: 'waapi',
     label: 'export.waapi',
     kind: 'download',
@@ -99,6 +105,7 @@ export const EXPORT_FORMATS = Object.freeze([
   {
     // An SVG that plays the motion by itself (SMIL animateMotion), in any browser or viewer.
     key: 'export.smil',
+    group: 'motion',
     name: 'svg-smil',
     label: 'export.smil',
     kind: 'download',
@@ -107,6 +114,7 @@ export const EXPORT_FORMATS = Object.freeze([
   {
     // GSAP's MotionPathPlugin and CustomEase; the page loads GSAP from an address at its top.
     key: 'export.gsap',
+    group: 'motion',
     name: 'gsap',
     label: 'export.gsap',
     kind: 'download',
@@ -115,6 +123,7 @@ export const EXPORT_FORMATS = Object.freeze([
   {
     // anime.js v4's svg.createMotionPath; the page loads anime.js from an address at its top.
     key: 'export.anime',
+    group: 'motion',
     name: 'anime',
     label: 'export.anime',
     kind: 'download',
@@ -124,19 +133,28 @@ export const EXPORT_FORMATS = Object.freeze([
     // A Lottie animation (lottie-web, After Effects): the page plays it with lottie-web, loaded
     // from an address at its top; { page: false } is the JSON itself.
     key: 'export.lottie',
+    group: 'motion',
     name: 'lottie',
     label: 'export.lottie',
     kind: 'download',
     run: motion(exportLottie),
   },
   // The motion frame by frame (60 fps by default; { fps } through cardinal.exportAs).
-  { key: 'export.csv', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },
-  { key: 'export.frames', name: 'json-frames', label: 'export.frames', kind: 'download', run: exportJsonFrames },
+  { key: 'export.csv', group: 'frames', name: 'csv', label: 'export.csv', kind: 'download', run: exportCsv },
+  { key: 'export.frames', group: 'frames', name: 'json-frames', label: 'export.frames', kind: 'download', run: exportJsonFrames },
   // The curve as code for other libraries, the tension translated (a comment says if it is exact).
-  { key: 'code.d3', name: 'd3', label: 'code.d3', kind: 'code', run: codeExport(codeD3, 'cardinal-path.d3.js') },
-  { key: 'code.three', name: 'three', label: 'code.three', kind: 'code', run: codeExport(codeThree, 'cardinal-path.three.js') },
+  { key: 'code.d3', group: 'code', name: 'd3', label: 'code.d3', kind: 'code', run: codeExport(codeD3, 'cardinal-path.d3.js') },
+  {
+    key: 'code.three',
+    group: 'code',
+    name: 'three',
+    label: 'code.three',
+    kind: 'code',
+    run: codeExport(codeThree, 'cardinal-path.three.js'),
+  },
   {
     key: 'code.cardinal-spline-js',
+    group: 'code',
     name: 'cardinal-spline-js',
     label: 'code.cardinalSplineJs',
     kind: 'code',
@@ -150,7 +168,7 @@ export const EXPORT_FORMATS = Object.freeze([
     inputId: 'import-file',
     run: importJson,
   },
-  { key: 'share', name: 'share', label: 'share', kind: 'copyLink', run: exportShareLink },
+  { key: 'share', group: 'link', name: 'share', label: 'share', kind: 'copyLink', run: exportShareLink },
 ]);
 
 /**

@@ -125,7 +125,7 @@ const pick = ({ unzoomed, fitIfHidden }) => ({ unzoomed, fitIfHidden });
  * @param {(run: () => void) => void} deps.guarded runs an edit, showing why it was refused
  * @param {ReturnType<typeof createWork>} deps.work
  * @param {{ start: () => void }} deps.grain
- * @param {{ exportAs: (key: string) => void, importFile: (file: File) => void }} deps.files
+ * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText'>} deps.files
  * @param {() => void} deps.switchLanguage
  */
 function panelHandlers({ actions, guarded, work, grain, files, switchLanguage }) {
@@ -145,6 +145,9 @@ function panelHandlers({ actions, guarded, work, grain, files, switchLanguage })
     loadExample: (/** @type {string} */ name) => guarded(() => work.loadExample(name)),
     exportAs: files.exportAs,
     importFile: files.importFile,
+    makeFile: files.makeFile,
+    download: files.download,
+    copyText: files.copyText,
     switchLanguage,
   };
 }

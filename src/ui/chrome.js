@@ -1,13 +1,15 @@
 import { collapsible } from './collapsible.js';
 import { createCarPanel } from './carPanel.js';
 import { h } from './dom.js';
+import { createLibrariesPanel } from './librariesPanel.js';
 import { createMatrixPanel } from './matrixPanel.js';
 import { createPanel } from './panel.js';
 import { createRecentPanel } from './recentPanel.js';
 
 /**
  * Builds the side panel in the page's language: the curve first (τ and grain, the lab's two
- * sliders), the car second, then what is shown, editing, files, Recent and the matrix. Each
+ * sliders), the car second, then what is shown, editing, files, Recent, the matrix and
+ * the tension in other libraries. Each
  * section collapses from its heading and remembers it. Called again on a language switch:
  * the focused control keeps the focus.
  * @param {object} deps
@@ -25,6 +27,8 @@ export function buildChrome({ host, lang, t, handlers, carHandlers, openRecent, 
   const number = new Intl.NumberFormat(lang === 'zh' ? 'zh-CN' : 'en').format;
   const panel = createPanel(t, handlers, number);
   const matrix = createMatrixPanel(t);
+  const precise = new Intl.NumberFormat(lang === 'zh' ? 'zh-CN' : 'en', { maximumFractionDigits: 6 }).format;
+  const libraries = createLibrariesPanel(t, precise);
   const carPanel = createCarPanel(t, carHandlers);
   const recentPanel = createRecentPanel(t, openRecent, lang);
   const langButton = h('button', {
@@ -45,9 +49,10 @@ export function buildChrome({ host, lang, t, handlers, carHandlers, openRecent, 
     collapsible(file, 'file', prefs),
     collapsible(recentPanel.element, 'recent', prefs),
     collapsible(matrix.element, 'matrix', prefs),
+    collapsible(libraries.element, 'libraries', prefs, false),
   );
   if (focused) /** @type {HTMLElement | SVGElement | null} */ (host.querySelector(focused))?.focus();
-  return { panel, matrix, carPanel, recentPanel };
+  return { panel, matrix, libraries, carPanel, recentPanel };
 }
 
 /** A selector that finds the same control again after a rebuild. @param {Element | null} el */

@@ -59,6 +59,21 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
       }
       return row.run(context(), options);
     },
+    /** Offers a file made by makeFile as a download (the export dialog's Download). @param {ExportFile} file */
+    download: (file) => download(page, file),
+    /**
+     * Puts text on the clipboard (the export dialog's Copy).
+     * @param {string} text
+     * @returns {Promise<boolean>} false when the clipboard is refused or missing: the caller shows it to copy by hand
+     */
+    async copyText(text) {
+      try {
+        await win.navigator.clipboard.writeText(text);
+        return true;
+      } catch {
+        return false;
+      }
+    },
     /**
      * Reads a file with import `key` (the first import when not given) and opens its work;
      * a file that cannot be read changes nothing, and the page says why.

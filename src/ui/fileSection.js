@@ -1,26 +1,32 @@
 import { EXPORT_FORMATS } from '../export/formats.js';
 import { LIMITS } from '../state/limits.js';
 import { h } from './dom.js';
+import { createExportDialog } from './exportDialog.js';
 
 /** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
 /** @typedef {import('./panel.js').PanelHandlers} PanelHandlers */
 
 /**
- * The File section, one control per row of EXPORT_FORMATS in the table's order: a button for an
- * export, a file picker for an import; then the field that shows a share link to copy by hand,
- * and the limits.
- * @param {T} t @param {Pick<PanelHandlers, 'exportAs' | 'importFile'>} on what the rows call (src/ui/fileActions.js does it)
+ * The File section: one control per row of EXPORT_FORMATS that belongs here (the document's own
+ * files, an import, the share link), in the table's order: a button for an export, a file picker
+ * for an import; then the button that opens "Export / copy as code" (every other row: the motion,
+ * the frames, the code), the field that shows a share link to copy by hand, and the limits.
+ * @param {T} t
+ * @param {Pick<PanelHandlers, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText'>} on
+ *   what the rows call (src/ui/fileActions.js does it)
  * @param {(key: string, handler: () => void, attrs?: object) => HTMLButtonElement} button
  * @param {(n: number) => string} number
  */
 export function fileSection(t, on, button, number) {
   const { exportAs, importFile } = on;
-  // Code for other libraries is for scripts (cardinal.exportAs) and the export dialog to come.
-  const controls = EXPORT_FORMATS.filter((row) => row.kind !== 'code').flatMap((row) =>
+  const here = EXPORT_FORMATS.filter((row) => row.kind === 'import' || row.group === 'document' || row.group === 'link');
+  const dialog = createExportDialog(t, on);
+  const controls = here.flatMap((row) =>
     row.kind === 'import'
       ? filePicker(t, row, (file) => importFile(file, row.key))
       : [button(row.key, () => exportAs(row.key), { text: t(row.label) })],
   );
+  controls.push(button('exportDialog.open', () => void dialog.open(), { 'aria-haspopup': 'dialog' }));
   // Shown when the clipboard refuses the link: selectable, for copying by hand.
   const shareField = h('input', { id: 'share-link', type: 'text', readonly: true });
   const shareRow = h('div', { class: 'field', hidden: true }, [
@@ -33,9 +39,11 @@ export function fileSection(t, on, button, number) {
     h('div', { class: 'row wrap' }, controls),
     shareRow,
     h('p', { class: 'hint', 'data-limits': '', text: t('limits', limits) }),
+    dialog.element,
   ]);
   return {
     element,
+    dialog,
     /** Shows the link in a selected text field, or hides the field for ''. @param {string} url */
     showShareLink(url) {
       shareRow.hidden = url === '';

@@ -60,6 +60,7 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
     update(state, derived, { canUndo, canRedo, actualSpeed, trace }) {
       if (!parts) return;
       parts.matrix.update(state, derived);
+      parts.libraries.update(state);
       parts.panel.update(state, canUndo, canRedo);
       parts.carPanel.update(state, derived, actualSpeed);
       plots?.draw(state, derived, trace, language.t);

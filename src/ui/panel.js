@@ -20,6 +20,10 @@ import { positionField } from './positionField.js';
  * @property {(name: string) => void} loadExample
  * @property {(key: string) => void} exportAs runs an export row of src/export/formats.js
  * @property {(file: File, key?: string) => void} importFile reads a file with an import row
+ * @property {(name: string, options?: Record<string, unknown>) => Promise<import('../export/formats.js').ExportFile | null>} makeFile
+ *   makes an export's file without handing it over (the export dialog shows it)
+ * @property {(file: import('../export/formats.js').ExportFile) => void} download offers a file as a download
+ * @property {(text: string) => Promise<boolean>} copyText puts text on the clipboard; false when refused
  * @property {(key: string) => void} [changing] a control is being changed (grain: show the samples)
  */
 

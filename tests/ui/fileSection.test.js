@@ -20,42 +20,28 @@ function build() {
 }
 
 describe('fileSection', () => {
-  it('builds one control per row of EXPORT_FORMATS, in its order, labelled from the row', () => {
+  it("builds one control per row of EXPORT_FORMATS that is the document's, an import or the link, in its order, then the dialog's", () => {
     const { row } = build();
     const controls = [...row.children].filter((el) => el.tagName !== 'INPUT');
     expect(controls.map((el) => el.getAttribute('data-action') ?? `label:${el.getAttribute('for')}`)).toEqual([
       'export.json',
       'export.svg',
       'export.png',
-      'export.css',
-      'export.waapi',
-      'export.smil',
-      'export.gsap',
-      'export.anime',
-      'export.lottie',
-      'export.csv',
-      'export.frames',
       'label:import-file',
       'share',
+      'exportDialog.open',
     ]);
-    expect(controls.map((el) => el.textContent)).toEqual(
-      EXPORT_FORMATS.filter((r) => r.kind !== 'code').map((r) => `«${r.label}»`),
-    );
+    const here = EXPORT_FORMATS.filter((r) => r.kind === 'import' || r.group === 'document' || r.group === 'link');
+    expect(controls.map((el) => el.textContent)).toEqual([...here.map((r) => `«${r.label}»`), '«exportDialog.open»']);
+    expect(controls.at(-1)?.getAttribute('aria-haspopup')).toBe('dialog');
   });
 
   it('calls exportAs with the row key of the button clicked', () => {
     const { on, row } = build();
-    for (const key of ['export.json', 'export.svg', 'export.png', 'export.css', 'export.waapi', 'share']) {
+    for (const key of ['export.json', 'export.svg', 'export.png', 'share']) {
       /** @type {HTMLButtonElement} */ (row.querySelector(`[data-action="${key}"]`)).click();
     }
-    expect(on.exportAs.mock.calls).toEqual([
-      ['export.json'],
-      ['export.svg'],
-      ['export.png'],
-      ['export.css'],
-      ['export.waapi'],
-      ['share'],
-    ]);
+    expect(on.exportAs.mock.calls).toEqual([['export.json'], ['export.svg'], ['export.png'], ['share']]);
   });
 
   it('has a file picker for the import: its label is the Tab stop, the input is hidden and out of the Tab order', () => {

@@ -1,0 +1,172 @@
+import { EXPORT_FORMATS } from '../export/formats.js';
+import { h } from './dom.js';
+import { errorText } from './errorText.js';
+import { createLivePreview } from './livePreview.js';
+
+/** @typedef {import('../export/formats.js').ExportRow} ExportRow */
+/** @typedef {import('../export/formats.js').ExportFile} ExportFile */
+/** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
+
+/**
+ * @typedef {object} DialogHandlers what the dialog asks of the page (src/ui/fileActions.js does it)
+ * @property {(name: string, options?: Record<string, unknown>) => Promise<ExportFile | null>} makeFile
+ * @property {(file: ExportFile) => void} download
+ * @property {(text: string) => Promise<boolean>} copyText false: refused, shown to copy by hand
+ */
+
+/** The dialog's groups, in its order: the rows of EXPORT_FORMATS with text to read. */
+const GROUPS = Object.freeze(['motion', 'frames', 'code', 'document']);
+
+/**
+ * The options a format's group takes, one row each: the control, its default, and when it shows.
+ * A row here is the whole of adding an option to the dialog (its label in both languages).
+ * @type {ReadonlyArray<{ key: string, type: 'checkbox' | 'text' | 'number', groups: string[],
+ *   value: boolean | string | number, min?: number, max?: number, showIf?: (o: Record<string, unknown>) => boolean }>}
+ */
+const DIALOG_OPTIONS = Object.freeze([
+  { key: 'page', type: 'checkbox', groups: ['motion'], value: true },
+  { key: 'selector', type: 'text', groups: ['motion'], value: '.car', showIf: (o) => o.page === false },
+  { key: 'fps', type: 'number', groups: ['frames'], value: 60, min: 1, max: 240 },
+]);
+
+/** The rows the dialog lists: every export with a name and text. */
+const rows = () =>
+  /** @type {ExportRow[]} */ (EXPORT_FORMATS.filter((r) => 'name' in r && GROUPS.includes(r.group) && !r.binary));
+
+/**
+ * "Export / copy as code": a modal dialog that lists the formats, shows the chosen one's text
+ * (selectable), copies it (or selects it to copy by hand when the clipboard refuses) or downloads
+ * it, and plays a motion export live under the page's Content-Security-Policy.
+ * @param {T} t @param {DialogHandlers} on
+ */
+export function createExportDialog(t, on) {
+  const select = h('select', { id: 'export-format' }, formatOptions(t));
+  const optionsBox = h('div', { class: 'export-options' });
+  const code = h('pre', { class: 'export-code', id: 'export-code', tabindex: 0, 'aria-label': t('exportDialog.code') });
+  const note = h('p', { class: 'hint', id: 'export-note', role: 'status' });
+  const preview = createLivePreview(t);
+  const copy = h('button', { type: 'button', 'data-action': 'export.copy', text: t('exportDialog.copy') });
+  const save = h('button', { type: 'button', 'data-action': 'export.download', text: t('exportDialog.download') });
+  const close = h('button', { type: 'button', 'data-action': 'export.close', text: t('exportDialog.close') });
+  const dialog = /** @type {HTMLDialogElement} */ (
+    h('dialog', { id: 'export-dialog', class: 'export-dialog', 'aria-labelledby': 'export-dialog-title' }, [
+      h('h2', { id: 'export-dialog-title', text: t('exportDialog.title') }),
+      h('div', { class: 'field' }, [h('label', { for: 'export-format', text: t('exportDialog.format') }), select]),
+      optionsBox,
+      code,
+      note,
+      preview.element,
+      h('div', { class: 'row wrap' }, [copy, save, close]),
+    ])
+  );
+  /** @type {Record<string, unknown>} */
+  const values = Object.fromEntries(DIALOG_OPTIONS.map((o) => [o.key, o.value]));
+  /** @type {ExportFile | null} */
+  let file = null;
+  let asked = 0;
+
+  const row = () => rows().find((r) => r.name === select.value) ?? rows()[0];
+  const optionsFor = (/** @type {ExportRow} */ r) =>
+    Object.fromEntries(shownOptions(r, values).map((o) => [o.key, values[o.key]]));
+  const refresh = async () => {
+    const r = row();
+    const options = optionsFor(r);
+    optionsBox.replaceChildren(...optionControls(t, r, values, refresh));
+    const mine = ++asked;
+    try {
+      const made = await on.makeFile(/** @type {string} */ (r.name), options);
+      if (mine !== asked) return;
+      file = made;
+      code.textContent = made?.text ?? '';
+      note.textContent = r.group === 'code' ? codeNote(t, made?.text ?? '') : '';
+      if (r.group === 'motion') await preview.show(r, options, on.makeFile);
+      else preview.hide();
+    } catch (e) {
+      if (mine !== asked) return;
+      // The last good text stays: a bad option changes nothing but the note.
+      note.textContent = t('exportDialog.failed', { reason: errorText(t, e) });
+    }
+  };
+  select.addEventListener('change', refresh);
+  copy.addEventListener('click', async () => {
+    if (!file?.text) return;
+    if (await on.copyText(file.text)) note.textContent = t('exportDialog.copied');
+    else {
+      selectText(code);
+      note.textContent = t('exportDialog.copyByHand');
+    }
+  });
+  save.addEventListener('click', () => file && on.download(file));
+  close.addEventListener('click', () => dialog.close());
+  dialog.addEventListener('close', () => preview.hide());
+  return {
+    element: dialog,
+    /** Opens the dialog on the current work. @returns {Promise<void>} done when its text is shown */
+    open() {
+      if (!dialog.open) dialog.showModal?.();
+      select.focus();
+      return refresh();
+    },
+  };
+}
+
+/** The format list, grouped. @param {T} t */
+function formatOptions(t) {
+  return GROUPS.map((group) =>
+    h(
+      'optgroup',
+      { label: t(`exportDialog.group.${group}`) },
+      rows()
+        .filter((r) => r.group === group)
+        .map((r) => h('option', { value: r.name, text: t(r.label) })),
+    ),
+  );
+}
+
+/**
+ * The controls of the options the format takes, each changing `values` and showing the file again.
+ * @param {T} t @param {ExportRow} r @param {Record<string, unknown>} values @param {() => void} changed
+ */
+function optionControls(t, r, values, changed) {
+  return shownOptions(r, values).map((o) => {
+    const id = `export-option-${o.key}`;
+    const input = /** @type {HTMLInputElement} */ (
+      h('input', {
+        id,
+        type: o.type,
+        ...(o.type === 'checkbox' ? { checked: values[o.key] === true } : { value: String(values[o.key]) }),
+        ...(o.min !== undefined ? { min: o.min, max: o.max, step: 1 } : {}),
+      })
+    );
+    input.addEventListener('change', () => {
+      values[o.key] = o.type === 'checkbox' ? input.checked : o.type === 'number' ? Number(input.value) : input.value;
+      changed();
+    });
+    const label = h('label', { for: id, text: t(`exportDialog.option.${o.key}`) });
+    return h(
+      'div',
+      { class: o.type === 'checkbox' ? 'field check' : 'field' },
+      o.type === 'checkbox' ? [input, label] : [label, input],
+    );
+  });
+}
+
+/** The options a row takes as things stand (a selector only for a snippet). @param {ExportRow} r @param {Record<string, unknown>} values */
+const shownOptions = (r, values) => DIALOG_OPTIONS.filter((o) => o.groups.includes(r.group) && (o.showIf?.(values) ?? true));
+
+/** Whether generated code draws this very curve, from its first line. @param {T} t @param {string} text */
+function codeNote(t, text) {
+  return t(text.includes('NOT exactly') ? 'exportDialog.notExact' : 'exportDialog.exact');
+}
+
+/** Selects an element's text, for copying by hand. @param {HTMLElement} el */
+function selectText(el) {
+  const selection = el.ownerDocument.getSelection();
+  if (!selection) return;
+  // Focus first: focusing may move the selection (it does in jsdom).
+  el.focus();
+  const range = el.ownerDocument.createRange();
+  range.selectNodeContents(el);
+  selection.removeAllRanges();
+  selection.addRange(range);
+}

@@ -1,0 +1,59 @@
+import { CODE_LIBRARIES } from '../export/exportCode.js';
+import { h } from './dom.js';
+
+/** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
+
+/**
+ * "Tension in other libraries": for the current curve, the number each library is given for our
+ * τ (d3 takes τ itself; three.js and cardinal-spline-js take s = (1 − τ)/2, the matrix's s) and
+ * whether it then draws this very curve, or what differs (the ends, α, a point's own τ). One row
+ * a library of CODE_LIBRARIES, and the SVG path, which is always the curve itself.
+ * @param {T} t
+ * @param {(n: number) => string} number formats a value in the page's language
+ */
+export function createLibrariesPanel(t, number) {
+  const body = h('tbody');
+  const element = h('section', { class: 'libraries-panel' }, [
+    h('h2', { text: t('section.libraries') }),
+    h('table', { class: 'libraries', 'data-libraries': '' }, [
+      h('thead', {}, [
+        h(
+          'tr',
+          {},
+          ['libraries.library', 'libraries.exact'].map((k) => h('th', { text: t(k) })),
+        ),
+      ]),
+      body,
+    ]),
+    h('p', { class: 'hint', text: t('libraries.hint') }),
+  ]);
+  let lastKey = '';
+  return {
+    element,
+    /** @param {import('../state/store.js').State} state */
+    update(state) {
+      const { doc } = state;
+      const own = doc.points.map((p) => p.tension ?? '').join(',');
+      const key = `${doc.tension}|${doc.alpha}|${doc.ends}|${doc.closed}|${doc.points.length >= 3}|${own}`;
+      if (key === lastKey) return;
+      lastKey = key;
+      const rows = CODE_LIBRARIES.map(({ name, library, make }) => {
+        const code = make(doc);
+        const verdict = code.exact
+          ? t('libraries.yes')
+          : t('libraries.no', { reasons: code.reasons.map((r) => t(r)).join('; ') });
+        return h('tr', { 'data-library': name, class: code.exact ? 'exact' : 'inexact' }, [
+          h('td', {}, [library, h('code', { class: 'call', text: code.call.replace('{s}', number(code.value)) })]),
+          h('td', { text: verdict }),
+        ]);
+      });
+      rows.push(
+        h('tr', { 'data-library': 'svg', class: 'exact' }, [
+          h('td', {}, ['SVG / Canvas', h('code', { class: 'call', text: 'path d, bezierCurveTo' })]),
+          h('td', { text: t('libraries.bezier') }),
+        ]),
+      );
+      body.replaceChildren(...rows);
+    },
+  };
+}

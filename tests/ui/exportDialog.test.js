@@ -1,0 +1,96 @@
+// @vitest-environment jsdom
+import { describe, expect, it, vi } from 'vitest';
+import { EXPORT_FORMATS } from '../../src/export/formats.js';
+import { createExportDialog } from '../../src/ui/exportDialog.js';
+
+const t = (/** @type {string} */ key, /** @type {Record<string, unknown>} */ vars = {}) =>
+  `«${key}»${Object.keys(vars).length ? JSON.stringify(vars) : ''}`;
+
+/** A dialog whose files say what they were made from. */
+function build({ copies = true } = {}) {
+  const on = {
+    makeFile: vi.fn(async (name, options = {}) => {
+      if (options.fps === 0) throw new Error('fps must be a number in [1, 240], got 0');
+      return { filename: `f.${name}`, mime: 'text/plain', text: `${name} ${JSON.stringify(options)}` };
+    }),
+    download: vi.fn(),
+    copyText: vi.fn(async () => copies),
+  };
+  const dialog = createExportDialog(/** @type {any} */ (t), on);
+  document.body.replaceChildren(dialog.element);
+  const $ = (/** @type {string} */ s) => /** @type {HTMLElement} */ (dialog.element.querySelector(s));
+  const choose = async (/** @type {string} */ name) => {
+    const select = /** @type {HTMLSelectElement} */ ($('#export-format'));
+    select.value = name;
+    select.dispatchEvent(new Event('change'));
+    await vi.waitFor(() => expect($('#export-code').textContent).toMatch(new RegExp(`^${name} `)));
+  };
+  return { on, dialog, $, choose };
+}
+
+describe('the export dialog', () => {
+  it('lists every export with text, grouped: the motion, the frames, the code, the work (no PNG, no link)', () => {
+    const { $ } = build();
+    const groups = [...$('#export-format').querySelectorAll('optgroup')].map((g) => [
+      g.label,
+      [...g.querySelectorAll('option')].map((o) => o.value),
+    ]);
+    expect(groups).toEqual([
+      ['«exportDialog.group.motion»', ['css', 'waapi', 'svg-smil', 'gsap', 'anime', 'lottie']],
+      ['«exportDialog.group.frames»', ['csv', 'json-frames']],
+      ['«exportDialog.group.code»', ['d3', 'three', 'cardinal-spline-js']],
+      ['«exportDialog.group.document»', ['json', 'svg']],
+    ]);
+    const labels = [...$('#export-format').querySelectorAll('option')].map((o) => o.textContent);
+    const row = (name) => EXPORT_FORMATS.find((r) => 'name' in r && r.name === name);
+    expect(labels[0]).toBe(`«${row('css')?.label}»`);
+  });
+
+  it("shows the chosen format's text, made with its options: a page, or a snippet for a selector", async () => {
+    const { on, dialog, $, choose } = build();
+    await dialog.open();
+    expect($('#export-code').textContent).toBe('css {"page":true}');
+    const page = /** @type {HTMLInputElement} */ ($('#export-option-page'));
+    page.checked = false;
+    page.dispatchEvent(new Event('change'));
+    await vi.waitFor(() => expect($('#export-code').textContent).toBe('css {"page":false,"selector":".car"}'));
+    const selector = /** @type {HTMLInputElement} */ ($('#export-option-selector'));
+    selector.value = '#hero';
+    selector.dispatchEvent(new Event('change'));
+    await vi.waitFor(() => expect($('#export-code').textContent).toBe('css {"page":false,"selector":"#hero"}'));
+    await choose('csv');
+    expect($('#export-code').textContent).toBe('csv {"fps":60}');
+    expect($('#export-option-page')).toBeNull();
+    await choose('three');
+    expect(on.makeFile).toHaveBeenLastCalledWith('three', {});
+  });
+
+  it('keeps the last good text when an option is refused, and says why', async () => {
+    const { dialog, $, choose } = build();
+    await dialog.open();
+    await choose('csv');
+    const fps = /** @type {HTMLInputElement} */ ($('#export-option-fps'));
+    fps.value = '0';
+    fps.dispatchEvent(new Event('change'));
+    await vi.waitFor(() => expect($('#export-note').textContent).toContain('«exportDialog.failed»'));
+    expect($('#export-note').textContent).toContain('fps must be');
+    expect($('#export-code').textContent).toBe('csv {"fps":60}');
+  });
+
+  it('copies the text, or selects it to copy by hand when the clipboard refuses; downloads the file', async () => {
+    const copied = build();
+    await copied.dialog.open();
+    copied.$('[data-action="export.copy"]').click();
+    await vi.waitFor(() => expect(copied.$('#export-note').textContent).toBe('«exportDialog.copied»'));
+    expect(copied.on.copyText).toHaveBeenCalledWith('css {"page":true}');
+    copied.$('[data-action="export.download"]').click();
+    expect(copied.on.download).toHaveBeenCalledWith({ filename: 'f.css', mime: 'text/plain', text: 'css {"page":true}' });
+
+    const refused = build({ copies: false });
+    await refused.dialog.open();
+    refused.$('[data-action="export.copy"]').click();
+    await vi.waitFor(() => expect(refused.$('#export-note').textContent).toBe('«exportDialog.copyByHand»'));
+    expect(document.getSelection()?.getRangeAt(0).toString()).toBe('css {"page":true}');
+    expect(document.activeElement).toBe(refused.$('#export-code'));
+  });
+});
