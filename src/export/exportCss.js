@@ -9,6 +9,8 @@ import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
  * @property {string} [selector] the element a snippet moves ('.car' by default); a page moves `#follower`
  * @property {'once' | 'loop' | 'pingpong'} [loop] what happens at the end (the car's setting)
  * @property {number} [size] the car's length, px (its height is half), for a page
+ * @property {boolean} [responsive] a page whose stage scales to its container's width (else its
+ *   CSS px are world units)
  */
 
 /**
@@ -68,8 +70,9 @@ export function motionCss(plan, selector) {
 }
 
 /**
- * A page that plays the motion from `file://`: the stage's CSS px are world units, the path drawn
- * on it, the car (`#follower`, its centre on the path) moving.
+ * A page that plays the motion from `file://`: the stage's CSS px are world units (or, with
+ * `responsive`, scaled to the container's width), the path drawn on it, the car (`#follower`,
+ * its centre on the path) moving.
  * @param {import('../state/document.js').Doc} doc @param {ReturnType<typeof motionPlan>} plan
  * @param {string} css the motion's rules for #follower @param {MotionOptions} options
  */
@@ -82,6 +85,7 @@ export function motionPage(doc, plan, css, options) {
   const top = pad - Math.min(0, b.minY);
   const width = Math.max(0, b.maxX) + pad;
   const height = Math.max(0, b.maxY) + pad;
+  const fit = scaleToFit(options.responsive === true, left + width, top + height);
   return `<!doctype html>
 <html lang="en">
 <head>
@@ -89,20 +93,47 @@ export function motionPage(doc, plan, css, options) {
 <title>Cardinal Path Studio: motion</title>
 <style>
 body { margin: 0; background: #fbfaf7; }
-#stage { position: relative; left: ${num(left)}px; top: ${num(top)}px; width: ${num(width)}px; height: ${num(height)}px; }
+${fit.css}#stage { position: relative; left: ${num(left)}px; top: ${num(top)}px; width: ${num(width)}px; height: ${num(height)}px; }
 #stage > svg.road { position: absolute; left: 0; top: 0; overflow: visible; }
 #follower { position: absolute; left: 0; top: 0; width: ${num(size)}px; height: ${num(size / 2)}px; line-height: 0; }
 ${css}
 </style>
 </head>
 <body>
-<div id="stage">
+${fit.open}<div id="stage">
 <svg class="road" width="1" height="1" aria-hidden="true"><path d="${plan.d}" fill="none" stroke="#1d4ed8" stroke-width="3"/></svg>
 <div id="follower">${carMarkup(size)}</div>
 </div>
-</body>
+${fit.close}</body>
 </html>
 `;
+}
+
+/**
+ * A responsive page's frame: the world (w × h px, the stage inside it) scaled to the width of
+ * its container by a few lines of script that follow the container's size; nothing otherwise.
+ * @param {boolean} responsive @param {number} w @param {number} h world px
+ */
+function scaleToFit(responsive, w, h) {
+  if (!responsive) return { css: '', open: '', close: '' };
+  return {
+    css: `#fit { width: 100%; overflow: hidden; }\n#world { width: ${num(w)}px; height: ${num(h)}px; transform-origin: 0 0; }\n`,
+    open: `<div id="fit"><div id="world" data-world-width="${num(w)}">\n`,
+    close: `</div></div>
+<script>
+// The world (${num(w)} × ${num(h)} px) scaled to the width of its container, whenever that changes.
+const fit = document.getElementById('fit');
+const world = document.getElementById('world');
+const scale = () => {
+  const k = fit.clientWidth / ${num(w)};
+  world.style.transform = 'scale(' + k + ')';
+  fit.style.height = ${num(h)} * k + 'px';
+};
+scale();
+new ResizeObserver(scale).observe(fit);
+</script>
+`,
+  };
 }
 
 /** A CSS selector to write into a rule: nothing that could end the rule or the style. @param {unknown} s */

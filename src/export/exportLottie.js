@@ -263,7 +263,8 @@ function group(items) {
  * units, the player's container the composition, shifted so the world's origin is the stage's
  * corner. The player is `window.cpsLottie`, so a script can seek it.
  * @param {object} animation @param {ReturnType<typeof motionPlan>} plan
- * @param {{ x: number, y: number }} off @param {{ url?: string }} options
+ * @param {{ x: number, y: number }} off @param {{ url?: string, responsive?: boolean }} options
+ *   responsive: the player's container as wide as the page, the world's origin marked by #origin
  */
 function lottiePage(animation, plan, off, options) {
   const { w, h } = /** @type {{ w: number, h: number }} */ (animation);
@@ -278,12 +279,21 @@ function lottiePage(animation, plan, off, options) {
 <title>Cardinal Path Studio: motion (Lottie)</title>
 <style>
 body { margin: 0; background: #fbfaf7; }
-#stage { position: relative; left: ${num(off.x)}px; top: ${num(off.y)}px; }
-#lottie { position: absolute; left: ${num(-off.x)}px; top: ${num(-off.y)}px; width: ${w}px; height: ${h}px; }
+${
+  options.responsive
+    ? `#lottie { position: relative; width: 100%; aspect-ratio: ${w} / ${h}; }
+#origin { position: absolute; left: ${num((100 * off.x) / w)}%; top: ${num((100 * off.y) / h)}%; }`
+    : `#stage { position: relative; left: ${num(off.x)}px; top: ${num(off.y)}px; }
+#lottie { position: absolute; left: ${num(-off.x)}px; top: ${num(-off.y)}px; width: ${w}px; height: ${h}px; }`
+}
 </style>
 </head>
 <body>
-<div id="stage"><div id="lottie"></div></div>
+${
+  options.responsive
+    ? `<div id="lottie" data-world-width="${w}"><div id="origin"></div></div>`
+    : '<div id="stage"><div id="lottie"></div></div>'
+}
 <script>
 // Cardinal Path Studio: the car's motion as Lottie, one pass in ${num(plan.duration)} s, ${plan.loop}.
 window.cpsLottie = lottie.loadAnimation({

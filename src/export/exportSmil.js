@@ -10,7 +10,8 @@ import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
  * Ping-pong is one animation over both passes, the way back the timing reversed, and an
  * `<animateTransform>` that turns the car round for it.
  * @param {{ doc: import('../state/document.js').Doc }} work
- * @param {import('./exportCss.js').MotionOptions} [options] loop and size; a page and a selector mean nothing here
+ * @param {import('./exportCss.js').MotionOptions} [options] loop, size and responsive; a page and a
+ *   selector mean nothing here
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportSmil({ doc }, options = {}) {
@@ -22,7 +23,9 @@ export function exportSmil({ doc }, options = {}) {
   const box = [b.minX - pad, b.minY - pad, b.maxX - b.minX + 2 * pad, b.maxY - b.minY + 2 * pad].map(num);
   const motion = plan.duration > 0 ? animation(doc, plan) : { move: '', turn: '' };
   const still = plan.duration > 0 ? '' : ` transform="translate(${num(doc.points[0]?.x ?? 0)} ${num(doc.points[0]?.y ?? 0)})"`;
-  const text = `<svg xmlns="http://www.w3.org/2000/svg" width="${box[2]}" height="${box[3]}" viewBox="${box.join(' ')}">
+  // Responsive: as wide as its container, its height from the viewBox's proportions.
+  const extent = options.responsive ? `width="100%" data-world-width="${box[2]}"` : `width="${box[2]}" height="${box[3]}"`;
+  const text = `<svg xmlns="http://www.w3.org/2000/svg" ${extent} viewBox="${box.join(' ')}">
 <title>Cardinal Path Studio: motion, one pass in ${num(plan.duration)} s, ${plan.loop}</title>
 <path id="cps-road" d="${plan.d || 'M0,0'}" fill="none" stroke="#1d4ed8" stroke-width="3"/>
 <g id="follower"${still}>

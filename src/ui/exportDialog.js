@@ -25,6 +25,7 @@ const GROUPS = Object.freeze(['motion', 'frames', 'code', 'document']);
  */
 const DIALOG_OPTIONS = Object.freeze([
   { key: 'page', type: 'checkbox', groups: ['motion'], value: true },
+  { key: 'responsive', type: 'checkbox', groups: ['motion'], value: false, showIf: (o) => o.page === true },
   { key: 'selector', type: 'text', groups: ['motion'], value: '.car', showIf: (o) => o.page === false },
   { key: 'fps', type: 'number', groups: ['frames'], value: 60, min: 1, max: 240 },
 ]);

@@ -50,7 +50,7 @@ test('every control is reachable from the keyboard, with a visible focus', async
     'car-progress',
     'clear',
     'export.json',
-    'export.css',
+    'exportDialog.open',
     'share',
   ])
     expect(seen, id).toContain(id);

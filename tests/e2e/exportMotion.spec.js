@@ -75,18 +75,21 @@ async function follower(page, ms) {
     else if (animations) for (const a of animations) a.seek(time);
     else if (svg) /** @type {SVGSVGElement} */ (svg).setCurrentTime(time / 1000);
     else for (const a of document.getAnimations()) a.currentTime = time;
-    // The world's origin on the page: the stage's corner, or the SVG's viewBox corner (1:1).
-    const stage = document.getElementById('stage');
-    const r0 = (stage ?? /** @type {Element} */ (svg)).getBoundingClientRect();
+    // The world's origin on the page: a responsive page's mark, the stage's corner, or the SVG's
+    // viewBox corner; and its scale: 1 but where a responsive page fits the world to its width.
+    const origin = document.getElementById('origin') ?? document.getElementById('stage') ?? svg;
+    const r0 = /** @type {Element} */ (origin).getBoundingClientRect();
     const vb = svg ? /** @type {SVGSVGElement} */ (svg).viewBox.baseVal : { x: 0, y: 0 };
+    const scaled = /** @type {HTMLElement | null} */ (document.querySelector('[data-world-width]'));
+    const k = scaled ? scaled.getBoundingClientRect().width / Number(scaled.dataset.worldWidth) : 1;
     const at = (/** @type {string} */ id) => {
       const r = /** @type {Element} */ (document.getElementById(id)).getBoundingClientRect();
-      return { x: (r.left + r.right) / 2 - r0.left + vb.x, y: (r.top + r.bottom) / 2 - r0.top + vb.y };
+      return { x: ((r.left + r.right) / 2 - r0.left) / k + vb.x, y: ((r.top + r.bottom) / 2 - r0.top) / k + vb.y };
     };
     const c = at(svg || lottie ? 'probe-centre' : 'follower');
     const front = at('probe-front');
     const back = at('probe-back');
-    return { x: c.x, y: c.y, angle: Math.atan2(front.y - back.y, front.x - back.x) };
+    return { x: c.x, y: c.y, angle: Math.atan2(front.y - back.y, front.x - back.x), k };
   }, ms);
 }
 
@@ -176,7 +179,8 @@ async function proveFollower(page, doc, loop, label, tolerance = 0.5) {
     const t = ((i + 0.37) / 24) * 2 * T;
     const want = appCar(doc, loop, t);
     const got = await follower(page, t * 1000);
-    const gap = Math.hypot(got.x - want.x, got.y - want.y);
+    // On the screen: world px, times the scale of a responsive page (1 otherwise).
+    const gap = Math.hypot(got.x - want.x, got.y - want.y) * got.k;
     const angle = turn(got.angle - want.angle);
     worst = { gap: Math.max(worst.gap, gap), angle: Math.max(worst.angle, angle) };
     expect(gap, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(tolerance);
@@ -219,6 +223,27 @@ for (const [format, exporter] of Object.entries(EXPORTS)) {
     const doc = makeDoc(CLOSED, { closed: true, timing });
     await open(page, exporter({ doc }, { page: true, loop: 'loop' }).text);
     await proveFollower(page, doc, 'loop', `${format} overshoot closed loop`, TOLERANCE[format]);
+  });
+}
+
+// A responsive page fits the world to its container: in a window narrower than the world, the
+// follower is where the app's car is, scaled, within the same tolerance on the screen.
+for (const [format, exporter] of Object.entries(EXPORTS)) {
+  test(`${format}: a responsive page scales the world to its width and moves as the app's car (keys, closed, ping-pong)`, async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width: 420, height: 700 });
+    const doc = makeDoc(CLOSED, { closed: true, timing: TIMINGS.keys });
+    await open(page, exporter({ doc }, { page: true, loop: 'pingpong', responsive: true }).text);
+    const width = await page.evaluate(() => {
+      const el = /** @type {HTMLElement} */ (document.querySelector('[data-world-width]'));
+      return { shown: el.getBoundingClientRect().width, world: Number(el.dataset.worldWidth) };
+    });
+    // As wide as the window (less a page's margins), so narrower than the world.
+    expect(width.shown).toBeGreaterThan(400);
+    expect(width.shown).toBeLessThanOrEqual(420);
+    expect(width.world).toBeGreaterThan(600);
+    await proveFollower(page, doc, 'pingpong', `${format} responsive keys closed pingpong`, TOLERANCE[format]);
   });
 }
 

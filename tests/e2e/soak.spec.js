@@ -4,7 +4,8 @@ import { expect, openApp, test } from './fixtures.js';
 // The car's speed must not drift (laps between edits take the same time, ±0.5 %), the heap
 // must not grow, and nothing may log an error (the fixture checks that).
 test('10 minutes of driving with edits: no drift, no growth, no error', async ({ page }) => {
-  test.setTimeout(240000);
+  // About 4 min of wall time alone on this machine (2400 readings); more beside the other workers.
+  test.setTimeout(420000);
   await openApp(page);
   const cdp = await page.context().newCDPSession(page);
   const heap = async () => {

@@ -65,6 +65,15 @@ describe('exportCss', () => {
     expect(text).toMatch(/<path d="M[^"]+Z" fill="none"/);
     expect(text).not.toContain('<script');
   });
+
+  it('makes a responsive page: the world scaled to the width of its container by a few lines of script', () => {
+    const { text } = exportCss({ doc: doc() }, { page: true, responsive: true });
+    // The world: the points (x 0 to 400, y 0 to 100) with 80 px round them, its origin 80 px in.
+    expect(text).toContain('<div id="fit"><div id="world" data-world-width="560">');
+    expect(text).toContain('#world { width: 560px; height: 260px; transform-origin: 0 0; }');
+    expect(text).toContain('const k = fit.clientWidth / 560;');
+    expect(text).toContain('new ResizeObserver(scale).observe(fit);');
+  });
 });
 
 describe('exportWaapi', () => {

@@ -49,11 +49,12 @@ describe('the export dialog', () => {
   it("shows the chosen format's text, made with its options: a page, or a snippet for a selector", async () => {
     const { on, dialog, $, choose } = build();
     await dialog.open();
-    expect($('#export-code').textContent).toBe('css {"page":true}');
+    expect($('#export-code').textContent).toBe('css {"page":true,"responsive":false}');
     const page = /** @type {HTMLInputElement} */ ($('#export-option-page'));
     page.checked = false;
     page.dispatchEvent(new Event('change'));
     await vi.waitFor(() => expect($('#export-code').textContent).toBe('css {"page":false,"selector":".car"}'));
+    expect($('#export-option-responsive')).toBeNull();
     const selector = /** @type {HTMLInputElement} */ ($('#export-option-selector'));
     selector.value = '#hero';
     selector.dispatchEvent(new Event('change'));
@@ -82,15 +83,19 @@ describe('the export dialog', () => {
     await copied.dialog.open();
     copied.$('[data-action="export.copy"]').click();
     await vi.waitFor(() => expect(copied.$('#export-note').textContent).toBe('«exportDialog.copied»'));
-    expect(copied.on.copyText).toHaveBeenCalledWith('css {"page":true}');
+    expect(copied.on.copyText).toHaveBeenCalledWith('css {"page":true,"responsive":false}');
     copied.$('[data-action="export.download"]').click();
-    expect(copied.on.download).toHaveBeenCalledWith({ filename: 'f.css', mime: 'text/plain', text: 'css {"page":true}' });
+    expect(copied.on.download).toHaveBeenCalledWith({
+      filename: 'f.css',
+      mime: 'text/plain',
+      text: 'css {"page":true,"responsive":false}',
+    });
 
     const refused = build({ copies: false });
     await refused.dialog.open();
     refused.$('[data-action="export.copy"]').click();
     await vi.waitFor(() => expect(refused.$('#export-note').textContent).toBe('«exportDialog.copyByHand»'));
-    expect(document.getSelection()?.getRangeAt(0).toString()).toBe('css {"page":true}');
+    expect(document.getSelection()?.getRangeAt(0).toString()).toBe('css {"page":true,"responsive":false}');
     expect(document.activeElement).toBe(refused.$('#export-code'));
   });
 });
