@@ -79,12 +79,15 @@ function gsapScript(doc, plan, target, road) {
  * @param {string[]} imports @param {string} script
  */
 export function snippet(plan, selector, imports, script) {
+  // The path element's selector is the car's with '-path': for '.car' a class, for '#car' an id.
+  const simple = /^([.#])([\w-]+)$/.exec(selector);
+  const attribute = simple ? `${simple[1] === '.' ? 'class' : 'id'}="${simple[2]}-path" ` : '';
   return [
     ...imports,
     '',
     `// It moves ${selector} along the SVG path ${selector}-path, which must have this d (the exact`,
     `// curve, in px of the SVG's user space), in an <svg> whose origin is the car's containing block's:`,
-    `//   <svg style="position: absolute; left: 0; top: 0; overflow: visible"><path class="…-path" d="…"/></svg>`,
+    `//   <svg style="position: absolute; left: 0; top: 0; overflow: visible"><path ${attribute}d="…"/></svg>`,
     `export const pathData = ${JSON.stringify(plan.d)};`,
     '',
     script,
