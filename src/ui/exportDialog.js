@@ -14,8 +14,8 @@ import { createLivePreview } from './livePreview.js';
  * @property {(text: string) => Promise<boolean>} copyText false: refused, shown to copy by hand
  */
 
-/** The dialog's groups, in its order: the rows of EXPORT_FORMATS with text to read. */
-const GROUPS = Object.freeze(['motion', 'frames', 'code', 'document']);
+/** The dialog's groups, in its order: every row of EXPORT_FORMATS that exports. */
+const GROUPS = Object.freeze(['motion', 'frames', 'code', 'document', 'link']);
 
 /**
  * The options a format's group takes, one row each: the control, its default, and when it shows.
@@ -30,9 +30,8 @@ const DIALOG_OPTIONS = Object.freeze([
   { key: 'fps', type: 'number', groups: ['frames'], value: 60, min: 1, max: 240 },
 ]);
 
-/** The rows the dialog lists: every export with a name and text. */
-const rows = () =>
-  /** @type {ExportRow[]} */ (EXPORT_FORMATS.filter((r) => 'name' in r && GROUPS.includes(r.group) && !r.binary));
+/** The rows the dialog lists: every export with a name. */
+const rows = () => /** @type {ExportRow[]} */ (EXPORT_FORMATS.filter((r) => 'name' in r && GROUPS.includes(r.group)));
 
 /**
  * "Export / copy as code": a modal dialog that lists the formats, shows the chosen one's text
@@ -44,6 +43,8 @@ export function createExportDialog(t, on) {
   const select = h('select', { id: 'export-format' }, formatOptions(t));
   const optionsBox = h('div', { class: 'export-options' });
   const code = h('pre', { class: 'export-code', id: 'export-code', tabindex: 0, 'aria-label': t('exportDialog.code') });
+  // A picture (PNG) is shown, not read: the policy lets blob: images in.
+  const picture = h('img', { class: 'export-picture', id: 'export-picture', alt: t('exportDialog.picture'), hidden: true });
   const note = h('p', { class: 'hint', id: 'export-note', role: 'status' });
   const preview = createLivePreview(t);
   const copy = h('button', { type: 'button', 'data-action': 'export.copy', text: t('exportDialog.copy') });
@@ -55,6 +56,7 @@ export function createExportDialog(t, on) {
       h('div', { class: 'field' }, [h('label', { for: 'export-format', text: t('exportDialog.format') }), select]),
       optionsBox,
       code,
+      picture,
       note,
       preview.element,
       h('div', { class: 'row wrap' }, [copy, save, close]),
@@ -79,6 +81,9 @@ export function createExportDialog(t, on) {
       if (mine !== asked) return;
       file = made;
       code.textContent = made?.text ?? '';
+      showPicture(picture, made?.bytes);
+      code.hidden = !picture.hidden;
+      copy.disabled = typeof made?.text !== 'string';
       note.textContent = r.group === 'code' ? codeNote(t, made?.text ?? '') : '';
       if (r.group === 'motion') await preview.show(r, options, on.makeFile);
       else preview.hide();
@@ -109,6 +114,18 @@ export function createExportDialog(t, on) {
       return refresh();
     },
   };
+}
+
+/**
+ * Shows a file's bytes as a picture, or hides it when there are none; the last picture's address
+ * is let go.
+ * @param {HTMLImageElement} img @param {Blob | undefined} bytes
+ */
+function showPicture(img, bytes) {
+  if (img.src.startsWith('blob:')) URL.revokeObjectURL(img.src);
+  img.hidden = !bytes;
+  if (bytes) img.src = URL.createObjectURL(bytes);
+  else img.removeAttribute('src');
 }
 
 /** The format list, grouped. @param {T} t */

@@ -11,6 +11,7 @@ function build({ copies = true } = {}) {
   const on = {
     makeFile: vi.fn(async (name, options = {}) => {
       if (options.fps === 0) throw new Error('fps must be a number in [1, 240], got 0');
+      if (name === 'png') return { filename: 'f.png', mime: 'image/png', bytes: new Blob(['png']) };
       return { filename: `f.${name}`, mime: 'text/plain', text: `${name} ${JSON.stringify(options)}` };
     }),
     download: vi.fn(),
@@ -29,7 +30,7 @@ function build({ copies = true } = {}) {
 }
 
 describe('the export dialog', () => {
-  it('lists every export with text, grouped: the motion, the frames, the code, the work (no PNG, no link)', () => {
+  it('lists every export, grouped: the motion, the frames, the code, the work, the link', () => {
     const { $ } = build();
     const groups = [...$('#export-format').querySelectorAll('optgroup')].map((g) => [
       g.label,
@@ -39,7 +40,8 @@ describe('the export dialog', () => {
       ['«exportDialog.group.motion»', ['css', 'waapi', 'svg-smil', 'gsap', 'anime', 'lottie']],
       ['«exportDialog.group.frames»', ['csv', 'json-frames']],
       ['«exportDialog.group.code»', ['d3', 'three', 'cardinal-spline-js']],
-      ['«exportDialog.group.document»', ['json', 'svg']],
+      ['«exportDialog.group.document»', ['json', 'svg', 'png']],
+      ['«exportDialog.group.link»', ['share']],
     ]);
     const labels = [...$('#export-format').querySelectorAll('option')].map((o) => o.textContent);
     const row = (name) => EXPORT_FORMATS.find((r) => 'name' in r && r.name === name);
@@ -97,5 +99,27 @@ describe('the export dialog', () => {
     await vi.waitFor(() => expect(refused.$('#export-note').textContent).toBe('«exportDialog.copyByHand»'));
     expect(document.getSelection()?.getRangeAt(0).toString()).toBe('css {"page":true,"responsive":false}');
     expect(document.activeElement).toBe(refused.$('#export-code'));
+  });
+
+  it('shows a picture as a picture: no text to copy, a download', async () => {
+    URL.createObjectURL = vi.fn(() => 'blob:picture');
+    URL.revokeObjectURL = vi.fn();
+    const { on, dialog, $ } = build();
+    await dialog.open();
+    const select = /** @type {HTMLSelectElement} */ ($('#export-format'));
+    select.value = 'png';
+    select.dispatchEvent(new Event('change'));
+    await vi.waitFor(() => expect(/** @type {HTMLImageElement} */ ($('#export-picture')).hidden).toBe(false));
+    expect($('#export-picture').getAttribute('src')).toBe('blob:picture');
+    expect($('#export-code').hidden).toBe(true);
+    expect(/** @type {HTMLButtonElement} */ ($('[data-action="export.copy"]')).disabled).toBe(true);
+    $('[data-action="export.download"]').click();
+    expect(on.download.mock.calls.at(-1)?.[0].filename).toBe('f.png');
+    // Back to text: the picture goes, its address let go.
+    select.value = 'json';
+    select.dispatchEvent(new Event('change'));
+    await vi.waitFor(() => expect($('#export-code').hidden).toBe(false));
+    expect(/** @type {HTMLImageElement} */ ($('#export-picture')).hidden).toBe(true);
+    expect(URL.revokeObjectURL).toHaveBeenCalledWith('blob:picture');
   });
 });
