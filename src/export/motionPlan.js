@@ -41,7 +41,7 @@ export function motionPlan(doc, options = {}) {
   // An easing that overshoots takes the distance past an end, where the app's car waits; a
   // browser would wrap round a closed path there and the libraries extrapolate, so such an
   // easing goes out as its progress, clamped, like the timings no easing names.
-  const overshoots = kind === 'eased' && overshooting(parseEasing(doc.timing.easing).text, eased);
+  const overshoots = kind === 'eased' && parseEasing(doc.timing.easing).leaves;
   const bezier = kind === 'constant' ? [0, 0, 1, 1] : overshoots ? null : eased;
   const base = {
     path,
@@ -62,20 +62,8 @@ export function motionPlan(doc, options = {}) {
   return { ...base, easing: `linear(${stops.join(', ')})`, stops: t.length };
 }
 
-/**
- * Whether an easing's output leaves [0, 1]: a cubic Bézier's y handles, or a linear() stop's
- * output (steps() never does).
- * @param {string} text the easing, canonical @param {number[] | null} bezier its Bézier, if one
- */
-function overshooting(text, bezier) {
-  if (bezier) return bezier[1] < 0 || bezier[1] > 1 || bezier[3] < 0 || bezier[3] > 1;
-  if (!text.startsWith('linear(')) return false;
-  const outputs = text
-    .slice(7, -1)
-    .split(',')
-    .map((stop) => Number(stop.trim().split(' ')[0]));
-  return outputs.some((y) => y < 0 || y > 1);
-}
+/** Whether text has a control character (a line break among them). @param {string} text */
+const hasControl = (text) => Array.from(text).some((c) => c.charCodeAt(0) < 0x20 || c === '\u007f');
 
 /** A number for CSS: up to 9 significant digits, no exponent for the sizes that occur. @param {number} v */
 export function num(v) {
@@ -118,7 +106,10 @@ export function checkMotionOptions(options) {
   if (url !== undefined && (typeof url !== 'string' || !/^(https?:\/\/|\.{0,2}\/)[^\s"'<>`\\]*$/.test(url))) {
     throw new UserError('export.badUrl', { got: valueOf(url) }, `url must be an http(s) or relative address, got ${show(url)}`);
   }
-  if (selector !== undefined && (typeof selector !== 'string' || selector.trim() === '' || /[{}<>;'"\\`\n\r]/.test(selector))) {
+  if (
+    selector !== undefined &&
+    (typeof selector !== 'string' || selector.trim() === '' || /[{}<>;'"\\`\u2028\u2029]/.test(selector) || hasControl(selector))
+  ) {
     throw new UserError(
       'export.badSelector',
       { got: valueOf(selector) },

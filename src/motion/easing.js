@@ -5,10 +5,12 @@ import { cubicBezier } from './cubicBezier.js';
  * export plays what the preview shows: linear, ease, ease-in, ease-out, ease-in-out,
  * cubic-bezier(x1, y1, x2, y2), steps(n[, position]) and linear(stops…).
  *
- * @typedef {{ text: string, at: (x: number) => number, slope: (x: number) => number }} Easing
+ * @typedef {{ text: string, at: (x: number) => number, slope: (x: number) => number, leaves: boolean }} Easing
  *   text: the easing in a canonical form (lower case, ASCII, numbers as JavaScript writes them,
  *   ", " between arguments: what files, links and CSS exports carry); at: output progress at
- *   input progress x; slope: its derivative (0 on a step's flat; finite everywhere)
+ *   input progress x; slope: its derivative (0 on a step's flat; finite everywhere); leaves:
+ *   whether its output may leave [0, 1] for an input within it (a Bézier's y handles or a
+ *   linear() stop outside it; steps() never do)
  */
 
 /** The named easings and what they stand for. */
@@ -81,7 +83,7 @@ function bezier(args) {
   ])) {
     if (x < 0 || x > 1) throw new RangeError(`easing: cubic-bezier ${name} must be in [0, 1], got ${x}`);
   }
-  return cubicBezier(x1, y1, x2, y2);
+  return { ...cubicBezier(x1, y1, x2, y2), leaves: [y1, y2].some((y) => y < 0 || y > 1) };
 }
 
 /**
@@ -113,6 +115,7 @@ function steps(args) {
       return step / jumps;
     },
     slope: () => 0,
+    leaves: false,
   };
 }
 
@@ -146,6 +149,7 @@ function linearStops(args) {
     return Math.min(i, xs.length - 2);
   };
   return {
+    leaves: ys.some((y) => y < 0 || y > 1),
     at(/** @type {number} */ x) {
       const i = pieceAt(x);
       const span = xs[i + 1] - xs[i];

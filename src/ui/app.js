@@ -125,7 +125,7 @@ const pick = ({ unzoomed, fitIfHidden }) => ({ unzoomed, fitIfHidden });
  * @param {(run: () => void) => void} deps.guarded runs an edit, showing why it was refused
  * @param {ReturnType<typeof createWork>} deps.work
  * @param {{ start: () => void }} deps.grain
- * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText'>} deps.files
+ * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict'>} deps.files
  * @param {() => void} deps.switchLanguage
  */
 function panelHandlers({ actions, guarded, work, grain, files, switchLanguage }) {
@@ -148,6 +148,7 @@ function panelHandlers({ actions, guarded, work, grain, files, switchLanguage })
     makeFile: files.makeFile,
     download: files.download,
     copyText: files.copyText,
+    codeVerdict: files.codeVerdict,
     switchLanguage,
   };
 }

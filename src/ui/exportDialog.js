@@ -12,22 +12,35 @@ import { createLivePreview } from './livePreview.js';
  * @property {(name: string, options?: Record<string, unknown>) => Promise<ExportFile | null>} makeFile
  * @property {(file: ExportFile) => void} download
  * @property {(text: string) => Promise<boolean>} copyText false: refused, shown to copy by hand
+ * @property {(name: string) => { exact: boolean, reasons: string[] } | null} codeVerdict whether a
+ *   code format's library draws the current curve exactly, and if not why (message keys)
  */
 
 /** The dialog's groups, in its order: every row of EXPORT_FORMATS that exports. */
 const GROUPS = Object.freeze(['motion', 'frames', 'code', 'document', 'link']);
 
+/** The motion formats that take a page or a snippet (an animated SVG is always itself). */
+const PAGED = Object.freeze(['css', 'waapi', 'gsap', 'anime', 'lottie']);
+/** The motion formats whose snippet moves an element the user names (Lottie's is its JSON). */
+const SELECTED = Object.freeze(['css', 'waapi', 'gsap', 'anime']);
+
 /**
- * The options a format's group takes, one row each: the control, its default, and when it shows.
- * A row here is the whole of adding an option to the dialog (its label in both languages).
- * @type {ReadonlyArray<{ key: string, type: 'checkbox' | 'text' | 'number', groups: string[],
- *   value: boolean | string | number, min?: number, max?: number, showIf?: (o: Record<string, unknown>) => boolean }>}
+ * The options the formats take, one row each: the control, its default, which formats take it
+ * and, as things stand, whether it means anything. A row here is the whole of adding an option
+ * to the dialog (its label in both languages).
+ * @type {ReadonlyArray<{ key: string, type: 'checkbox' | 'text' | 'number', value: boolean | string | number,
+ *   min?: number, max?: number, takes: (row: ExportRow, values: Record<string, unknown>) => boolean }>}
  */
 const DIALOG_OPTIONS = Object.freeze([
-  { key: 'page', type: 'checkbox', groups: ['motion'], value: true },
-  { key: 'responsive', type: 'checkbox', groups: ['motion'], value: false, showIf: (o) => o.page === true },
-  { key: 'selector', type: 'text', groups: ['motion'], value: '.car', showIf: (o) => o.page === false },
-  { key: 'fps', type: 'number', groups: ['frames'], value: 60, min: 1, max: 240 },
+  { key: 'page', type: 'checkbox', value: true, takes: (r) => PAGED.includes(String(r.name)) },
+  {
+    key: 'responsive',
+    type: 'checkbox',
+    value: false,
+    takes: (r, o) => r.name === 'svg-smil' || (PAGED.includes(String(r.name)) && o.page === true),
+  },
+  { key: 'selector', type: 'text', value: '.car', takes: (r, o) => SELECTED.includes(String(r.name)) && o.page === false },
+  { key: 'fps', type: 'number', value: 60, min: 1, max: 240, takes: (r) => r.group === 'frames' },
 ]);
 
 /** The rows the dialog lists: every export with a name. */
@@ -71,25 +84,27 @@ export function createExportDialog(t, on) {
   const row = () => rows().find((r) => r.name === select.value) ?? rows()[0];
   const optionsFor = (/** @type {ExportRow} */ r) =>
     Object.fromEntries(shownOptions(r, values).map((o) => [o.key, values[o.key]]));
+  const ui = { code, picture, copy, save };
   const refresh = async () => {
     const r = row();
     const options = optionsFor(r);
-    optionsBox.replaceChildren(...optionControls(t, r, values, refresh));
+    showOptions(optionsBox, optionControls(t, r, values, refresh));
     const mine = ++asked;
+    const current = () => mine === asked;
     try {
       const made = await on.makeFile(/** @type {string} */ (r.name), options);
-      if (mine !== asked) return;
+      if (!current()) return;
       file = made;
-      code.textContent = made?.text ?? '';
-      showPicture(picture, made?.bytes);
-      code.hidden = !picture.hidden;
-      copy.disabled = typeof made?.text !== 'string';
-      note.textContent = r.group === 'code' ? codeNote(t, made?.text ?? '') : '';
-      if (r.group === 'motion') await preview.show(r, options, on.makeFile);
+      showFile(ui, made);
+      note.textContent = r.group === 'code' ? codeNote(t, on.codeVerdict(/** @type {string} */ (r.name))) : '';
+      if (r.group === 'motion') await preview.show(r, options, on.makeFile, current);
       else preview.hide();
     } catch (e) {
-      if (mine !== asked) return;
-      // The last good text stays: a bad option changes nothing but the note.
+      if (!current()) return;
+      // Nothing to hand over after a refusal: no file rather than the last format's.
+      file = null;
+      showFile(ui, null);
+      preview.hide();
       note.textContent = t('exportDialog.failed', { reason: errorText(t, e) });
     }
   };
@@ -104,7 +119,11 @@ export function createExportDialog(t, on) {
   });
   save.addEventListener('click', () => file && on.download(file));
   close.addEventListener('click', () => dialog.close());
-  dialog.addEventListener('close', () => preview.hide());
+  dialog.addEventListener('close', () => {
+    // A file still being made is not shown in a closed dialog.
+    asked++;
+    preview.hide();
+  });
   return {
     element: dialog,
     /** Opens the dialog on the current work. @returns {Promise<void>} done when its text is shown */
@@ -114,6 +133,20 @@ export function createExportDialog(t, on) {
       return refresh();
     },
   };
+}
+
+/**
+ * Shows a file: its text to read, or its bytes as a picture; Copy for text, Download for a file
+ * with a name (a link is copied, not saved); nothing for none.
+ * @param {{ code: HTMLElement, picture: HTMLImageElement, copy: HTMLButtonElement, save: HTMLButtonElement }} ui
+ * @param {ExportFile | null} made
+ */
+function showFile({ code, picture, copy, save }, made) {
+  code.textContent = made?.text ?? '';
+  showPicture(picture, made?.bytes);
+  code.hidden = !picture.hidden;
+  copy.disabled = typeof made?.text !== 'string';
+  save.disabled = !made?.filename;
 }
 
 /**
@@ -170,11 +203,27 @@ function optionControls(t, r, values, changed) {
 }
 
 /** The options a row takes as things stand (a selector only for a snippet). @param {ExportRow} r @param {Record<string, unknown>} values */
-const shownOptions = (r, values) => DIALOG_OPTIONS.filter((o) => o.groups.includes(r.group) && (o.showIf?.(values) ?? true));
+const shownOptions = (r, values) => DIALOG_OPTIONS.filter((o) => o.takes(r, values));
 
-/** Whether generated code draws this very curve, from its first line. @param {T} t @param {string} text */
-function codeNote(t, text) {
-  return t(text.includes('NOT exactly') ? 'exportDialog.notExact' : 'exportDialog.exact');
+/**
+ * Puts the option controls in, the focused one keeping the focus (they are made again on each
+ * change: which there are depends on the others).
+ * @param {HTMLElement} box @param {HTMLElement[]} controls
+ */
+function showOptions(box, controls) {
+  const focused = box.contains(box.ownerDocument.activeElement) ? box.ownerDocument.activeElement?.id : '';
+  box.replaceChildren(...controls);
+  if (focused) /** @type {HTMLElement | null} */ (box.querySelector(`#${focused}`))?.focus();
+}
+
+/**
+ * Whether generated code draws this very curve, and if not why, in the page's language.
+ * @param {T} t @param {{ exact: boolean, reasons: string[] } | null} verdict
+ */
+function codeNote(t, verdict) {
+  if (!verdict) return '';
+  if (verdict.exact) return t('exportDialog.exact');
+  return t('exportDialog.notExact', { reasons: verdict.reasons.map((r) => t(r)).join('; ') });
 }
 
 /** Selects an element's text, for copying by hand. @param {HTMLElement} el */

@@ -1,3 +1,4 @@
+import { CODE_LIBRARIES } from '../export/exportCode.js';
 import { EXPORT_FORMATS, exportFormat, importFormat } from '../export/formats.js';
 import { UserError, valueOf } from '../state/userError.js';
 import { errorText } from './errorText.js';
@@ -58,6 +59,17 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
         );
       }
       return row.run(context(), options);
+    },
+    /**
+     * Whether a code format's library draws the current curve exactly, and if not why.
+     * @param {string} name e.g. 'three'
+     * @returns {{ exact: boolean, reasons: string[] } | null} reasons: message keys; null: not a code format
+     */
+    codeVerdict(name) {
+      const library = CODE_LIBRARIES.find((l) => l.name === name);
+      if (!library) return null;
+      const { exact, reasons } = library.make(store.getState().doc);
+      return { exact, reasons };
     },
     /** Offers a file made by makeFile as a download (the export dialog's Download). @param {ExportFile} file */
     download: (file) => download(page, file),

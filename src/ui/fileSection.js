@@ -12,7 +12,7 @@ import { createExportDialog } from './exportDialog.js';
  * for an import; then the button that opens "Export / copy as code" (every other row: the motion,
  * the frames, the code), the field that shows a share link to copy by hand, and the limits.
  * @param {T} t
- * @param {Pick<PanelHandlers, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText'>} on
+ * @param {Pick<PanelHandlers, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict'>} on
  *   what the rows call (src/ui/fileActions.js does it)
  * @param {(key: string, handler: () => void, attrs?: object) => HTMLButtonElement} button
  * @param {(n: number) => string} number

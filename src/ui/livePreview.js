@@ -8,7 +8,7 @@ import { h } from './dom.js';
  * (script-src 'self') does not let run here, and whose pages the CSS export moves the same way
  * (each proven against the app's car in tests/e2e/exportMotion.spec.js).
  */
-const PLAYED_AS_CSS = Object.freeze({ waapi: 'Web Animations', gsap: 'GSAP', anime: 'anime.js', lottie: 'lottie-web' });
+const PLAYED_AS_CSS = Object.freeze({ gsap: 'GSAP', anime: 'anime.js', lottie: 'lottie-web' });
 
 /**
  * A motion export playing inside the export dialog, under the page's Content-Security-Policy:
@@ -36,23 +36,32 @@ export function createLivePreview(t) {
      * @param {ExportRow} row
      * @param {Record<string, unknown>} options the dialog's (a snippet's selector means nothing here)
      * @param {(name: string, options?: Record<string, unknown>) => Promise<import('../export/formats.js').ExportFile | null>} makeFile
+     * @param {() => boolean} [current] false once the dialog has moved on: nothing is shown then
      */
-    async show(row, options, makeFile) {
+    async show(row, options, makeFile, current = () => true) {
       const name = /** @type {string} */ (row.name);
       const engine = name === 'svg-smil' ? 'svg-smil' : 'css';
-      const file = await makeFile(engine, { ...options, page: true, selector: undefined });
+      // At world size, fitted here to the path: a responsive page's own scaling means nothing in a box.
+      const file = await makeFile(engine, { ...options, page: true, responsive: false, selector: undefined });
+      if (!current()) return;
       element.hidden = false;
       const library = /** @type {Record<string, string>} */ (PLAYED_AS_CSS)[name];
-      caption.textContent = library ? t('exportDialog.previewVia', { library }) : t('exportDialog.previewOwn');
+      caption.textContent = library
+        ? t('exportDialog.previewVia', { library })
+        : t(name === 'waapi' ? 'exportDialog.previewScript' : 'exportDialog.previewOwn');
       if (engine === 'svg-smil') showSvg(root, file?.text ?? '');
       else showPage(root, file?.text ?? '', box);
     },
     hide() {
       element.hidden = true;
       root.replaceChildren();
+      root.adoptedStyleSheets = [];
     },
   };
 }
+
+/** Room round the path in the preview, px of the world: half a car, and a little more. */
+const MARGIN = 36;
 
 /** @param {ShadowRoot} root @param {string} text an SVG that plays by itself */
 function showSvg(root, text) {
@@ -60,7 +69,16 @@ function showSvg(root, text) {
   for (const s of svg.querySelectorAll('script')) s.remove();
   svg.setAttribute('width', '100%');
   svg.setAttribute('height', '100%');
+  // A CSS preview's stylesheet would move this SVG's #follower too.
+  root.adoptedStyleSheets = [];
   root.replaceChildren(root.ownerDocument.importNode(svg, true));
+  // Fitted to the path itself rather than to the points' box and its margin.
+  const road = /** @type {SVGGraphicsElement | null} */ (root.querySelector('#cps-road'));
+  const b = road?.getBBox?.();
+  if (b && b.width + b.height > 0) {
+    const box = [b.x - MARGIN, b.y - MARGIN, b.width + 2 * MARGIN, b.height + 2 * MARGIN];
+    root.querySelector('svg')?.setAttribute('viewBox', box.join(' '));
+  }
 }
 
 /**
@@ -81,22 +99,31 @@ function showPage(root, text, box) {
     root.adoptedStyleSheets = [sheet];
   }
   root.replaceChildren(fit);
-  // The stage's box in world px: its offset from the world's origin and its size.
+  fitToPath(fit, box);
+}
+
+/**
+ * Scales and centres a page's stage so that its path (with room for the car) fills the box. The
+ * stage sits at its offset from the world's origin; the path's box is in world px (CSSOM: the
+ * policy allows it, as it does not an inline style attribute).
+ * @param {HTMLElement} fit @param {HTMLElement} box
+ */
+function fitToPath(fit, box) {
   const stage = /** @type {HTMLElement | null} */ (fit.querySelector('#stage'));
-  if (!stage) return;
+  const road = /** @type {SVGGraphicsElement | null} */ (fit.querySelector('svg.road path'));
+  const b = road?.getBBox?.();
+  if (!stage || !b || !(b.width + b.height > 0)) return;
   const style = getComputedStyle(stage);
-  const world = {
-    w: parseFloat(style.left) + parseFloat(style.width),
-    h: parseFloat(style.top) + parseFloat(style.height),
-  };
-  const k = Math.min(1, box.clientWidth / world.w, box.clientHeight / world.h);
-  if (Number.isFinite(k) && k > 0) {
-    // Centred in the box (CSSOM: the policy allows it, as it does not an inline style attribute).
-    const dx = Math.max(0, (box.clientWidth - world.w * k) / 2);
-    const dy = Math.max(0, (box.clientHeight - world.h * k) / 2);
-    fit.style.transformOrigin = '0 0';
-    fit.style.transform = `translate(${dx}px, ${dy}px) scale(${k})`;
-  }
+  const x0 = parseFloat(style.left) + b.x - MARGIN;
+  const y0 = parseFloat(style.top) + b.y - MARGIN;
+  const w = b.width + 2 * MARGIN;
+  const h = b.height + 2 * MARGIN;
+  const k = Math.min(2, box.clientWidth / w, box.clientHeight / h);
+  if (!(Number.isFinite(k) && k > 0)) return;
+  const dx = (box.clientWidth - w * k) / 2 - x0 * k;
+  const dy = (box.clientHeight - h * k) / 2 - y0 * k;
+  fit.style.transformOrigin = '0 0';
+  fit.style.transform = `translate(${dx}px, ${dy}px) scale(${k})`;
 }
 
 /** Plays the preview again from its start. @param {ShadowRoot} root */

@@ -24,6 +24,8 @@ import { positionField } from './positionField.js';
  *   makes an export's file without handing it over (the export dialog shows it)
  * @property {(file: import('../export/formats.js').ExportFile) => void} download offers a file as a download
  * @property {(text: string) => Promise<boolean>} copyText puts text on the clipboard; false when refused
+ * @property {(name: string) => { exact: boolean, reasons: string[] } | null} codeVerdict whether a
+ *   code format's library draws the current curve exactly
  * @property {(key: string) => void} [changing] a control is being changed (grain: show the samples)
  */
 

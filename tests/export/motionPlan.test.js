@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { motionPlan } from '../../src/export/motionPlan.js';
+import { checkMotionOptions, motionPlan } from '../../src/export/motionPlan.js';
 import { makeDoc } from '../../src/state/document.js';
 import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
 
@@ -18,16 +18,26 @@ describe('the motion plan', () => {
     expect(motionPlan(eased('linear(0, 0.8 30%, 1)'))).toMatchObject({ easing: 'linear(0, 0.8 30%, 1)', stops: 0 });
   });
 
-  it.each(['cubic-bezier(0.5, -0.4, 0.4, 1)', 'cubic-bezier(0.3, 0.2, 0.4, 1.5)', 'linear(0, 1.2 60%, 1)', 'linear(0, -0.1, 1)'])(
-    'gives an easing that overshoots (%s) as its clamped progress: linear() stops, no Bézier',
-    (easing) => {
-      const plan = motionPlan(eased(easing));
-      expect(plan.bezier).toBeNull();
-      expect(plan.easing).toMatch(/^linear\(0 0%, .* 1 100%\)$/);
-      expect(plan.stops).toBeGreaterThan(3);
-      const { d } = plan.progress();
-      expect(Math.min(...d)).toBe(0);
-      expect(Math.max(...d)).toBe(1);
-    },
-  );
+  it.each([
+    'cubic-bezier(0.5, -0.4, 0.4, 1)',
+    'cubic-bezier(0.3, 0.2, 0.4, 1.5)',
+    'linear(0, 1.2 60%, 1)',
+    'linear(0, -0.1, 1)',
+    'linear(0, 50% 1.5, 1)',
+  ])('gives an easing that overshoots (%s) as its clamped progress: linear() stops, no Bézier', (easing) => {
+    const plan = motionPlan(eased(easing));
+    expect(plan.bezier).toBeNull();
+    expect(plan.easing).toMatch(/^linear\(0 0%, .* 1 100%\)$/);
+    expect(plan.stops).toBeGreaterThan(3);
+    const { d } = plan.progress();
+    expect(Math.min(...d)).toBe(0);
+    expect(Math.max(...d)).toBe(1);
+  });
+
+  it('refuses a selector with a line or paragraph separator, which would end a comment in JavaScript', () => {
+    for (const selector of ['.car\u2028globalThis.x = 1//', '.car\u2029x', '.car\nx', '.car\u0000']) {
+      expect(() => checkMotionOptions({ selector })).toThrow('selector must be a CSS selector');
+    }
+    expect(checkMotionOptions({ selector: '#hero .car' })).toEqual({ size: 48 });
+  });
 });

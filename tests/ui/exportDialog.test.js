@@ -16,6 +16,9 @@ function build({ copies = true } = {}) {
     }),
     download: vi.fn(),
     copyText: vi.fn(async () => copies),
+    codeVerdict: vi.fn((name) =>
+      name === 'three' ? { exact: false, reasons: ['libraries.why.oneTension'] } : { exact: true, reasons: [] },
+    ),
   };
   const dialog = createExportDialog(/** @type {any} */ (t), on);
   document.body.replaceChildren(dialog.element);
@@ -66,18 +69,33 @@ describe('the export dialog', () => {
     expect($('#export-option-page')).toBeNull();
     await choose('three');
     expect(on.makeFile).toHaveBeenLastCalledWith('three', {});
+    // Why the library's curve is not this one, in the page's words.
+    expect($('#export-note').textContent).toBe('«exportDialog.notExact»{"reasons":"«libraries.why.oneTension»"}');
+    await choose('d3');
+    expect($('#export-note').textContent).toBe('«exportDialog.exact»');
   });
 
-  it('keeps the last good text when an option is refused, and says why', async () => {
-    const { dialog, $, choose } = build();
+  it('holds no file when an option is refused, and says why: nothing of another format to copy or save', async () => {
+    const { on, dialog, $, choose } = build();
     await dialog.open();
     await choose('csv');
     const fps = /** @type {HTMLInputElement} */ ($('#export-option-fps'));
+    fps.focus();
     fps.value = '0';
     fps.dispatchEvent(new Event('change'));
     await vi.waitFor(() => expect($('#export-note').textContent).toContain('«exportDialog.failed»'));
     expect($('#export-note').textContent).toContain('fps must be');
-    expect($('#export-code').textContent).toBe('csv {"fps":60}');
+    expect($('#export-code').textContent).toBe('');
+    expect(/** @type {HTMLButtonElement} */ ($('[data-action="export.copy"]')).disabled).toBe(true);
+    expect(/** @type {HTMLButtonElement} */ ($('[data-action="export.download"]')).disabled).toBe(true);
+    $('[data-action="export.download"]').click();
+    expect(on.download).not.toHaveBeenCalled();
+    // The field that was changed keeps the focus, made again with the others.
+    expect(document.activeElement?.id).toBe('export-option-fps');
+    fps.value = '30';
+    /** @type {HTMLInputElement} */ ($('#export-option-fps')).value = '30';
+    $('#export-option-fps').dispatchEvent(new Event('change'));
+    await vi.waitFor(() => expect($('#export-code').textContent).toBe('csv {"fps":30}'));
   });
 
   it('copies the text, or selects it to copy by hand when the clipboard refuses; downloads the file', async () => {
