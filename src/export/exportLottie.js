@@ -1,14 +1,13 @@
-import { pointOnSegment, tangentOnSegment } from '../spline/index.js';
-import { pointBounds } from '../view/camera.js';
-import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
+import { pointOnSegment, STRIDE, tangentOnSegment } from '../spline/index.js';
+import { checkMotionOptions, curveBounds, motionPlan, num } from './motionPlan.js';
 
 /** Where an exported page loads lottie-web from: written at the top of the page, for the user to change. */
 export const LOTTIE_URL = 'https://cdn.jsdelivr.net/npm/lottie-web@5.13.0/build/player/lottie.min.js';
 
-/** Room round the control points in the composition, px: the curve and the car swing out past them. */
-const PAD = 80;
 /** The longest keyframe span, px: see shorten(). */
 const SPAN = 40;
+/** The most a keyed heading turns between keys, degrees: linear between them, within 1° of the path's. */
+const HEADING_STEP = 2;
 
 /**
  * The car's motion as a Lottie animation (bodymovin JSON, as lottie-web and After Effects read
@@ -27,11 +26,12 @@ const SPAN = 40;
 export function exportLottie({ doc }, options = {}) {
   const { size } = checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
-  const b = pointBounds(doc.points) ?? { minX: 0, minY: 0, maxX: 0, maxY: 0 };
+  // A player clips to the composition: it holds the whole curve and the car on it.
+  const b = curveBounds(plan, size, doc.points);
   // The composition's origin: the world's, shifted in so that negative coordinates show.
-  const off = { x: PAD - Math.min(0, b.minX), y: PAD - Math.min(0, b.minY) };
-  const w = Math.ceil(off.x + Math.max(0, b.maxX) + PAD);
-  const h = Math.ceil(off.y + Math.max(0, b.maxY) + PAD);
+  const off = { x: b.pad - Math.min(0, b.minX), y: b.pad - Math.min(0, b.minY) };
+  const w = Math.ceil(off.x + Math.max(0, b.maxX) + b.pad);
+  const h = Math.ceil(off.y + Math.max(0, b.maxY) + b.pad);
   const animation = lottieAnimation(plan, { off, w, h, size });
   if (!options.page) {
     return { filename: 'cardinal-path.lottie.json', mime: 'application/json', text: JSON.stringify(animation) };
@@ -46,99 +46,231 @@ export function exportLottie({ doc }, options = {}) {
 function lottieAnimation(plan, { off, w, h, size }) {
   const passes = plan.loop === 'pingpong' ? 2 : 1;
   const T = plan.duration;
-  const frames = T > 0 ? Math.max(1, Math.ceil(T * 60)) : 1;
+  // As near 60 fps as makes a pass whole frames (exactly 60 when it already is, to rounding).
+  const frames = T > 0 ? Math.max(1, Math.ceil(T * 60 - 1e-9)) : 1;
   const fr = T > 0 ? frames / T : 60;
   // A player shows frames [ip, op) and, playing once, stops on op − 1: one more frame there holds
   // the end; looping, frame op is frame 0 of the next pass.
   const op = passes * frames + (plan.loop === 'once' ? 1 : 0);
-  const keys = T > 0 ? positionKeys(plan, off, fr, passes) : still(plan, off);
-  const layer = (/** @type {number} */ ind, /** @type {string} */ name, /** @type {object[]} */ shapes, p = fixed([0, 0])) => ({
+  const motion = T > 0 && plan.length > 0 ? carKeys(plan, off, fr, passes) : still(plan, off);
+  const layer = (/** @type {number} */ ind, /** @type {string} */ name, /** @type {object[]} */ shapes, ks = {}) => ({
     ddd: 0,
     ind,
     ty: 4,
     nm: name,
     ln: name,
     sr: 1,
-    ks: { o: fixed(100), r: fixed(0), p, a: fixed([0, 0]), s: fixed([100, 100]) },
-    ao: name === 'follower' ? 1 : 0,
+    ks: { o: fixed(100), r: fixed(0), p: fixed([0, 0]), a: fixed([0, 0]), s: fixed([100, 100]), ...ks },
+    ao: 0,
     shapes,
     ip: 0,
     op,
     st: 0,
     bm: 0,
   });
-  return {
-    v: '5.12.0',
-    nm: 'Cardinal Path Studio: motion',
-    fr,
-    ip: 0,
-    op,
-    w,
-    h,
-    ddd: 0,
-    assets: [],
-    layers: [layer(1, 'follower', carShapes(size), { a: 1, k: keys }), layer(2, 'road', [roadShape(plan, off)])],
-  };
+  const car = { ...layer(1, 'follower', carShapes(size), motion.ks), ao: motion.ao };
+  const road = plan.path.spline.segments > 0 ? [layer(2, 'road', [roadShape(plan, off)])] : [];
+  return { v: '5.12.0', nm: 'Cardinal Path Studio: motion', fr, ip: 0, op, w, h, ddd: 0, assets: [], layers: [car, ...road] };
 }
 
 /** A property that does not change. @param {unknown} k */
 const fixed = (k) => ({ a: 0, k });
 
+/** Keyframe values to 1e-4 px (or degree): far below what shows, and a file a fraction of the size. @param {number} v */
+const round = (v) => Math.round(v * 1e4) / 1e4;
+
 /**
- * The car's position keyframes: the progress stops in time, split again where they cross a
- * control point, so that each span lies on one segment and carries its exact Bézier.
+ * The car's keyframes: position at the progress stops, split again where they cross a control
+ * point or a turning point of x or y, so that each span lies on one segment, carries its exact
+ * Bézier and runs one way in x and in y (lottie-web straightens a span whose handles lie along
+ * its chord). The car faces its way by auto-orient; where auto-orient would turn it wrong (it
+ * faces the car from how it moved in the last hundredth of a frame: +x while it waits, along the
+ * chord of a jump, backwards where the progress turns back) the heading is keyed instead.
  * @param {ReturnType<typeof motionPlan>} plan @param {{ x: number, y: number }} off
  * @param {number} fr frames a second @param {number} passes 2 for ping-pong (the way back mirrored)
+ * @returns {{ ao: 0 | 1, ks: Record<string, unknown> }}
  */
-function positionKeys(plan, off, fr, passes) {
+function carKeys(plan, off, fr, passes) {
+  const { path, duration: T } = plan;
+  const marks = splitMarks(plan);
+  // Ping-pong's turn is between its passes, so it keeps its waits (see trimWaits).
+  let out = shorten(passes === 2 ? marks : trimWaits(marks), path, 0);
+  const keyed = needsHeading(out, T, fr);
+  if (keyed) out = shorten(out, path, HEADING_STEP);
+  if (passes === 2) {
+    for (let i = out.length - 2; i >= 0; i--) out.push({ t: 2 * T - out[i].t, d: out[i].d });
+  }
+  const p = { a: 1, k: out.map((m, i) => positionKey(path, out, i, off, fr)) };
+  if (!keyed) return { ao: 1, ks: { p } };
+  return { ao: 0, ks: { p, r: { a: 1, k: headingKeys(path, out, fr, T) } } };
+}
+
+/**
+ * The progress stops as marks (time s, distance px), with a mark wherever a stop's stretch
+ * crosses a control point or a turning point of x or y (where it crosses, linearly in time: the
+ * progress is linear between stops).
+ * @param {ReturnType<typeof motionPlan>} plan
+ */
+function splitMarks(plan) {
   const { path, duration: T } = plan;
   const L = path.length;
   const { t, d } = plan.progress();
-  const knots = Array.from({ length: path.spline.segments }, (_, k) => path.distanceAt(k, 0)).concat(L);
+  const breaks = breakDistances(path);
   /** @type {{ t: number, d: number }[]} */
   const marks = [{ t: 0, d: d[0] * L }];
   for (let i = 1; i < t.length; i++) {
     const [d0, d1] = [d[i - 1] * L, d[i] * L];
-    const crossed = knots.filter((k) => k > Math.min(d0, d1) + 1e-9 && k < Math.max(d0, d1) - 1e-9);
+    const [lo, hi] = [Math.min(d0, d1) + 1e-9, Math.max(d0, d1) - 1e-9];
+    // The breaks are sorted: those inside the stretch from a binary search, not a scan.
+    const crossed = [];
+    for (let k = lowerBound(breaks, lo); k < breaks.length && breaks[k] < hi; k++) crossed.push(breaks[k]);
     if (d1 < d0) crossed.reverse();
     for (const k of crossed) marks.push({ t: (t[i - 1] + ((t[i] - t[i - 1]) * (k - d0)) / (d1 - d0)) * T, d: k });
     marks.push({ t: t[i] * T, d: d1 });
   }
-  // Ping-pong's turn is between its passes, so it keeps its waits (see trimWaits).
-  const out = shorten(passes === 2 ? marks : trimWaits(marks));
-  if (passes === 2) {
-    for (let i = out.length - 2; i >= 0; i--) out.push({ t: 2 * T - out[i].t, d: out[i].d });
-  }
-  return out.map((m, i) => {
-    const at = place(path, m.d, off);
-    if (i === out.length - 1) return { t: m.t * fr, s: at };
-    const next = out[i + 1];
-    if (Math.abs(next.d - m.d) < 1e-9) return { t: m.t * fr, s: at, h: 1 };
-    const [c1, c2] = span(path, m.d, next.d);
-    return {
-      t: m.t * fr,
-      s: at,
-      o: { x: 0, y: 0 },
-      i: { x: 1, y: 1 },
-      to: [c1.x, c1.y],
-      ti: [c2.x, c2.y],
-    };
-  });
+  return marks;
 }
 
 /**
- * Spans no longer than SPAN: a player walks each span's Bézier as a polyline of a fixed number
- * of pieces (150 in lottie-web) and auto-orient faces along the piece it is on, so a long span
- * would turn the car in steps. Between marks the progress is linear, so the marks between are exact.
- * @param {{ t: number, d: number }[]} marks
+ * Where spans must end: the control points and, inside each segment, where x′(u) or y′(u) is 0.
+ * @param {import('../spline/createPath.js').Path} path
+ * @returns {number[]} distances, px, ascending
  */
-function shorten(marks) {
+function breakDistances(path) {
+  const { coeffs, segments } = path.spline;
+  const out = [];
+  for (let k = 0; k < segments; k++) {
+    out.push(path.distanceAt(k, 0));
+    for (const axis of [0, 1]) {
+      const o = STRIDE * k + 4 * axis;
+      // P′(u) = 3a u² + 2b u + c for this axis's a u³ + b u² + c u + d.
+      for (const u of quadraticRoots(3 * coeffs[o], 2 * coeffs[o + 1], coeffs[o + 2])) out.push(path.distanceAt(k, u));
+    }
+  }
+  out.push(path.length);
+  return out.sort((a, b) => a - b);
+}
+
+/** The roots of a u² + b u + c strictly inside (0, 1). @param {number} a @param {number} b @param {number} c */
+function quadraticRoots(a, b, c) {
+  const scale = Math.abs(a) + Math.abs(b) + Math.abs(c);
+  if (!(scale > 0)) return [];
+  let roots;
+  if (Math.abs(a) < 1e-12 * scale) roots = Math.abs(b) < 1e-12 * scale ? [] : [-c / b];
+  else {
+    const disc = b * b - 4 * a * c;
+    roots = disc < 0 ? [] : [(-b - Math.sqrt(disc)) / (2 * a), (-b + Math.sqrt(disc)) / (2 * a)];
+  }
+  return roots.filter((u) => u > 1e-9 && u < 1 - 1e-9);
+}
+
+/** The first index whose value is ≥ x, in an ascending list. @param {number[]} list @param {number} x */
+function lowerBound(list, x) {
+  let lo = 0;
+  let hi = list.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (list[mid] < x) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/**
+ * Whether auto-orient would turn the car wrong: a wait between keys (it faces +x), a jump (it
+ * faces along the chord of what it crossed within a hundredth of a frame), or a pass whose
+ * progress turns back (it faces the way the car moves; the app's car faces along the path).
+ * @param {{ t: number, d: number }[]} marks one pass @param {number} T s @param {number} fr
+ */
+function needsHeading(marks, T, fr) {
+  let way = 0;
+  for (let i = 1; i < marks.length; i++) {
+    const dd = marks[i].d - marks[i - 1].d;
+    const dt = marks[i].t - marks[i - 1].t;
+    // A wait; or a jump: more than half a pixel in less than a tenth of a frame.
+    if (Math.abs(dd) < 1e-9 ? dt > 1e-9 * T : dt * fr < 0.1 && Math.abs(dd) > 0.5) return true;
+    const sign = Math.sign(dd);
+    if (sign !== 0 && way !== 0 && sign !== way) return true;
+    if (sign !== 0) way = sign;
+  }
+  return false;
+}
+
+/**
+ * A position keyframe: the point, and the handles of the span to the next key (none for the
+ * last; a hold where the car waits).
+ * @param {import('../spline/createPath.js').Path} path @param {{ t: number, d: number }[]} out
+ * @param {number} i @param {{ x: number, y: number }} off @param {number} fr
+ */
+function positionKey(path, out, i, off, fr) {
+  const m = out[i];
+  const at = place(path, m.d, off);
+  const t = m.t * fr;
+  if (i === out.length - 1) return { t, s: at };
+  const next = out[i + 1];
+  if (Math.abs(next.d - m.d) < 1e-9) return { t, s: at, h: 1 };
+  const [c1, c2] = span(path, m.d, next.d);
+  return { t, s: at, o: { x: 0, y: 0 }, i: { x: 1, y: 1 }, to: [round(c1.x), round(c1.y)], ti: [round(c2.x), round(c2.y)] };
+}
+
+/**
+ * The heading as rotation keys, degrees clockwise, unwrapped so that it never spins the long way:
+ * the path's own heading at each mark, turned round on ping-pong's way back (after T).
+ * @param {import('../spline/createPath.js').Path} path @param {{ t: number, d: number }[]} out
+ * @param {number} fr @param {number} T s
+ */
+function headingKeys(path, out, fr, T) {
+  let last = NaN;
+  const key = (/** @type {number} */ t, /** @type {number} */ raw, hold = false) => {
+    last = Number.isNaN(last) ? raw : last + ((((raw - last) % 360) + 540) % 360) - 180;
+    const k = { t: t * fr, s: [round(last)], o: { x: [0], y: [0] }, i: { x: [1], y: [1] } };
+    return hold ? { ...k, h: 1 } : k;
+  };
+  return out.flatMap((m, i) => {
+    const raw = (path.pointAt(m.d).angle * 180) / Math.PI;
+    // Ping-pong's turn: the car turns round at once, not over the wait that follows.
+    if (Math.abs(m.t - T) < 1e-9 && i < out.length - 1) return [key(m.t, raw, true), key(m.t, raw + 180)];
+    return [key(m.t, raw + (m.t > T + 1e-9 ? 180 : 0))];
+  });
+}
+
+/** The turn from heading x to heading y, radians in [0, π]. @param {number} x @param {number} y */
+const turn = (x, y) => Math.abs(Math.atan2(Math.sin(y - x), Math.cos(y - x)));
+
+/**
+ * Spans no longer than SPAN and, when the heading is keyed, turning no more than `step` degrees:
+ * a player walks each span's Bézier as a polyline of a fixed number of pieces (150 in
+ * lottie-web) and auto-orient faces along the piece it is on, so a long span would turn the car
+ * in steps; a keyed heading goes linearly between keys. Between marks the progress is linear,
+ * so the marks between are exact.
+ * @param {{ t: number, d: number }[]} marks
+ * @param {import('../spline/createPath.js').Path} path
+ * @param {number} step degrees, 0 for no limit
+ */
+function shorten(marks, path, step) {
   const out = [marks[0]];
+  const heading = (/** @type {number} */ d) => path.pointAt(d).angle;
+  const limit = (step * Math.PI) / 180;
+  /** Halves a stretch until its heading turns no more than the step (a tight turn is not even). */
+  const bisect = (/** @type {{ t: number, d: number }} */ a, /** @type {{ t: number, d: number }} */ b, depth = 0) => {
+    const m = { t: (a.t + b.t) / 2, d: (a.d + b.d) / 2 };
+    const [ha, hm, hb] = [heading(a.d), heading(m.d), heading(b.d)];
+    if (depth < 16 && Math.max(turn(ha, hb), turn(ha, hm) + turn(hm, hb)) > limit) {
+      bisect(a, m, depth + 1);
+      bisect(m, b, depth + 1);
+    } else out.push(b);
+  };
   for (let i = 1; i < marks.length; i++) {
     const [a, b] = [marks[i - 1], marks[i]];
     const n = Math.ceil(Math.abs(b.d - a.d) / SPAN);
-    for (let j = 1; j < n; j++) out.push({ t: a.t + ((b.t - a.t) * j) / n, d: a.d + ((b.d - a.d) * j) / n });
-    out.push(b);
+    let from = a;
+    for (let j = 1; j <= n; j++) {
+      const to = j === n ? b : { t: a.t + ((b.t - a.t) * j) / n, d: a.d + ((b.d - a.d) * j) / n };
+      if (step > 0 && to.d !== from.d) bisect(from, to);
+      else out.push(to);
+      from = to;
+    }
+    if (n === 0) out.push(b);
   }
   return out;
 }
@@ -146,8 +278,8 @@ function shorten(marks) {
 /**
  * A wait at the start or the end of a single pass (an easing that overshoots) is left to the
  * player: before its first keyframe and after its last it holds the car there, facing along the
- * first or last span, as the app's car faces along the path. A wait between keyframes would face
- * +x (auto-orient faces the car from how it moves), so it is not made one.
+ * first or last span, as the app's car faces along the path. (A wait between keyframes has its
+ * heading keyed: see needsHeading.)
  * @param {{ t: number, d: number }[]} marks
  */
 function trimWaits(marks) {
@@ -158,9 +290,16 @@ function trimWaits(marks) {
   return out;
 }
 
-/** A path that does not move: one keyframe where it stands. @param {ReturnType<typeof motionPlan>} plan @param {{ x: number, y: number }} off */
+/**
+ * A path that does not move: the car where it stands, facing along the path (a player does not
+ * play a property of one keyframe, so none is keyed).
+ * @param {ReturnType<typeof motionPlan>} plan @param {{ x: number, y: number }} off
+ * @returns {{ ao: 0 | 1, ks: Record<string, unknown> }}
+ */
 function still(plan, off) {
-  return [{ t: 0, s: place(plan.path, 0, off), h: 1 }];
+  const p = plan.path.pointAt(0);
+  const at = Number.isFinite(p.x) ? place(plan.path, 0, off) : [off.x, off.y];
+  return { ao: 0, ks: { p: fixed(at), r: fixed(round(((p.angle || 0) * 180) / Math.PI)) } };
 }
 
 /**
@@ -169,7 +308,7 @@ function still(plan, off) {
  */
 function place(path, distance, off) {
   const p = path.pointAt(distance);
-  return [p.x + off.x, p.y + off.y];
+  return [round(p.x + off.x), round(p.y + off.y)];
 }
 
 /**

@@ -1,6 +1,5 @@
-import { pointBounds } from '../view/camera.js';
 import { carMarkup } from './carMarkup.js';
-import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
+import { checkMotionOptions, curveBounds, motionPlan, num } from './motionPlan.js';
 
 /**
  * The car's motion as an SVG file that plays by itself (SMIL): `<animateMotion>` along the path
@@ -18,8 +17,9 @@ export function exportSmil({ doc }, options = {}) {
   checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   const size = options.size ?? 48;
-  const b = pointBounds(doc.points) ?? { minX: 0, minY: 0, maxX: 0, maxY: 0 };
-  const pad = 80;
+  // An SVG clips to its viewBox: it holds the whole curve and the car on it.
+  const b = curveBounds(plan, size, doc.points);
+  const { pad } = b;
   const box = [b.minX - pad, b.minY - pad, b.maxX - b.minX + 2 * pad, b.maxY - b.minY + 2 * pad].map(num);
   const motion = plan.duration > 0 ? animation(doc, plan) : { move: '', turn: '' };
   const still = plan.duration > 0 ? '' : ` transform="translate(${num(doc.points[0]?.x ?? 0)} ${num(doc.points[0]?.y ?? 0)})"`;

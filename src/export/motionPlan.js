@@ -1,7 +1,7 @@
 import { createTiming } from '../motion/createTiming.js';
 import { bezierOf, parseEasing } from '../motion/easing.js';
 import { progressStops } from '../motion/progressStops.js';
-import { createPath, splineToSvgPath } from '../spline/index.js';
+import { coefficientsToBezier, createPath, splineToSvgPath } from '../spline/index.js';
 import { timingProfile } from '../state/timingSettings.js';
 import { show, UserError, valueOf } from '../state/userError.js';
 
@@ -60,6 +60,26 @@ export function motionPlan(doc, options = {}) {
   const { t, d: ds } = progress();
   const stops = Array.from(t, (x, i) => `${num(ds[i])} ${num(100 * x)}%`);
   return { ...base, easing: `linear(${stops.join(', ')})`, stops: t.length };
+}
+
+/**
+ * The box that holds the whole curve: its Bézier control points' (the curve lies in their hull,
+ * and swings out past the points it passes through), with room for a car of `size` turned any
+ * way round it (its half-diagonal, √5/4 of its length) and a margin.
+ * @param {ReturnType<typeof motionPlan>} plan @param {number} size the car's length, px
+ * @param {ArrayLike<{ x: number, y: number }>} points where the car stands when there is no curve
+ * @returns {{ minX: number, minY: number, maxX: number, maxY: number, pad: number }} world px
+ */
+export function curveBounds(plan, size, points) {
+  const bez = coefficientsToBezier(plan.path.spline);
+  let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
+  const take = (/** @type {number} */ x, /** @type {number} */ y) => {
+    [minX, minY, maxX, maxY] = [Math.min(minX, x), Math.min(minY, y), Math.max(maxX, x), Math.max(maxY, y)];
+  };
+  for (let i = 0; i < bez.length; i += 2) take(bez[i], bez[i + 1]);
+  for (let i = 0; i < points.length; i++) take(points[i].x, points[i].y);
+  if (!Number.isFinite(minX)) [minX, minY, maxX, maxY] = [0, 0, 0, 0];
+  return { minX, minY, maxX, maxY, pad: Math.max(80, (size * Math.sqrt(5)) / 4 + 16) };
 }
 
 /** Whether text has a control character (a line break among them). @param {string} text */

@@ -172,7 +172,7 @@ const turn = (a) => Math.abs(Math.atan2(Math.sin(a), Math.cos(a)));
  * off the pass's ends themselves, where a page and the app may each be at either end, and checks
  * the follower against the app's car there.
  */
-async function proveFollower(page, doc, loop, label, tolerance = 0.5) {
+async function proveFollower(page, doc, loop, label, tolerance = 0.5, heading = true) {
   const { T } = appCar(doc, loop, 0);
   let worst = { gap: 0, angle: 0 };
   for (let i = 0; i < 24; i++) {
@@ -184,7 +184,7 @@ async function proveFollower(page, doc, loop, label, tolerance = 0.5) {
     const angle = turn(got.angle - want.angle);
     worst = { gap: Math.max(worst.gap, gap), angle: Math.max(worst.angle, angle) };
     expect(gap, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(tolerance);
-    expect(angle, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(Math.PI / 180);
+    if (heading) expect(angle, `t = ${t.toFixed(3)} s`).toBeLessThanOrEqual(Math.PI / 180);
   }
   console.log(`${label}: worst ${worst.gap.toFixed(3)} px, ${((worst.angle * 180) / Math.PI).toFixed(3)}°`);
 }
@@ -223,6 +223,42 @@ for (const [format, exporter] of Object.entries(EXPORTS)) {
     const doc = makeDoc(CLOSED, { closed: true, timing });
     await open(page, exporter({ doc }, { page: true, loop: 'loop' }).text);
     await proveFollower(page, doc, 'loop', `${format} overshoot closed loop`, TOLERANCE[format]);
+  });
+}
+
+// What auto-orient cannot say (it faces the car from its last hundredth of a frame of motion):
+// a car that waits between steps or at ping-pong's turn has its heading keyed; a path that
+// doubles back along a line is split where it turns, or lottie-web would cut the corner.
+const LOTTIE_CASES = [
+  ['steps', OPEN, false, { ...DEFAULT_TIMING, kind: 'eased', duration: 3, easing: 'steps(4, jump-end)' }, 'loop', true],
+  [
+    'overshoot',
+    CLOSED,
+    true,
+    { ...DEFAULT_TIMING, kind: 'eased', duration: 3, easing: 'cubic-bezier(0.3, 1.6, 0.6, 1)' },
+    'pingpong',
+    true,
+  ],
+  // The heading flips at the turn (a cusp): only the position is compared.
+  [
+    'doubling back',
+    [
+      { x: 100, y: 200 },
+      { x: 900, y: 200 },
+      { x: 500, y: 200 },
+      { x: 1300, y: 200 },
+    ],
+    false,
+    TIMINGS.constant,
+    'loop',
+    false,
+  ],
+];
+for (const [name, points, closed, timing, loop, heading] of LOTTIE_CASES) {
+  test(`lottie: ${name}: the follower is where the app's car is`, async ({ page }) => {
+    const doc = makeDoc(points, { closed, timing });
+    await open(page, exportLottie({ doc }, { page: true, loop }).text);
+    await proveFollower(page, doc, loop, `lottie ${name} ${loop}`, 1, heading);
   });
 }
 

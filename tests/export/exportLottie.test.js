@@ -60,8 +60,9 @@ describe('the Lottie export', () => {
     for (const key of keys.slice(0, -1)) {
       const distance = (key.t / json.fr) * 200;
       const p = path.pointAt(distance);
-      expect(key.s[0] - 80).toBeCloseTo(p.x, 9);
-      expect(key.s[1] - 80).toBeCloseTo(p.y, 9);
+      // To 1e-4 px, as the file writes them.
+      expect(key.s[0] - 80).toBeCloseTo(p.x, 3);
+      expect(key.s[1] - 80).toBeCloseTo(p.y, 3);
       expect(key.o).toEqual({ x: 0, y: 0 });
       expect(key.i).toEqual({ x: 1, y: 1 });
     }
@@ -70,7 +71,7 @@ describe('the Lottie export', () => {
     // Each span's handles are a third of its chord's worth of tangent, pointing along the way.
     const first = keys[0];
     const tangent = Math.atan2(first.to[1], first.to[0]);
-    expect(tangent).toBeCloseTo(path.pointAt(0).angle, 9);
+    expect(tangent).toBeCloseTo(path.pointAt(0).angle, 4);
     expect(keys.at(-1).t / json.fr).toBeCloseTo(path.length / 200, 9);
   });
 
@@ -80,5 +81,77 @@ describe('the Lottie export', () => {
     expect(page).toContain('loop: false');
     expect(() => exportLottie({ doc: doc() }, { page: true, url: 'javascript:alert(1)' })).toThrow('url must be');
     expect(exportLottie({ doc: doc() }).mime).toBe('application/json');
+  });
+
+  it('puts a key where the path turns back in x or y, so no span doubles back (lottie-web straightens such a span)', () => {
+    const line = makeDoc(
+      [
+        { x: 0, y: 0 },
+        { x: 1000, y: 0 },
+        { x: 500, y: 0 },
+        { x: 1500, y: 0 },
+      ],
+      { timing: DEFAULT_TIMING },
+    );
+    const json = lottie(line);
+    const path = createPath(line.points, line);
+    let far = 0;
+    for (let i = 0; i <= 20000; i++) far = Math.max(far, path.pointAt((path.length * i) / 20000).x);
+    const keys = json.layers[0].ks.p.k.map((k) => k.s[0] - 80);
+    expect(far).toBeGreaterThan(1000);
+    expect(Math.min(...keys.map((x) => Math.abs(x - far)))).toBeLessThan(1e-3);
+  });
+
+  it('holds a car that cannot move where it stands, with nothing undefined, and draws no road of no segments', () => {
+    for (const points of [
+      [{ x: 60, y: 70 }],
+      [
+        { x: 60, y: 70 },
+        { x: 60, y: 70 },
+      ],
+    ]) {
+      const text = exportLottie({ doc: makeDoc(points) }, { loop: 'loop' }).text;
+      expect(text).not.toMatch(/null|NaN/);
+      const json = JSON.parse(text);
+      expect(json.layers[0].ks.p).toEqual({ a: 0, k: [140, 150] });
+      expect(json.layers.map((l) => l.ln)).toEqual(points.length === 1 ? ['follower'] : ['follower', 'road']);
+    }
+  });
+
+  it('holds the whole curve and the car in the composition, which a player clips to', () => {
+    const wide = makeDoc(
+      [
+        { x: 0, y: 0 },
+        { x: 1000, y: 0 },
+        { x: 1000, y: 10 },
+        { x: 0, y: 10 },
+      ],
+      { closed: true, tension: 0 },
+    );
+    const json = lottie(wide, { size: 200 });
+    const path = createPath(wide.points, wide);
+    const off = json.layers[1].shapes[0].it[0].ks.k.v[0][0] - 0;
+    for (let i = 0; i <= 2000; i++) {
+      const p = path.pointAt((path.length * i) / 2000);
+      // The car's half-diagonal round every point of the curve.
+      expect(p.x + off - 112).toBeGreaterThanOrEqual(0);
+      expect(p.x + off + 112).toBeLessThanOrEqual(json.w);
+    }
+  });
+
+  it('faces the car by auto-orient where it moves, and keys the heading where it waits between steps', () => {
+    const moving = lottie(doc({ ...DEFAULT_TIMING, kind: 'eased', duration: 2, easing: 'ease-in-out' }));
+    expect(moving.layers[0].ao).toBe(1);
+    expect(moving.layers[0].ks.r).toEqual({ a: 0, k: 0 });
+    const stepped = lottie(doc({ ...DEFAULT_TIMING, kind: 'eased', duration: 2, easing: 'steps(4, jump-end)' }));
+    expect(stepped.layers[0].ao).toBe(0);
+    expect(stepped.layers[0].ks.r.a).toBe(1);
+    // Where the progress turns back the car still faces along the path: keyed, never more than
+    // the step from one key to the next, which it goes through linearly.
+    const back = lottie(doc({ ...DEFAULT_TIMING, kind: 'eased', duration: 2, easing: 'linear(0, 0.8, 0.3, 1)' }));
+    expect(back.layers[0].ao).toBe(0);
+    const r = back.layers[0].ks.r.k;
+    expect(r.length).toBeGreaterThan(20);
+    for (let i = 1; i < r.length; i++) expect(Math.abs(r[i].s[0] - r[i - 1].s[0])).toBeLessThanOrEqual(2.0001);
   });
 });
