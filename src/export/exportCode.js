@@ -46,15 +46,26 @@ export function codeCardinalSplineJs(doc) {
     [ownTension(doc), 'libraries.why.oneTension', 'it has one tension for every point'],
   ]);
   const value = (1 - doc.tension) / 2;
-  const text = [
-    header('cardinal-spline-js', why),
-    "import { getCurvePoints } from 'cardinal-spline-js';",
-    `const points = ${pointList(doc)}.flat();`,
-    `// tension = (1 − τ) / 2 with τ = ${num(doc.tension)}; ${doc.grain} samples a segment (our grain)`,
-    `// (a Float32Array: each number to the nearest float32)`,
-    `export const samples = getCurvePoints(points, ${num(value)}, ${doc.grain}, ${isClosed(doc)});`,
-  ].join('\n');
-  return { text, exact: why.length === 0, why: why.join('; '), reasons, call: 'getCurvePoints(points, {s}, …)', value };
+  // Written when read: a panel that follows τ asks only whether it is exact.
+  const text = () =>
+    [
+      header('cardinal-spline-js', why),
+      "import { getCurvePoints } from 'cardinal-spline-js';",
+      `const points = ${pointList(doc)}.flat();`,
+      `// tension = (1 − τ) / 2 with τ = ${num(doc.tension)}; ${doc.grain} samples a segment (our grain)`,
+      `// (a Float32Array: each number to the nearest float32)`,
+      `export const samples = getCurvePoints(points, ${num(value)}, ${doc.grain}, ${isClosed(doc)});`,
+    ].join('\n');
+  return {
+    get text() {
+      return text();
+    },
+    exact: why.length === 0,
+    why: why.join('; '),
+    reasons,
+    call: `getCurvePoints(points, {s}, ${doc.grain}, ${isClosed(doc)})`,
+    value,
+  };
 }
 
 /**
@@ -80,17 +91,28 @@ export function codeThree(doc) {
   const value = (1 - doc.tension) / 2;
   const n = doc.points.length;
   const segments = isClosed(doc) ? n : Math.max(1, n - 1);
-  const text = [
-    header('three.js', why),
-    "import { CatmullRomCurve3, Vector3 } from 'three';",
-    `const points = ${pointList(doc)}.map(([x, y]) => new Vector3(x, y, 0));`,
-    `// tension = (1 − τ) / 2 with τ = ${num(doc.tension)}`,
-    `export const curve = new CatmullRomCurve3(points, ${isClosed(doc)}, 'catmullrom', ${num(value)});`,
-    `// getPoint(t): t = (segment + u) / ${segments}, by the parameter (getPointAt is by arc length)`,
-    `export const samples = curve.getPoints(${segments * doc.grain});`,
-  ].join('\n');
-  const call = "CatmullRomCurve3(…, 'catmullrom', {s})";
-  return { text, exact: why.length === 0, why: why.join('; '), reasons, call, value };
+  // Written when read: a panel that follows τ asks only whether it is exact.
+  const text = () =>
+    [
+      header('three.js', why),
+      "import { CatmullRomCurve3, Vector3 } from 'three';",
+      `const points = ${pointList(doc)}.map(([x, y]) => new Vector3(x, y, 0));`,
+      `// tension = (1 − τ) / 2 with τ = ${num(doc.tension)}`,
+      `export const curve = new CatmullRomCurve3(points, ${isClosed(doc)}, 'catmullrom', ${num(value)});`,
+      `// getPoint(t): t = (segment + u) / ${segments}, by the parameter (getPointAt is by arc length)`,
+      `export const samples = curve.getPoints(${segments * doc.grain});`,
+    ].join('\n');
+  const call = `CatmullRomCurve3(points, ${isClosed(doc)}, 'catmullrom', {s})`;
+  return {
+    get text() {
+      return text();
+    },
+    exact: why.length === 0,
+    why: why.join('; '),
+    reasons,
+    call,
+    value,
+  };
 }
 
 /**
@@ -112,26 +134,38 @@ export function codeD3(doc) {
     [ownTension(doc), 'libraries.why.oneTension', 'it has one tension for every point'],
   ]);
   const curve = closed ? 'curveCardinalClosed' : 'curveCardinal';
-  const text = [
-    header('d3-shape', why),
-    `import { ${curve}, line } from 'd3-shape';`,
-    `const points = ${pointList(doc)};`,
-    `// d3's tension is τ itself: τ = ${num(doc.tension)}`,
-    `export const pathData = line().digits(null).curve(${curve}.tension(${num(doc.tension)}))(points);`,
-  ].join('\n');
-  return { text, exact: why.length === 0, why: why.join('; '), reasons, call: `${curve}.tension({s})`, value: doc.tension };
+  // Written when read: a panel that follows τ asks only whether it is exact.
+  const text = () =>
+    [
+      header('d3-shape', why),
+      `import { ${curve}, line } from 'd3-shape';`,
+      `const points = ${pointList(doc)};`,
+      `// d3's tension is τ itself: τ = ${num(doc.tension)}`,
+      `export const pathData = line().digits(null).curve(${curve}.tension(${num(doc.tension)}))(points);`,
+    ].join('\n');
+  return {
+    get text() {
+      return text();
+    },
+    exact: why.length === 0,
+    why: why.join('; '),
+    reasons,
+    call: `${curve}.tension({s})`,
+    value: doc.tension,
+  };
 }
 
 /** @param {string} library @param {string[]} why */
 function header(library, why) {
   return why.length === 0
     ? `// Cardinal Path Studio: this curve in ${library}, exactly (the same Bézier segments, to rounding).`
-    : `// Cardinal Path Studio: this curve in ${library}, NOT exactly: ${why.join('; ')}.\n// The SVG export (cardinal.exportAs('svg')) is the exact curve.`;
+    : `// Cardinal Path Studio: this curve in ${library}, NOT exactly: ${why.join('; ')}.\n// The SVG export (Export SVG in the app, or cardinal.exportAs('svg')) is the exact curve.`;
 }
 
 /**
  * The libraries the curve goes to as code, one row each, in the order the page lists them: the
- * export's name, the library, and what makes its code (with the tension translated).
+ * export's name, the library, and what makes its code (with the tension translated). The code's
+ * text lists every point: `verdict` says the rest without it, for a panel that follows τ.
  * @type {ReadonlyArray<{ name: string, library: string, make: (doc: import('../state/document.js').Doc) => Code }>}
  */
 export const CODE_LIBRARIES = Object.freeze([

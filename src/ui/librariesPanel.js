@@ -37,23 +37,28 @@ export function createLibrariesPanel(t, number) {
       const key = `${doc.tension}|${doc.alpha}|${doc.ends}|${doc.closed}|${doc.points.length >= 3}|${own}`;
       if (key === lastKey) return;
       lastKey = key;
-      const rows = CODE_LIBRARIES.map(({ name, library, make }) => {
+      const rows = CODE_LIBRARIES.flatMap(({ name, library, make }) => {
         const code = make(doc);
         const verdict = code.exact
           ? t('libraries.yes')
           : t('libraries.no', { reasons: code.reasons.map((r) => t(r)).join('; ') });
-        return h('tr', { 'data-library': name, class: code.exact ? 'exact' : 'inexact' }, [
-          h('td', {}, [library, h('code', { class: 'call', text: code.call.replace('{s}', number(code.value)) })]),
-          h('td', { text: verdict }),
-        ]);
+        return libraryRows(name, library, code.call.replace('{s}', number(code.value)), verdict, code.exact);
       });
-      rows.push(
-        h('tr', { 'data-library': 'svg', class: 'exact' }, [
-          h('td', {}, ['SVG / Canvas', h('code', { class: 'call', text: 'path d, bezierCurveTo' })]),
-          h('td', { text: t('libraries.bezier') }),
-        ]),
-      );
+      rows.push(...libraryRows('svg', 'SVG / Canvas', 'path d, bezierCurveTo', t('libraries.bezier'), true));
       body.replaceChildren(...rows);
     },
   };
+}
+
+/**
+ * A library's two rows: its name and whether it draws this curve, then its call across the table
+ * (a call is too long for a column of the panel).
+ * @param {string} name @param {string} library @param {string} call @param {string} verdict @param {boolean} exact
+ */
+function libraryRows(name, library, call, verdict, exact) {
+  const kind = exact ? 'exact' : 'inexact';
+  return [
+    h('tr', { 'data-library': name, class: `name ${kind}` }, [h('td', { text: library }), h('td', { text: verdict })]),
+    h('tr', { 'data-library': name, class: 'call' }, [h('td', { colspan: 2 }, [h('code', { class: 'call', text: call })])]),
+  ];
 }

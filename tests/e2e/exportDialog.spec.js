@@ -58,7 +58,7 @@ test.describe('the export dialog', () => {
     }
     // A library's format plays as the CSS export, and says so.
     await page.selectOption('#export-format', 'gsap');
-    await expect(page.locator('#export-preview-caption')).toContainText('GSAP runs in its own page');
+    await expect(page.locator('#export-preview-caption')).toContainText('The GSAP page loads GSAP from the address at its top');
     expect((await previewAt(page, 500)).animations).toBeGreaterThanOrEqual(1);
     expect(await page.evaluate(() => /** @type {any} */ (window).__violations)).toEqual([]);
   });
@@ -127,8 +127,10 @@ test.describe('the export dialog', () => {
     await page.locator('[data-section="libraries"] > summary').click();
     await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.3, closed: true }));
     await nextFrame(page);
-    await expect(page.locator('[data-library="d3"] code')).toHaveText('curveCardinalClosed.tension(0.3)');
-    await expect(page.locator('[data-library="three"] code')).toHaveText("CatmullRomCurve3(…, 'catmullrom', 0.35)");
-    await expect(page.locator('[data-library="three"] td').last()).toHaveText('Exactly');
+    await expect(page.locator('tr.call[data-library="d3"] code')).toHaveText('curveCardinalClosed.tension(0.3)');
+    await expect(page.locator('tr.call[data-library="three"] code')).toHaveText(
+      "CatmullRomCurve3(points, true, 'catmullrom', 0.35)",
+    );
+    await expect(page.locator('tr.name[data-library="three"] td').last()).toHaveText('Exactly');
   });
 });

@@ -64,6 +64,10 @@ describe('the export dialog', () => {
     selector.value = '#hero';
     selector.dispatchEvent(new Event('change'));
     await vi.waitFor(() => expect($('#export-code').textContent).toBe('css {"page":false,"selector":"#hero"}'));
+    // An animated SVG is always itself: no page or snippet, but it can scale to its container.
+    await choose('svg-smil');
+    expect($('#export-option-page')).toBeNull();
+    expect($('#export-option-responsive')).not.toBeNull();
     await choose('csv');
     expect($('#export-code').textContent).toBe('csv {"fps":60}');
     expect($('#export-option-page')).toBeNull();

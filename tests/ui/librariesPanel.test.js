@@ -17,9 +17,12 @@ function rows(doc) {
   const panel = createLibrariesPanel(t, String);
   panel.update(/** @type {any} */ ({ doc }));
   return Object.fromEntries(
-    [...panel.element.querySelectorAll('tbody tr')].map((tr) => [
+    [...panel.element.querySelectorAll('tbody tr.name')].map((tr) => [
       tr.getAttribute('data-library'),
-      { call: tr.querySelector('code')?.textContent, verdict: tr.lastElementChild?.textContent },
+      {
+        call: /** @type {Element} */ (tr.nextElementSibling).querySelector('code')?.textContent,
+        verdict: tr.lastElementChild?.textContent,
+      },
     ]),
   );
 }
@@ -28,8 +31,8 @@ describe('tension in other libraries', () => {
   it("gives each library's number for τ: d3 τ itself, three.js and cardinal-spline-js s = (1 − τ)/2", () => {
     const r = rows(makeDoc(points, { tension: 0.2, closed: true }));
     expect(r.d3.call).toBe('curveCardinalClosed.tension(0.2)');
-    expect(r.three.call).toBe("CatmullRomCurve3(…, 'catmullrom', 0.4)");
-    expect(r['cardinal-spline-js'].call).toBe('getCurvePoints(points, 0.4, …)');
+    expect(r.three.call).toBe("CatmullRomCurve3(points, true, 'catmullrom', 0.4)");
+    expect(r['cardinal-spline-js'].call).toBe('getCurvePoints(points, 0.4, 20, true)');
     // Closed, uniform, one τ: all three draw this curve.
     for (const name of ['d3', 'three', 'cardinal-spline-js', 'svg']) expect(r[name].verdict).toMatch(/^Exactly/);
   });
