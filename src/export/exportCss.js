@@ -121,16 +121,19 @@ function scaleToFit(responsive, w, h) {
     open: `<div id="fit"><div id="world" data-world-width="${num(w)}">\n`,
     close: `</div></div>
 <script>
-// The world (${num(w)} × ${num(h)} px) scaled to the width of its container, whenever that changes.
-const fit = document.getElementById('fit');
-const world = document.getElementById('world');
-const scale = () => {
-  const k = fit.clientWidth / ${num(w)};
-  world.style.transform = 'scale(' + k + ')';
-  fit.style.height = ${num(h)} * k + 'px';
-};
-scale();
-new ResizeObserver(scale).observe(fit);
+// The world (${num(w)} × ${num(h)} px) scaled to the width of its container, whenever that changes
+// (in a block of its own: a page's other scripts keep their names).
+{
+  const fit = document.getElementById('fit');
+  const world = document.getElementById('world');
+  const scale = () => {
+    const k = fit.clientWidth / ${num(w)};
+    world.style.transform = 'scale(' + k + ')';
+    fit.style.height = ${num(h)} * k + 'px';
+  };
+  scale();
+  new ResizeObserver(scale).observe(fit);
+}
 </script>
 `,
   };

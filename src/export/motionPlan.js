@@ -109,7 +109,7 @@ function checkLoop(loop) {
  * Checks what an animation export is given beyond the work (from cardinal.exportAs): the car's
  * length, a library's address, a selector. Each goes into markup or code, so anything that could
  * leave its place there is refused, naming it.
- * @param {{ size?: unknown, url?: unknown, selector?: unknown }} options
+ * @param {{ size?: unknown, url?: unknown, selector?: unknown, page?: unknown, responsive?: unknown }} options
  * @returns {{ size: number }}
  * @throws {UserError}
  */
@@ -121,6 +121,12 @@ export function checkMotionOptions(options) {
       { name: 'size', min: 4, max: 1000, value: valueOf(size) },
       `size must be a number in [4, 1000], got ${show(size)}`,
     );
+  }
+  for (const key of /** @type {const} */ (['page', 'responsive'])) {
+    const v = options[key];
+    if (v !== undefined && typeof v !== 'boolean') {
+      throw new UserError('export.notBoolean', { name: key, got: valueOf(v) }, `${key} must be true or false, got ${show(v)}`);
+    }
   }
   const { url, selector } = options;
   if (url !== undefined && (typeof url !== 'string' || !/^(https?:\/\/|\.{0,2}\/)[^\s"'<>`\\]*$/.test(url))) {

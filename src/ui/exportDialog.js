@@ -120,9 +120,10 @@ export function createExportDialog(t, on) {
   save.addEventListener('click', () => file && on.download(file));
   close.addEventListener('click', () => dialog.close());
   dialog.addEventListener('close', () => {
-    // A file still being made is not shown in a closed dialog.
+    // A file still being made is not shown in a closed dialog; a picture's address is let go.
     asked++;
     preview.hide();
+    showPicture(picture, undefined);
   });
   return {
     element: dialog,

@@ -72,7 +72,7 @@ describe('exportCss', () => {
     expect(text).toContain('<div id="fit"><div id="world" data-world-width="560">');
     expect(text).toContain('#world { width: 560px; height: 260px; transform-origin: 0 0; }');
     expect(text).toContain('const k = fit.clientWidth / 560;');
-    expect(text).toContain('new ResizeObserver(scale).observe(fit);');
+    expect(text).toContain('  new ResizeObserver(scale).observe(fit);');
   });
 });
 

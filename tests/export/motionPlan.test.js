@@ -40,4 +40,10 @@ describe('the motion plan', () => {
     }
     expect(checkMotionOptions({ selector: '#hero .car' })).toEqual({ size: 48 });
   });
+
+  it('refuses a page or responsive that is not true or false, naming it', () => {
+    expect(() => checkMotionOptions({ responsive: 'yes' })).toThrow('responsive must be true or false, got "yes"');
+    expect(() => checkMotionOptions({ page: 1 })).toThrow('page must be true or false, got 1');
+    expect(checkMotionOptions({ page: false, responsive: true })).toEqual({ size: 48 });
+  });
 });
