@@ -1,0 +1,281 @@
+import { buildSpline } from './buildSpline.js';
+import { STRIDE } from './stride.js';
+import { dxAt, dyAt, xAt, yAt } from './evaluate.js';
+
+/**
+ * @typedef {object} Fit
+ * @property {{ x: number, y: number }[]} points the knots, in order: a Cardinal spline through
+ *   them with the options given stays within `maxDeviation` of the input
+ * @property {number} maxDeviation px, an upper bound of the two-way distance between the input
+ *   polyline and the curve (each point of either is within it of the other); above the
+ *   tolerance only when even every input point as a knot cannot meet it (a polyline whose own
+ *   chords stray further from a smooth curve than the tolerance)
+ * @property {number} tolerance px, what was asked
+ */
+
+/** @typedef {{ tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed: boolean }} CurveOptions */
+
+/**
+ * Few knots, taken from the input's own points, whose Cardinal spline (with the curve's τ, ends
+ * and α) stays within a tolerance of an input polyline, measured both ways: every input point
+ * near the curve and every point of the curve near the input. The fewest knots spread along the
+ * input, denser where it bends, that pass; then each knot whose going keeps the curve within
+ * the tolerance is taken away, cheapest first (on straight stretches). What an SVG path, a
+ * pasted `d` or a sketched stroke becomes (sampled densely first).
+ *
+ * A segment is measured against the stretch of input between its two knots only, which is at
+ * least the distance to the whole input, and its samples are close enough that what lies
+ * between them is counted: `maxDeviation` is an upper bound.
+ * @param {ArrayLike<number>} xy the input polyline [x0, y0, x1, y1, …], px; ≥ 1 point
+ * @param {{ tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed?: boolean, tolerance?: number }} [options]
+ *   the curve's options, and the tolerance in px (> 0, 1 by default)
+ * @returns {Fit}
+ * @throws {RangeError} for a tolerance that is not a positive number, or a point that is not finite
+ */
+export function fitKnots(xy, options = {}) {
+  const tolerance = options.tolerance ?? 1;
+  if (!(typeof tolerance === 'number' && tolerance > 0 && Number.isFinite(tolerance))) {
+    throw new RangeError(`tolerance must be a positive number of px, got ${String(tolerance)}`);
+  }
+  const input = distinct(xy, options.closed === true);
+  const n = input.length >> 1;
+  const curve = { tension: options.tension, ends: options.ends, alpha: options.alpha, closed: options.closed === true && n >= 3 };
+  const point = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
+  if (n <= 2) return { points: Array.from({ length: n }, (_, i) => point(i)), maxDeviation: 0, tolerance };
+  const fit = createFit(input, curve, tolerance / 4);
+  const idx = prune(
+    fewestSpread(input, curve.closed, (k) => fit.worst(k) <= tolerance),
+    fit,
+    curve.closed,
+    tolerance,
+  );
+  return { points: idx.map(point), maxDeviation: fit.worst(idx), tolerance };
+}
+
+/**
+ * The fewest knots, spread along the input where it bends (denser where it turns: see
+ * bendWeights), that pass: counts grow by a quarter until one passes, then a bisection between
+ * the last that failed and the first that passed finds the fewest.
+ * @param {Float64Array} input @param {boolean} closed
+ * @param {(idx: number[]) => boolean} passes
+ * @returns {number[]} knot indices, ascending
+ */
+function fewestSpread(input, closed, passes) {
+  const n = input.length >> 1;
+  const weights = bendWeights(input);
+  const least = closed ? 3 : 2;
+  let failed = least - 1;
+  let count = least;
+  let found = spread(weights, count, closed);
+  while (!passes(found) && count < n) {
+    failed = count;
+    count = Math.min(n, Math.ceil(count * 1.25) + 1);
+    found = spread(weights, count, closed);
+  }
+  let [lo, hi] = [failed, count];
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    const knots = spread(weights, mid, closed);
+    if (passes(knots)) [hi, found] = [mid, knots];
+    else lo = mid;
+  }
+  return found;
+}
+
+/**
+ * Knots taken away, one at a time while the curve stays within the tolerance, the cheapest first
+ * (what each would cost is kept, and made again only round a knot taken away).
+ * @param {number[]} start @param {ReturnType<typeof createFit>} fit @param {boolean} closed @param {number} tolerance
+ */
+function prune(start, fit, closed, tolerance) {
+  let idx = start;
+  const least = closed ? 3 : 2;
+  const movable = (/** @type {number} */ j) => closed || (j > 0 && j < idx.length - 1);
+  let costs = idx.map((_, j) => (movable(j) ? fit.costWithout(idx, j) : Infinity));
+  while (idx.length > least) {
+    let best = 0;
+    for (let j = 1; j < costs.length; j++) if (costs[j] < costs[best]) best = j;
+    if (!(costs[best] <= tolerance)) break;
+    idx = [...idx.slice(0, best), ...idx.slice(best + 1)];
+    costs = [...costs.slice(0, best), ...costs.slice(best + 1)];
+    // Taking a knot away changes the segments round it, and with them what taking away any knot
+    // whose own segments reach them would cost: those within four of it.
+    for (let d = -4; d <= 3; d++) {
+      const j = closed ? (((best + d) % idx.length) + idx.length) % idx.length : best + d;
+      if (j >= 0 && j < idx.length) costs[j] = movable(j) ? fit.costWithout(idx, j) : Infinity;
+    }
+  }
+  return idx;
+}
+
+/**
+ * How much of the knots each stretch between input points should have: its length, weighted by
+ * the cube root of how sharply the input turns there (smoothed over a few points, so a noisy
+ * stroke does not draw knots to its noise), plus a little everywhere.
+ * @param {Float64Array} input
+ * @returns {Float64Array} cumulative weight at each input point, from 0
+ */
+function bendWeights(input) {
+  const n = input.length >> 1;
+  const len = (/** @type {number} */ i, /** @type {number} */ j) =>
+    Math.hypot(input[2 * j] - input[2 * i], input[2 * j + 1] - input[2 * i + 1]);
+  const turn = new Float64Array(n);
+  for (let i = 1; i < n - 1; i++) {
+    const a = Math.atan2(input[2 * i + 1] - input[2 * i - 1], input[2 * i] - input[2 * i - 2]);
+    const b = Math.atan2(input[2 * i + 3] - input[2 * i + 1], input[2 * i + 2] - input[2 * i]);
+    turn[i] = Math.abs(Math.atan2(Math.sin(b - a), Math.cos(b - a))) / Math.max(1e-9, (len(i - 1, i) + len(i, i + 1)) / 2);
+  }
+  let total = 0;
+  for (let i = 1; i < n; i++) total += len(i - 1, i);
+  const floor = 1 / Math.max(1e-9, total);
+  const out = new Float64Array(n);
+  for (let i = 1; i < n; i++) {
+    let k = 0;
+    for (let j = Math.max(0, i - 3); j <= Math.min(n - 1, i + 2); j++) k = Math.max(k, turn[j]);
+    out[i] = out[i - 1] + len(i - 1, i) * Math.cbrt(k + floor);
+  }
+  return out;
+}
+
+/**
+ * `count` knots at equal steps of the cumulative weight: the ends included when open; round the
+ * loop from the first point when closed.
+ * @param {Float64Array} weights cumulative @param {number} count @param {boolean} closed
+ * @returns {number[]}
+ */
+function spread(weights, count, closed) {
+  const n = weights.length;
+  if (count >= n) return Array.from({ length: n }, (_, i) => i);
+  const total = weights[n - 1];
+  const parts = closed ? count : count - 1;
+  const out = [0];
+  let i = 0;
+  for (let k = 1; k < parts; k++) {
+    const target = (k * total) / parts;
+    while (i < n - 1 && weights[i] < target) i++;
+    if (i > out[out.length - 1] && i < n - 1) out.push(i);
+  }
+  if (!closed) out.push(n - 1);
+  return out;
+}
+
+/**
+ * The measure of knots against the input: each segment's two-way deviation from its stretch of
+ * input, and what a knot's going would cost (the worst of the segments it changes, made again
+ * from the knots round them: a Cardinal segment depends on four knots only).
+ * @param {Float64Array} input @param {CurveOptions} curve @param {number} step px between curve samples
+ */
+function createFit(input, curve, step) {
+  const n = input.length >> 1;
+  const knot = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
+  /**
+   * Deviations of segments [first, last] of the spline through `idx` (indices wrap when closed).
+   * @param {number[]} idx @param {number} first @param {number} last
+   */
+  const worstOf = (idx, first, last) => {
+    const m = idx.length;
+    const segments = curve.closed ? m : m - 1;
+    const [a, b] = curve.closed ? [first, last] : [Math.max(0, first), Math.min(segments - 1, last)];
+    if (b < a) return 0;
+    // The knots those segments need, one before and two after each (or the real ends), and one
+    // more each side: the window's own ends are then never next to a segment measured.
+    const lo = curve.closed ? a - 2 : Math.max(0, a - 2);
+    const hi = curve.closed ? b + 3 : Math.min(m - 1, b + 3);
+    const whole = curve.closed && hi - lo + 1 >= m;
+    const at = (/** @type {number} */ i) => idx[((i % m) + m) % m];
+    const knots = whole ? idx : Array.from({ length: hi - lo + 1 }, (_, i) => at(lo + i));
+    const spline = buildSpline(knots.map(knot), whole ? curve : { ...curve, closed: false });
+    let worst = 0;
+    for (let k = a; k <= b; k++) {
+      const kk = ((k % m) + m) % m;
+      const from = idx[kk];
+      const to = kk + 1 < m ? idx[kk + 1] : idx[0] + n;
+      const local = whole ? kk : k - lo;
+      worst = Math.max(worst, segmentDeviation(spline.coeffs, local, stretchOf(input, from, to), step));
+    }
+    return worst;
+  };
+  return {
+    /** The worst deviation with knot j taken away. @param {number[]} idx @param {number} j */
+    costWithout(idx, j) {
+      const without = [...idx.slice(0, j), ...idx.slice(j + 1)];
+      return worstOf(without, j - 2, j + 1);
+    },
+    /** The worst deviation of the whole curve. @param {number[]} idx */
+    worst(idx) {
+      const segments = curve.closed ? idx.length : idx.length - 1;
+      return worstOf(idx, 0, segments - 1);
+    },
+  };
+}
+
+/**
+ * One segment against its stretch of input: the farthest input point from the curve's samples
+ * (as a polyline), and the farthest curve sample from the input polyline, each plus half the
+ * samples' spacing (a distance changes no faster than the point moves).
+ * @param {Float64Array} coeffs @param {number} k @param {Float64Array} stretch [x, y, …] from knot to knot
+ * @param {number} step px
+ */
+function segmentDeviation(coeffs, k, stretch, step) {
+  const o = STRIDE * k;
+  // How far the curve moves between samples: at most its largest speed |P′| over their spacing
+  // (taken at a few parameters, with a quarter more for what lies between them).
+  let speed = 0;
+  for (let j = 0; j <= 8; j++) speed = Math.max(speed, Math.hypot(dxAt(coeffs, o, j / 8), dyAt(coeffs, o, j / 8)));
+  const m = Math.min(4096, Math.max(4, Math.ceil((1.25 * speed) / step)));
+  const samples = new Float64Array(2 * (m + 1));
+  for (let j = 0; j <= m; j++) {
+    samples[2 * j] = xAt(coeffs, o, j / m);
+    samples[2 * j + 1] = yAt(coeffs, o, j / m);
+  }
+  let worst = 0;
+  const count = stretch.length >> 1;
+  for (let i = 1; i < count - 1; i++) worst = Math.max(worst, toPolyline(stretch[2 * i], stretch[2 * i + 1], samples));
+  for (let j = 0; j <= m; j++) worst = Math.max(worst, toPolyline(samples[2 * j], samples[2 * j + 1], stretch));
+  return worst + (1.25 * speed) / m / 2;
+}
+
+/** The input's points from index `from` to `to` (past the last: round to the start). @param {Float64Array} input @param {number} from @param {number} to */
+function stretchOf(input, from, to) {
+  const n = input.length >> 1;
+  const out = new Float64Array(2 * (to - from + 1));
+  for (let i = from; i <= to; i++) {
+    out[2 * (i - from)] = input[2 * (i % n)];
+    out[2 * (i - from) + 1] = input[2 * (i % n) + 1];
+  }
+  return out;
+}
+
+/** The distance from (x, y) to a polyline [x0, y0, …], px. @param {number} x @param {number} y @param {ArrayLike<number>} line */
+function toPolyline(x, y, line) {
+  const count = line.length >> 1;
+  if (count === 1) return Math.hypot(x - line[0], y - line[1]);
+  let best = Infinity;
+  for (let i = 0; i + 1 < count; i++) {
+    const [ax, ay, bx, by] = [line[2 * i], line[2 * i + 1], line[2 * i + 2], line[2 * i + 3]];
+    const dx = bx - ax;
+    const dy = by - ay;
+    const len2 = dx * dx + dy * dy;
+    const t = len2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / len2)) : 0;
+    best = Math.min(best, Math.hypot(x - ax - t * dx, y - ay - t * dy));
+  }
+  return best;
+}
+
+/**
+ * The input without points that repeat the one before (a knot twice is a cusp), nor, closed,
+ * a last point that comes back to the first (an SVG path's Z).
+ * @param {ArrayLike<number>} xy @param {boolean} closed
+ */
+function distinct(xy, closed) {
+  const out = [];
+  for (let i = 0; i + 1 < xy.length; i += 2) {
+    const [x, y] = [xy[i], xy[i + 1]];
+    if (!Number.isFinite(x) || !Number.isFinite(y)) throw new RangeError(`point ${i / 2} is not finite: (${x}, ${y})`);
+    const last = out.length - 2;
+    if (last < 0 || Math.hypot(x - out[last], y - out[last + 1]) > 1e-9) out.push(x, y);
+  }
+  const e = out.length - 2;
+  if (closed && e >= 2 && Math.hypot(out[e] - out[0], out[e + 1] - out[1]) <= 1e-9) out.length = e;
+  return Float64Array.from(out);
+}
