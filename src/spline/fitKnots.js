@@ -27,8 +27,10 @@ import { dxAt, dyAt, xAt, yAt } from './evaluate.js';
  * least the distance to the whole input, and its samples are close enough that what lies
  * between them is counted: `maxDeviation` is an upper bound.
  * @param {ArrayLike<number>} xy the input polyline [x0, y0, x1, y1, …], px; ≥ 1 point
- * @param {{ tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed?: boolean, tolerance?: number }} [options]
- *   the curve's options, and the tolerance in px (> 0, 1 by default)
+ * @param {{ tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed?: boolean, tolerance?: number, anchors?: number[] }} [options]
+ *   the curve's options, the tolerance in px (> 0, 1 by default), and anchors: input indices
+ *   that are natural knots (where an SVG path's commands meet), tried first: a path the app
+ *   exported comes back as its own knots
  * @returns {Fit}
  * @throws {RangeError} for a tolerance that is not a positive number, or a point that is not finite
  */
@@ -43,12 +45,10 @@ export function fitKnots(xy, options = {}) {
   const point = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
   if (n <= 2) return { points: Array.from({ length: n }, (_, i) => point(i)), maxDeviation: 0, tolerance };
   const fit = createFit(input, curve, tolerance / 4);
-  const idx = prune(
-    fewestSpread(input, curve.closed, (k) => fit.worst(k) <= tolerance),
-    fit,
-    curve.closed,
-    tolerance,
-  );
+  const passes = (/** @type {number[]} */ k) => fit.worst(k) <= tolerance;
+  const anchored = anchorKnots(options.anchors, n, curve.closed);
+  const start = anchored && passes(anchored) ? anchored : fewestSpread(input, curve.closed, passes);
+  const idx = prune(start, fit, curve.closed, tolerance);
   return { points: idx.map(point), maxDeviation: fit.worst(idx), tolerance };
 }
 
@@ -80,6 +80,19 @@ function fewestSpread(input, closed, passes) {
     else lo = mid;
   }
   return found;
+}
+
+/**
+ * The anchors as knot indices: ascending, distinct, within the input, with its ends when open;
+ * null when there are too few to make a curve.
+ * @param {number[] | undefined} anchors @param {number} n input points @param {boolean} closed
+ */
+function anchorKnots(anchors, n, closed) {
+  if (!anchors) return null;
+  const set = new Set(anchors.filter((i) => Number.isInteger(i) && i >= 0 && i < n));
+  if (!closed) [0, n - 1].forEach((i) => set.add(i));
+  const idx = [...set].sort((a, b) => a - b);
+  return idx.length >= (closed ? 3 : 2) ? idx : null;
 }
 
 /**

@@ -2,6 +2,7 @@ import { validateCarSettings } from '../car/carState.js';
 import { checkCamera } from '../state/cameraSetting.js';
 import { checkOption, serialize, show, validateView } from '../state/document.js';
 import { checkTiming, DEFAULT_TIMING, KNOT_SPEED } from '../state/timingSettings.js';
+import { importPath } from '../export/importPath.js';
 
 /**
  * `window.cardinal`: a small scripting handle for the devtools console and the browser tests.
@@ -104,6 +105,20 @@ export function createAutomation({ store, work, links, car, camera, files }) {
       if (!files) throw new Error('exports are not available here');
       const file = await files.makeFile(name, options);
       return file && typeof file === 'object' && 'bytes' in file ? file : structuredClone(file);
+    },
+    /**
+     * An SVG path's first subpath becomes the work's points: the fewest knots whose curve (the
+     * work's τ, ends, α) stays within the tolerance of it, closed when it ends in Z; one
+     * undoable edit. Throws, changing nothing, for a bad path or tolerance, or too many knots.
+     * @param {string} d SVG path data, e.g. 'M0 0 C 50 0 50 100 100 100'
+     * @param {{ tolerance?: number }} [options] px, in [0.05, 100], 1 by default
+     * @returns {Promise<{ knots: number, maxDeviation: number }>} maxDeviation px: an upper bound
+     */
+    importPath: async (d, options) => {
+      const current = store.getState().doc;
+      const fit = importPath(current, d, options);
+      store.actions.loadDoc({ ...current, points: fit.points, closed: fit.closed });
+      return { knots: fit.knots, maxDeviation: fit.maxDeviation };
     },
     /** @returns {string} the share link of the current work (the address bar is left alone) */
     shareLink: () => links.shareLink(),

@@ -1,0 +1,32 @@
+import { fitKnots } from '../spline/fitKnots.js';
+import { UserError, valueOf } from '../state/userError.js';
+import { pathPolyline } from './pathPolyline.js';
+
+/** The tolerances a fit may be asked for, px. */
+const TOLERANCE = Object.freeze({ min: 0.05, max: 100 });
+
+/**
+ * An SVG path's first subpath as the work's knots: read into a dense polyline, then fitted with
+ * the fewest knots whose curve (the work's τ, ends and α) stays within the tolerance of it. A `Z`
+ * makes the curve closed. Pure: the caller applies the points as one edit.
+ * @param {import('../state/document.js').Doc} doc the work whose curve settings the fit uses
+ * @param {unknown} d SVG path data
+ * @param {{ tolerance?: unknown }} [options] tolerance px, in [0.05, 100], 1 by default
+ * @returns {{ points: { x: number, y: number }[], closed: boolean, knots: number, maxDeviation: number }}
+ * @throws {UserError} naming what is wrong: the tolerance, or the path and where
+ */
+export function importPath(doc, d, options = {}) {
+  const tolerance = options.tolerance ?? 1;
+  if (typeof tolerance !== 'number' || !(tolerance >= TOLERANCE.min && tolerance <= TOLERANCE.max)) {
+    throw new UserError(
+      'number.outOfRange',
+      { name: 'tolerance', min: TOLERANCE.min, max: TOLERANCE.max, value: valueOf(tolerance) },
+      `tolerance must be a number in [${TOLERANCE.min}, ${TOLERANCE.max}], got ${String(tolerance)}`,
+    );
+  }
+  // Pieces as long as the tolerance: a curve's chords stray from it by far less (length² · κ / 8),
+  // and a corner has points within it on both sides to hold it.
+  const { xy, closed, joints } = pathPolyline(d, tolerance);
+  const fit = fitKnots(xy, { tension: doc.tension, ends: doc.ends, alpha: doc.alpha, closed, tolerance, anchors: joints });
+  return { points: fit.points, closed, knots: fit.points.length, maxDeviation: fit.maxDeviation };
+}

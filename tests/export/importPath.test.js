@@ -1,0 +1,87 @@
+import { describe, expect, it } from 'vitest';
+import { importPath } from '../../src/export/importPath.js';
+import { pathPolyline } from '../../src/export/pathPolyline.js';
+import { createPath, splineToSvgPath } from '../../src/spline/index.js';
+import { makeDoc } from '../../src/state/document.js';
+
+const work = makeDoc([
+  { x: 0, y: 0 },
+  { x: 1, y: 1 },
+]);
+
+/** The farthest any point of the fitted curve is from a reference polyline, brute force. */
+function strayFrom(points, options, reference) {
+  const path = createPath(points, options);
+  let worst = 0;
+  for (let i = 0; i <= 800; i++) {
+    const p = path.pointAt((path.length * i) / 800);
+    let best = Infinity;
+    for (let j = 0; j + 3 < reference.length; j += 2) {
+      const [ax, ay, bx, by] = [reference[j], reference[j + 1], reference[j + 2], reference[j + 3]];
+      const dx = bx - ax;
+      const dy = by - ay;
+      const l2 = dx * dx + dy * dy;
+      const t = l2 > 0 ? Math.min(1, Math.max(0, ((p.x - ax) * dx + (p.y - ay) * dy) / l2)) : 0;
+      best = Math.min(best, Math.hypot(p.x - ax - t * dx, p.y - ay - t * dy));
+    }
+    worst = Math.max(worst, best);
+  }
+  return worst;
+}
+
+describe('importPath', { timeout: 30000 }, () => {
+  it('makes a circle of two arcs a closed curve of few knots, within the tolerance of the true circle', () => {
+    const fit = importPath(work, 'M 100 200 A 100 100 0 1 0 300 200 A 100 100 0 1 0 100 200 Z');
+    expect(fit.closed).toBe(true);
+    expect(fit.knots).toBeLessThanOrEqual(20);
+    expect(fit.maxDeviation).toBeLessThanOrEqual(1);
+    const path = createPath(fit.points, { tension: 0.5, closed: true });
+    for (let i = 0; i < 1000; i++) {
+      const p = path.pointAt((path.length * i) / 1000);
+      expect(Math.abs(Math.hypot(p.x - 200, p.y - 200) - 100)).toBeLessThanOrEqual(1);
+    }
+  });
+
+  it('reads quadratic, shorthand and relative commands, open', () => {
+    const d = 'm 10 10 q 50 -40 100 0 t 100 0 h 50 v 40 l -30 30';
+    const fit = importPath(work, d, { tolerance: 0.5 });
+    expect(fit.closed).toBe(false);
+    expect(fit.points[0]).toEqual({ x: 10, y: 10 });
+    expect(fit.points.at(-1)).toEqual({ x: 230, y: 80 });
+    // Against the path itself, finely: the fitted curve strays no further than it reports.
+    const reference = pathPolyline(d, 0.1).xy;
+    expect(strayFrom(fit.points, { tension: 0.5 }, reference)).toBeLessThanOrEqual(fit.maxDeviation + 0.01);
+    expect(fit.maxDeviation).toBeLessThanOrEqual(0.5);
+  });
+
+  it('brings back a path the app exported as its own knots', () => {
+    const points = [
+      { x: 60, y: 300 },
+      { x: 220, y: 110 },
+      { x: 380, y: 320 },
+      { x: 560, y: 120 },
+      { x: 720, y: 300 },
+    ];
+    const d = splineToSvgPath(points, { tension: 0.5 });
+    const fit = importPath(makeDoc(points), d);
+    expect(fit.maxDeviation).toBeLessThanOrEqual(1);
+    expect(fit.points).toEqual(points);
+    expect(strayFrom(fit.points, { tension: 0.5 }, pathPolyline(d, 0.2).xy)).toBeLessThanOrEqual(1.01);
+  });
+
+  it('refuses bad data, saying what and where, and a tolerance out of range', () => {
+    const refused = (d, options) => {
+      try {
+        importPath(work, d, options);
+      } catch (e) {
+        return { code: e.code, vars: e.params, message: e.message };
+      }
+      return null;
+    };
+    expect(refused('M 10 10 L 20 X 30')).toMatchObject({ code: 'import.badPath', vars: { at: 14 } });
+    expect(refused('M 10 10 L 20 X 30')?.message).toMatch(/^the path cannot be read at character 14: /);
+    expect(refused('')).toMatchObject({ code: 'import.notPath' });
+    expect(refused(42)).toMatchObject({ code: 'import.notPath' });
+    expect(refused('M0 0 L 10 10', { tolerance: 0 })).toMatchObject({ code: 'number.outOfRange', vars: { name: 'tolerance' } });
+  });
+});
