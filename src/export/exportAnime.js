@@ -16,10 +16,10 @@ export const ANIME_URL = 'https://cdn.jsdelivr.net/npm/animejs@4.5.0/dist/bundle
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportAnime({ doc }, options = {}) {
-  checkMotionOptions(options);
+  const { selector } = checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   const size = options.size ?? 48;
-  const target = options.page ? '#follower' : (options.selector ?? '.car');
+  const target = options.page ? '#follower' : selector;
   const script = animeScript(doc, plan, target, options.page ? '#cps-road' : `${target}-path`, options.page ? '#car' : '> *');
   if (!options.page) {
     const imports = ["import { animate, cubicBezier, linear, svg } from 'animejs';"];

@@ -46,7 +46,6 @@ export function codeCardinalSplineJs(doc) {
     [ownTension(doc), 'libraries.why.oneTension', 'it has one tension for every point'],
   ]);
   const value = (1 - doc.tension) / 2;
-  // Written when read: a panel that follows τ asks only whether it is exact.
   const text = () =>
     [
       header('cardinal-spline-js', why),
@@ -56,16 +55,7 @@ export function codeCardinalSplineJs(doc) {
       `// (a Float32Array: each number to the nearest float32)`,
       `export const samples = getCurvePoints(points, ${num(value)}, ${doc.grain}, ${isClosed(doc)});`,
     ].join('\n');
-  return {
-    get text() {
-      return text();
-    },
-    exact: why.length === 0,
-    why: why.join('; '),
-    reasons,
-    call: `getCurvePoints(points, {s}, ${doc.grain}, ${isClosed(doc)})`,
-    value,
-  };
+  return codeOf(text, { why, reasons }, `getCurvePoints(points, {s}, ${doc.grain}, ${isClosed(doc)})`, value);
 }
 
 /**
@@ -91,7 +81,6 @@ export function codeThree(doc) {
   const value = (1 - doc.tension) / 2;
   const n = doc.points.length;
   const segments = isClosed(doc) ? n : Math.max(1, n - 1);
-  // Written when read: a panel that follows τ asks only whether it is exact.
   const text = () =>
     [
       header('three.js', why),
@@ -103,16 +92,7 @@ export function codeThree(doc) {
       `export const samples = curve.getPoints(${segments * doc.grain});`,
     ].join('\n');
   const call = `CatmullRomCurve3(points, ${isClosed(doc)}, 'catmullrom', {s})`;
-  return {
-    get text() {
-      return text();
-    },
-    exact: why.length === 0,
-    why: why.join('; '),
-    reasons,
-    call,
-    value,
-  };
+  return codeOf(text, { why, reasons }, call, value);
 }
 
 /**
@@ -134,7 +114,6 @@ export function codeD3(doc) {
     [ownTension(doc), 'libraries.why.oneTension', 'it has one tension for every point'],
   ]);
   const curve = closed ? 'curveCardinalClosed' : 'curveCardinal';
-  // Written when read: a panel that follows τ asks only whether it is exact.
   const text = () =>
     [
       header('d3-shape', why),
@@ -143,6 +122,17 @@ export function codeD3(doc) {
       `// d3's tension is τ itself: τ = ${num(doc.tension)}`,
       `export const pathData = line().digits(null).curve(${curve}.tension(${num(doc.tension)}))(points);`,
     ].join('\n');
+  return codeOf(text, { why, reasons }, `${curve}.tension({s})`, doc.tension);
+}
+
+/**
+ * A library's Code: its text written when read (a panel that follows τ asks only whether it is
+ * exact), and what differs.
+ * @param {() => string} text @param {{ why: string[], reasons: string[] }} differs
+ * @param {string} call @param {number} value
+ * @returns {Code}
+ */
+function codeOf(text, { why, reasons }, call, value) {
   return {
     get text() {
       return text();
@@ -150,8 +140,8 @@ export function codeD3(doc) {
     exact: why.length === 0,
     why: why.join('; '),
     reasons,
-    call: `${curve}.tension({s})`,
-    value: doc.tension,
+    call,
+    value,
   };
 }
 

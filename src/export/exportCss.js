@@ -1,4 +1,3 @@
-import { UserError, valueOf } from '../state/userError.js';
 import { pointBounds } from '../view/camera.js';
 import { carMarkup } from './carMarkup.js';
 import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
@@ -24,10 +23,9 @@ import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportCss({ doc }, options = {}) {
-  checkMotionOptions(options);
+  const { selector } = checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   if (!options.page) {
-    const selector = checkSelector(options.selector ?? '.car');
     return { filename: 'cardinal-path.css', mime: 'text/css', text: motionCss(plan, selector) };
   }
   return {
@@ -137,12 +135,4 @@ function scaleToFit(responsive, w, h) {
 </script>
 `,
   };
-}
-
-/** A CSS selector to write into a rule: nothing that could end the rule or the style. @param {unknown} s */
-function checkSelector(s) {
-  if (typeof s !== 'string' || !/^[^{}<>;/\\@]+$/.test(s) || s.trim() === '') {
-    throw new UserError('export.badSelector', { got: valueOf(s) }, `selector must be a CSS selector, got ${String(s)}`);
-  }
-  return s.trim();
 }

@@ -14,9 +14,11 @@ const FPS = Object.freeze({ min: 1, max: 240 });
  * position (world px), heading (degrees, clockwise on screen from +x) and speed (px/s).
  * @param {import('../state/document.js').Doc} doc
  * @param {{ fps?: number, loop?: 'once' | 'loop' | 'pingpong' }} [options] fps ∈ [1, 240], 60 by default
+ * @param {{ path: import('../spline/createPath.js').Path, timing: import('../motion/createTiming.js').Timing }} [made]
+ *   the work's path and timing, when the caller has them already
  * @returns {{ t: number, distance: number, x: number, y: number, angle_deg: number, speed: number }[]}
  */
-export function motionFrames(doc, options = {}) {
+export function motionFrames(doc, options = {}, made = pathAndTiming(doc)) {
   const fps = options.fps ?? 60;
   if (typeof fps !== 'number' || !Number.isFinite(fps) || fps < FPS.min || fps > FPS.max) {
     throw new UserError(
@@ -25,8 +27,7 @@ export function motionFrames(doc, options = {}) {
       `fps must be a number in [${FPS.min}, ${FPS.max}], got ${String(fps)}`,
     );
   }
-  const path = createPath(doc.points, doc);
-  const timing = createTiming(path, timingProfile(doc.timing, doc.points));
+  const { path, timing } = made;
   const T = timing.duration;
   const passes = options.loop === 'pingpong' ? 2 : 1;
   const count = T > 0 ? Math.floor(passes * T * fps + 1e-9) + 1 : 1;
@@ -64,9 +65,14 @@ export function exportCsv({ doc, car }, options = {}) {
  */
 export function exportJsonFrames({ doc, car }, options = {}) {
   const fps = options.fps ?? 60;
-  const frames = motionFrames(doc, { loop: car?.loop, ...options });
-  const path = createPath(doc.points, doc);
-  const { duration } = createTiming(path, timingProfile(doc.timing, doc.points));
-  const text = JSON.stringify({ fps, duration, frames }, null, 1);
+  const made = pathAndTiming(doc);
+  const frames = motionFrames(doc, { loop: car?.loop, ...options }, made);
+  const text = JSON.stringify({ fps, duration: made.timing.duration, frames }, null, 1);
   return { filename: 'cardinal-path.frames.json', mime: 'application/json', text };
+}
+
+/** The work's path and its timing, made once for a frame export. @param {import('../state/document.js').Doc} doc */
+function pathAndTiming(doc) {
+  const path = createPath(doc.points, doc);
+  return { path, timing: createTiming(path, timingProfile(doc.timing, doc.points)) };
 }

@@ -15,16 +15,10 @@ export const GSAP_URL = 'https://cdn.jsdelivr.net/npm/gsap@3.15.1/dist';
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportGsap({ doc }, options = {}) {
-  checkMotionOptions(options);
+  const { selector } = checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
-  const script = gsapScript(
-    doc,
-    plan,
-    options.page ? '#follower' : (options.selector ?? '.car'),
-    options.page ? '#cps-road' : (options.selector ?? '.car') + '-path',
-  );
+  const script = gsapScript(doc, plan, options.page ? '#follower' : selector, options.page ? '#cps-road' : selector + '-path');
   if (!options.page) {
-    const selector = options.selector ?? '.car';
     const imports = [
       "import { gsap } from 'gsap';",
       "import { MotionPathPlugin } from 'gsap/MotionPathPlugin';",

@@ -1,4 +1,3 @@
-import { UserError, valueOf } from '../state/userError.js';
 import { motionPage } from './exportCss.js';
 import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
 
@@ -12,10 +11,9 @@ import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
  * @returns {{ filename: string, mime: string, text: string }}
  */
 export function exportWaapi({ doc }, options = {}) {
-  checkMotionOptions(options);
+  const { selector } = checkMotionOptions(options);
   const plan = motionPlan(doc, { loop: options.loop });
   if (!options.page) {
-    const selector = checkSelector(options.selector ?? '.car');
     return { filename: 'cardinal-path.js', mime: 'text/javascript', text: motionScript(plan, selector) };
   }
   const script = `<script type="module">\n${motionScript(plan, '#follower')}\n</script>`;
@@ -58,12 +56,4 @@ export function motionScript(plan, selector) {
     }
   }
   return lines.join('\n');
-}
-
-/** A selector to write into a string literal: JSON.stringify quotes it; it must still be a selector. @param {unknown} s */
-function checkSelector(s) {
-  if (typeof s !== 'string' || s.trim() === '' || /[<>]/.test(s)) {
-    throw new UserError('export.badSelector', { got: valueOf(s) }, `selector must be a CSS selector, got ${String(s)}`);
-  }
-  return s.trim();
 }

@@ -108,9 +108,11 @@ function checkLoop(loop) {
 /**
  * Checks what an animation export is given beyond the work (from cardinal.exportAs): the car's
  * length, a library's address, a selector. Each goes into markup or code, so anything that could
- * leave its place there is refused, naming it.
+ * leave its place there is refused, naming it: a selector goes into a CSS rule (no braces,
+ * semicolons, comments or at-rules), a string in a script or a comment (no quotes, backslashes
+ * or line breaks) and markup (no angle brackets).
  * @param {{ size?: unknown, url?: unknown, selector?: unknown, page?: unknown, responsive?: unknown }} options
- * @returns {{ size: number }}
+ * @returns {{ size: number, selector: string }} selector: trimmed, '.car' when not given
  * @throws {UserError}
  */
 export function checkMotionOptions(options) {
@@ -134,7 +136,10 @@ export function checkMotionOptions(options) {
   }
   if (
     selector !== undefined &&
-    (typeof selector !== 'string' || selector.trim() === '' || /[{}<>;'"\\`\u2028\u2029]/.test(selector) || hasControl(selector))
+    (typeof selector !== 'string' ||
+      selector.trim() === '' ||
+      /[{}<>;/@'"\\`\u2028\u2029]/.test(selector) ||
+      hasControl(selector))
   ) {
     throw new UserError(
       'export.badSelector',
@@ -142,5 +147,5 @@ export function checkMotionOptions(options) {
       `selector must be a CSS selector, got ${show(selector)}`,
     );
   }
-  return { size };
+  return { size, selector: selector === undefined ? '.car' : /** @type {string} */ (selector).trim() };
 }

@@ -28,11 +28,17 @@ export function createLibrariesPanel(t, number) {
     h('p', { class: 'hint', text: t('libraries.hint') }),
   ]);
   let lastKey = '';
+  /** @type {unknown} */
+  let lastDoc = null;
   return {
     element,
     /** @param {import('../state/store.js').State} state */
     update(state) {
       const { doc } = state;
+      // Written every frame while the car drives: a document unchanged (it is never changed in
+      // place) is the same table.
+      if (doc === lastDoc) return;
+      lastDoc = doc;
       const own = doc.points.map((p) => p.tension ?? '').join(',');
       const key = `${doc.tension}|${doc.alpha}|${doc.ends}|${doc.closed}|${doc.points.length >= 3}|${own}`;
       if (key === lastKey) return;

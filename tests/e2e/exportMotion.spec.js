@@ -106,41 +106,28 @@ async function open(page, html) {
     return route.fulfill({ path: join(process.cwd(), file) });
   });
   await page.setContent(html.startsWith('<svg') ? html.replace('<svg ', '<svg id="motion" ') : html);
-  await page.evaluate(() => {
-    const svg = /** @type {SVGSVGElement | null} */ (document.querySelector('svg#motion'));
-    if (svg) {
-      svg.pauseAnimations();
-      // In the car's own group, which the turn rotates: centre, front and back.
-      const car = /** @type {Element} */ (document.getElementById('car'));
-      for (const [id, x] of /** @type {const} */ ([
-        ['probe-centre', 0],
-        ['probe-front', 10],
-        ['probe-back', -10],
-      ])) {
-        const c = document.createElementNS('http://www.w3.org/2000/svg', 'circle');
-        c.setAttribute('id', id);
-        c.setAttribute('cx', String(x));
-        c.setAttribute('r', '0.5');
-        car.append(c);
-      }
-    }
-  });
-  if (html.includes('cpsLottie')) await page.evaluate(pauseLottie);
-  else if (!html.startsWith('<svg')) await page.evaluate(pauseHtml);
+  // The SMIL car's own group, which the turn rotates; the Lottie car's layer.
+  if (html.startsWith('<svg')) await page.evaluate(pauseSvg, 'car');
+  else if (html.includes('cpsLottie')) await page.evaluate(pauseSvg, 'follower');
+  else await page.evaluate(pauseHtml);
 }
 
-/** In the page: pauses the Lottie player and puts probes in the car's layer (front towards +x). */
-function pauseLottie() {
-  const player = /** @type {any} */ (window).cpsLottie;
-  player.pause();
-  const car = /** @type {Element} */ (document.getElementById('follower'));
-  for (const [id, x] of /** @type {const} */ ([
+/**
+ * In the page: pauses an SVG's animations (SMIL) or the Lottie player, and puts probes in the
+ * car's SVG group `id`: its centre, front and back (front towards +x).
+ * @param {string} id
+ */
+function pauseSvg(id) {
+  /** @type {SVGSVGElement | null} */ (document.querySelector('svg#motion'))?.pauseAnimations();
+  /** @type {any} */ (window).cpsLottie?.pause();
+  const car = /** @type {Element} */ (document.getElementById(id));
+  for (const [probe, x] of /** @type {const} */ ([
     ['probe-centre', 0],
     ['probe-front', 10],
     ['probe-back', -10],
   ])) {
     const c = document.createElementNS('http://www.w3.org/2000/svg', 'circle');
-    c.setAttribute('id', id);
+    c.setAttribute('id', probe);
     c.setAttribute('cx', String(x));
     c.setAttribute('r', '0.5');
     car.append(c);

@@ -38,12 +38,12 @@ describe('the motion plan', () => {
     for (const selector of ['.car\u2028globalThis.x = 1//', '.car\u2029x', '.car\nx', '.car\u0000']) {
       expect(() => checkMotionOptions({ selector })).toThrow('selector must be a CSS selector');
     }
-    expect(checkMotionOptions({ selector: '#hero .car' })).toEqual({ size: 48 });
+    expect(checkMotionOptions({ selector: ' #hero .car ' })).toEqual({ size: 48, selector: '#hero .car' });
   });
 
   it('refuses a page or responsive that is not true or false, naming it', () => {
     expect(() => checkMotionOptions({ responsive: 'yes' })).toThrow('responsive must be true or false, got "yes"');
     expect(() => checkMotionOptions({ page: 1 })).toThrow('page must be true or false, got 1');
-    expect(checkMotionOptions({ page: false, responsive: true })).toEqual({ size: 48 });
+    expect(checkMotionOptions({ page: false, responsive: true })).toEqual({ size: 48, selector: '.car' });
   });
 });
