@@ -12,7 +12,8 @@ const TOLERANCE = Object.freeze({ min: 0.05, max: 100 });
  * @param {import('../state/document.js').Doc} doc the work whose curve settings the fit uses
  * @param {unknown} d SVG path data
  * @param {{ tolerance?: unknown }} [options] tolerance px, in [0.05, 100], 1 by default
- * @returns {{ points: { x: number, y: number }[], closed: boolean, knots: number, maxDeviation: number }}
+ * @returns {{ points: { x: number, y: number }[], closed: boolean, knots: number, maxDeviation: number, subpaths: number }}
+ *   subpaths: how many the path has (only the first is fitted)
  * @throws {UserError} naming what is wrong: the tolerance, or the path and where
  */
 export function importPath(doc, d, options = {}) {
@@ -26,7 +27,7 @@ export function importPath(doc, d, options = {}) {
   }
   // Pieces as long as the tolerance: a curve's chords stray from it by far less (length² · κ / 8),
   // and a corner has points within it on both sides to hold it.
-  const { xy, closed, joints } = pathPolyline(d, tolerance);
+  const { xy, closed, joints, subpaths } = pathPolyline(d, tolerance);
   const fit = fitKnots(xy, { tension: doc.tension, ends: doc.ends, alpha: doc.alpha, closed, tolerance, anchors: joints });
-  return { points: fit.points, closed, knots: fit.points.length, maxDeviation: fit.maxDeviation };
+  return { points: fit.points, closed, knots: fit.points.length, maxDeviation: fit.maxDeviation, subpaths };
 }

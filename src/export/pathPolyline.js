@@ -1,4 +1,5 @@
 import svgpath from 'svgpath';
+import { LIMITS } from '../state/limits.js';
 import { UserError, valueOf } from '../state/userError.js';
 
 /**
@@ -11,7 +12,8 @@ import { UserError, valueOf } from '../state/userError.js';
  * @returns {{ xy: Float64Array, closed: boolean, subpaths: number, joints: number[] }} closed: the
  *   subpath ends in Z; subpaths: how many the path has (only the first is taken); joints: the
  *   indices of the points where its commands meet (the natural knots of a path the app exported)
- * @throws {UserError} 'import.badPath' naming what is wrong and where
+ * @throws {UserError} naming what is wrong and where (see PATH_ERRORS), or 'import.tooLarge' when
+ *   the polyline would have more than LIMITS.maxSamples points
  */
 export function pathPolyline(d, step) {
   if (typeof d !== 'string' || d.trim() === '') {
@@ -22,14 +24,16 @@ export function pathPolyline(d, step) {
     );
   }
   const parsed = /** @type {any} */ (svgpath(d));
-  if (parsed.err) {
-    // svgpath says what and where: "param should start with 0..9 or `.` (at pos 13)".
-    const m = /^SvgPath: (.*?)(?: \(at pos (\d+)\))?$/.exec(String(parsed.err));
-    const reason = m ? m[1] : String(parsed.err);
-    const at = m && m[2] !== undefined ? Number(m[2]) + 1 : 0;
-    throw new UserError('import.badPath', { at, reason }, `the path cannot be read at character ${at}: ${reason}`);
-  }
+  if (parsed.err) throw pathError(String(parsed.err));
   const segments = /** @type {(string | number)[][]} */ (parsed.abs().unarc().unshort().segments);
+  const count = pieceCount(segments, step);
+  if (count > LIMITS.maxSamples) {
+    throw new UserError(
+      'import.tooLarge',
+      { count, limit: LIMITS.maxSamples, step },
+      `the path is too long for its tolerance: it would be ${count} points, the limit is ${LIMITS.maxSamples}`,
+    );
+  }
   const out = [];
   /** @type {number[]} */
   const joints = [];
@@ -79,4 +83,72 @@ function cubicPoints(out, b, step) {
     const [w0, w1, w2, w3] = [s * s * s, 3 * s * s * t, 3 * s * t * t, t * t * t];
     out.push(w0 * b[0] + w1 * b[2] + w2 * b[4] + w3 * b[6], w0 * b[1] + w1 * b[3] + w2 * b[5] + w3 * b[7]);
   }
+}
+
+/**
+ * What svgpath says is wrong, as the page says it: its message's pattern, the error's code and
+ * what it names. The position svgpath gives counts from 0; a user counts from 1.
+ * @type {ReadonlyArray<{ pattern: RegExp, code: string, params: (m: RegExpExecArray) => Record<string, string | number> }>}
+ */
+const PATH_ERRORS = Object.freeze([
+  {
+    pattern: /^SvgPath: bad command (.) \(at pos (\d+)\)$/,
+    code: 'import.badCommand',
+    params: (m) => ({ command: m[1], at: +m[2] + 1 }),
+  },
+  { pattern: /^SvgPath: missed param \(at pos (\d+)\)$/, code: 'import.missingNumber', params: (m) => ({ at: +m[1] + 1 }) },
+  {
+    pattern: /^SvgPath: arc flag can be 0 or 1 only \(at pos (\d+)\)$/,
+    code: 'import.arcFlag',
+    params: (m) => ({ at: +m[1] + 1 }),
+  },
+  { pattern: /^SvgPath: string should start with `M` or `m`$/, code: 'import.startM', params: () => ({}) },
+  // A number that does not start right, starts with a 0 it should not, or has a bad exponent.
+  { pattern: /^SvgPath: .*\(at pos (\d+)\)$/, code: 'import.badNumber', params: (m) => ({ at: +m[1] + 1 }) },
+]);
+
+/** svgpath's message as a UserError in the page's words. @param {string} message */
+function pathError(message) {
+  for (const { pattern, code, params } of PATH_ERRORS) {
+    const m = pattern.exec(message);
+    if (m) return new UserError(code, params(m), `the path cannot be read: ${message.replace(/^SvgPath: /, '')}`);
+  }
+  return new UserError('import.badPath', { reason: message }, `the path cannot be read: ${message}`);
+}
+
+/**
+ * How many points the first subpath's polyline will have at `step`, counted before any is made;
+ * a coordinate that is not finite or lies beyond the editor's limit is refused here too.
+ * @param {(string | number)[][]} segments absolute, cubic or line @param {number} step
+ * @throws {UserError} 'import.unreadNumber', 'import.farCoordinate'
+ */
+function pieceCount(segments, step) {
+  let [x, y, count, moves] = [0, 0, 1, 0];
+  for (const [command, ...a] of segments) {
+    const v = /** @type {number[]} */ (a);
+    if (command === 'M' && ++moves > 1) break;
+    if (v.some(Number.isNaN)) {
+      throw new UserError('import.unreadNumber', {}, 'the path has a number that cannot be read (a lone "." or "-")');
+    }
+    const far = v.find((c) => !(Math.abs(c) <= LIMITS.maxCoordinate));
+    if (far !== undefined) {
+      throw new UserError(
+        'import.farCoordinate',
+        { value: String(far), limit: LIMITS.maxCoordinate },
+        `the path reaches ${far}, outside ±${LIMITS.maxCoordinate} px`,
+      );
+    }
+    if (command === 'M') [x, y] = v;
+    else if (command === 'L' || command === 'H' || command === 'V') {
+      const [x1, y1] = command === 'L' ? v : command === 'H' ? [v[0], y] : [x, v[0]];
+      count += Math.min(10000, Math.max(1, Math.ceil(Math.hypot(x1 - x, y1 - y) / step)));
+      [x, y] = [x1, y1];
+    } else if (command === 'C' || command === 'Q') {
+      const c = command === 'Q' ? quadraticToCubic(x, y, v) : v;
+      const hull = Math.hypot(c[0] - x, c[1] - y) + Math.hypot(c[2] - c[0], c[3] - c[1]) + Math.hypot(c[4] - c[2], c[5] - c[3]);
+      count += Math.min(10000, Math.max(1, Math.ceil(hull / step)));
+      [x, y] = [c[4], c[5]];
+    }
+  }
+  return count;
 }

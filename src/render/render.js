@@ -9,6 +9,7 @@ import { carPose } from '../car/carPose.js';
 import { identityCamera } from '../view/camera.js';
 import { IDENTITY_LENS, lensOf } from './lens.js';
 import { drawGrid } from './drawGrid.js';
+import { drawStroke } from './drawStroke.js';
 import { drawSelectionBox } from './drawSelectionBox.js';
 import { drawSnapGuides } from './drawSnapGuides.js';
 import { drawTimeTicks } from './drawTimeTicks.js';
@@ -66,6 +67,7 @@ export function render(ctx, state, derived, frame) {
   if (state.guides.length > 0) drawSnapGuides(ctx, state.guides, lens);
   drawControlPoints(ctx, doc.points, state.selection, lens);
   if (state.box) drawSelectionBox(ctx, state.box, lens);
+  if (state.stroke) drawStroke(ctx, state.stroke, lens);
   if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
     drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size, lens);
   }

@@ -73,6 +73,8 @@ export const THEME = Object.freeze({
   guide: Object.freeze({ colour: '#e11d48', width: 1, dash: Object.freeze([4, 3]) }),
   /** The selection box being drawn. */
   box: Object.freeze({ fill: 'rgba(29, 78, 216, 0.08)', line: '#1d4ed8' }),
+  /** A sketch being drawn: a pencil line, before it becomes knots. */
+  stroke: Object.freeze({ colour: '#111827', width: 2 }),
   /** Points with their own τ: a ring `ringGap` outside the point, and the value beside it. */
   ownValue: Object.freeze({ colour: '#b45309', ringGap: 7, ringWidth: 1.5, dash: Object.freeze([3, 2]) }),
 });

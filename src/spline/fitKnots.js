@@ -45,11 +45,11 @@ export function fitKnots(xy, options = {}) {
   const point = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
   if (n <= 2) return { points: Array.from({ length: n }, (_, i) => point(i)), maxDeviation: 0, tolerance };
   const fit = createFit(input, curve, tolerance / 4);
-  const passes = (/** @type {number[]} */ k) => fit.worst(k) <= tolerance;
+  const passes = (/** @type {number[]} */ k) => fit.worst(k, tolerance) <= tolerance;
   const anchored = anchorKnots(options.anchors, n, curve.closed);
   const start = anchored && passes(anchored) ? anchored : fewestSpread(input, curve.closed, passes);
   const idx = prune(start, fit, curve.closed, tolerance);
-  return { points: idx.map(point), maxDeviation: fit.worst(idx), tolerance };
+  return { points: idx.map(point), maxDeviation: fit.worst(idx, Infinity), tolerance };
 }
 
 /**
@@ -101,21 +101,21 @@ function anchorKnots(anchors, n, closed) {
  * @param {number[]} start @param {ReturnType<typeof createFit>} fit @param {boolean} closed @param {number} tolerance
  */
 function prune(start, fit, closed, tolerance) {
-  let idx = start;
+  const idx = [...start];
   const least = closed ? 3 : 2;
   const movable = (/** @type {number} */ j) => closed || (j > 0 && j < idx.length - 1);
-  let costs = idx.map((_, j) => (movable(j) ? fit.costWithout(idx, j) : Infinity));
+  const costs = idx.map((_, j) => (movable(j) ? fit.costWithout(idx, j, tolerance) : Infinity));
   while (idx.length > least) {
     let best = 0;
     for (let j = 1; j < costs.length; j++) if (costs[j] < costs[best]) best = j;
     if (!(costs[best] <= tolerance)) break;
-    idx = [...idx.slice(0, best), ...idx.slice(best + 1)];
-    costs = [...costs.slice(0, best), ...costs.slice(best + 1)];
+    idx.splice(best, 1);
+    costs.splice(best, 1);
     // Taking a knot away changes the segments round it, and with them what taking away any knot
     // whose own segments reach them would cost: those within four of it.
     for (let d = -4; d <= 3; d++) {
       const j = closed ? (((best + d) % idx.length) + idx.length) % idx.length : best + d;
-      if (j >= 0 && j < idx.length) costs[j] = movable(j) ? fit.costWithout(idx, j) : Infinity;
+      if (j >= 0 && j < idx.length) costs[j] = movable(j) ? fit.costWithout(idx, j, tolerance) : Infinity;
     }
   }
   return idx;
@@ -182,11 +182,12 @@ function createFit(input, curve, step) {
   const n = input.length >> 1;
   const knot = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
   /**
-   * Deviations of segments [first, last] of the spline through `idx` (indices wrap when closed).
-   * @param {number[]} idx @param {number} first @param {number} last
+   * Deviations of segments [first, last] of the spline through knots `idx(0)` … `idx(m − 1)`
+   * (indices wrap when closed); read through a function, so that a knot's going copies nothing.
+   * @param {(i: number) => number} idx @param {number} m @param {number} first @param {number} last
+   * @param {number} cap px: stop above it
    */
-  const worstOf = (idx, first, last) => {
-    const m = idx.length;
+  const worstOf = (idx, m, first, last, cap) => {
     const segments = curve.closed ? m : m - 1;
     const [a, b] = curve.closed ? [first, last] : [Math.max(0, first), Math.min(segments - 1, last)];
     if (b < a) return 0;
@@ -195,29 +196,29 @@ function createFit(input, curve, step) {
     const lo = curve.closed ? a - 2 : Math.max(0, a - 2);
     const hi = curve.closed ? b + 3 : Math.min(m - 1, b + 3);
     const whole = curve.closed && hi - lo + 1 >= m;
-    const at = (/** @type {number} */ i) => idx[((i % m) + m) % m];
-    const knots = whole ? idx : Array.from({ length: hi - lo + 1 }, (_, i) => at(lo + i));
+    const at = (/** @type {number} */ i) => idx(((i % m) + m) % m);
+    const knots = whole ? Array.from({ length: m }, (_, i) => idx(i)) : Array.from({ length: hi - lo + 1 }, (_, i) => at(lo + i));
     const spline = buildSpline(knots.map(knot), whole ? curve : { ...curve, closed: false });
     let worst = 0;
     for (let k = a; k <= b; k++) {
       const kk = ((k % m) + m) % m;
-      const from = idx[kk];
-      const to = kk + 1 < m ? idx[kk + 1] : idx[0] + n;
+      const from = idx(kk);
+      const to = kk + 1 < m ? idx(kk + 1) : idx(0) + n;
       const local = whole ? kk : k - lo;
-      worst = Math.max(worst, segmentDeviation(spline.coeffs, local, stretchOf(input, from, to), step));
+      worst = Math.max(worst, segmentDeviation(spline.coeffs, local, stretchOf(input, from, to), step, cap));
+      if (worst > cap) break;
     }
     return worst;
   };
   return {
-    /** The worst deviation with knot j taken away. @param {number[]} idx @param {number} j */
-    costWithout(idx, j) {
-      const without = [...idx.slice(0, j), ...idx.slice(j + 1)];
-      return worstOf(without, j - 2, j + 1);
+    /** The worst deviation with knot j taken away (any value above the cap once it exceeds it). @param {number[]} idx @param {number} j @param {number} cap */
+    costWithout(idx, j, cap) {
+      return worstOf((i) => idx[i < j ? i : i + 1], idx.length - 1, j - 2, j + 1, cap);
     },
-    /** The worst deviation of the whole curve. @param {number[]} idx */
-    worst(idx) {
+    /** The worst deviation of the whole curve (as costWithout for the cap). @param {number[]} idx @param {number} cap */
+    worst(idx, cap) {
       const segments = curve.closed ? idx.length : idx.length - 1;
-      return worstOf(idx, 0, segments - 1);
+      return worstOf((i) => idx[i], idx.length, 0, segments - 1, cap);
     },
   };
 }
@@ -225,11 +226,12 @@ function createFit(input, curve, step) {
 /**
  * One segment against its stretch of input: the farthest input point from the curve's samples
  * (as a polyline), and the farthest curve sample from the input polyline, each plus half the
- * samples' spacing (a distance changes no faster than the point moves).
+ * samples' spacing (a distance changes no faster than the point moves). With a cap, it stops
+ * as soon as the deviation is known to exceed it (a fit that fails is found out cheaply).
  * @param {Float64Array} coeffs @param {number} k @param {Float64Array} stretch [x, y, …] from knot to knot
- * @param {number} step px
+ * @param {number} step px @param {number} cap px: above it, any value above it will do
  */
-function segmentDeviation(coeffs, k, stretch, step) {
+function segmentDeviation(coeffs, k, stretch, step, cap) {
   const o = STRIDE * k;
   // How far the curve moves between samples: at most its largest speed |P′| over their spacing
   // (taken at a few parameters, with a quarter more for what lies between them).
@@ -241,11 +243,65 @@ function segmentDeviation(coeffs, k, stretch, step) {
     samples[2 * j] = xAt(coeffs, o, j / m);
     samples[2 * j + 1] = yAt(coeffs, o, j / m);
   }
-  let worst = 0;
+  const pad = (1.25 * speed) / m / 2;
   const count = stretch.length >> 1;
-  for (let i = 1; i < count - 1; i++) worst = Math.max(worst, toPolyline(stretch[2 * i], stretch[2 * i + 1], samples));
-  for (let j = 0; j <= m; j++) worst = Math.max(worst, toPolyline(samples[2 * j], samples[2 * j + 1], stretch));
-  return worst + (1.25 * speed) / m / 2;
+  const there = farthest(stretch, 1, count - 2, samples, 0, cap - pad);
+  if (there + pad > cap) return there + pad;
+  return farthest(samples, 0, m, stretch, there, cap - pad) + pad;
+}
+
+/**
+ * The largest distance from points [first, last] of `from` to the polyline `line`, at least
+ * `worst`: an upper bound, exact where it matters. Both run the same way along the same stretch,
+ * so each point's nearest piece is looked for first in a window that follows the last one found;
+ * the whole line is searched only when the window's answer could matter (above the cap, or
+ * above the worst so far when there is no cap). Stops once the cap is exceeded.
+ * @param {Float64Array} from @param {number} first @param {number} last
+ * @param {Float64Array} line @param {number} worst @param {number} cap px
+ */
+function farthest(from, first, last, line, worst, cap) {
+  const pieces = (line.length >> 1) - 1;
+  const ahead = WINDOW + Math.ceil(pieces / Math.max(1, last - first + 1));
+  let at = 0;
+  for (let i = first; i <= last; i++) {
+    const [x, y] = [from[2 * i], from[2 * i + 1]];
+    let d = nearest(x, y, line, Math.max(0, at - WINDOW), Math.min(pieces, at + ahead));
+    let found = nearestAt;
+    if (d > (cap < Infinity ? cap : worst)) {
+      d = nearest(x, y, line, 0, pieces);
+      found = nearestAt;
+    }
+    at = found;
+    if (d > worst) worst = d;
+    if (worst > cap) return worst;
+  }
+  return worst;
+}
+
+/** How many pieces behind (and, beyond the expected step, ahead of) the last nearest one a search looks first. */
+const WINDOW = 12;
+/** The piece `nearest` last found. */
+let nearestAt = 0;
+
+/**
+ * The distance from (x, y) to pieces [from, to) of a polyline [x0, y0, …] (a single point when it
+ * has one), px; the piece it is on is left in nearestAt.
+ * @param {number} x @param {number} y @param {ArrayLike<number>} line @param {number} from @param {number} to
+ */
+function nearest(x, y, line, from, to) {
+  nearestAt = from;
+  if (line.length <= 2) return Math.hypot(x - line[0], y - line[1]);
+  let best = Infinity;
+  for (let i = from; i < Math.max(to, from + 1); i++) {
+    const [ax, ay, bx, by] = [line[2 * i], line[2 * i + 1], line[2 * i + 2], line[2 * i + 3]];
+    const dx = bx - ax;
+    const dy = by - ay;
+    const len2 = dx * dx + dy * dy;
+    const t = len2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / len2)) : 0;
+    const d = Math.hypot(x - ax - t * dx, y - ay - t * dy);
+    if (d < best) [best, nearestAt] = [d, i];
+  }
+  return best;
 }
 
 /** The input's points from index `from` to `to` (past the last: round to the start). @param {Float64Array} input @param {number} from @param {number} to */
@@ -257,22 +313,6 @@ function stretchOf(input, from, to) {
     out[2 * (i - from) + 1] = input[2 * (i % n) + 1];
   }
   return out;
-}
-
-/** The distance from (x, y) to a polyline [x0, y0, …], px. @param {number} x @param {number} y @param {ArrayLike<number>} line */
-function toPolyline(x, y, line) {
-  const count = line.length >> 1;
-  if (count === 1) return Math.hypot(x - line[0], y - line[1]);
-  let best = Infinity;
-  for (let i = 0; i + 1 < count; i++) {
-    const [ax, ay, bx, by] = [line[2 * i], line[2 * i + 1], line[2 * i + 2], line[2 * i + 3]];
-    const dx = bx - ax;
-    const dy = by - ay;
-    const len2 = dx * dx + dy * dy;
-    const t = len2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / len2)) : 0;
-    best = Math.min(best, Math.hypot(x - ax - t * dx, y - ay - t * dy));
-  }
-  return best;
 }
 
 /**

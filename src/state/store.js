@@ -19,6 +19,7 @@ import { DEFAULT_VIEW } from './document.js';
  * @property {ReadonlyArray<import('../view/snap.js').Guide>} guides the alignment guides of a snap
  *   under way (a drag), world units; empty otherwise
  * @property {import('../view/camera.js').Bounds | null} box a selection box being drawn, world units
+ * @property {Float64Array | null} stroke a sketch being drawn, [x0, y0, x1, y1, …] world units; null for none
  * @property {import('../car/carState.js').Car} car the car: its motion is not an edit
  *
  * @typedef {{ kind: 'move', index: number } | { kind: 'knot', index: number, key: string }
@@ -31,6 +32,9 @@ import { DEFAULT_VIEW } from './document.js';
 /** Edits of one kind closer together than this (ms) merge into one undo step. */
 export { MERGE_WINDOW } from './history.js';
 
+/** No snap guides, selection box or sketch being drawn. */
+const NOTHING_DRAWN = Object.freeze({ guides: NO_GUIDES, box: null, stroke: null });
+
 /**
  * The one owner of the application state. UI code changes it only through the named actions
  * below; each edit of the document goes onto the undo history (one gesture, one step).
@@ -39,16 +43,7 @@ export { MERGE_WINDOW } from './history.js';
  */
 export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now = () => performance.now() }) {
   /** @type {State} */
-  let state = Object.freeze({
-    doc,
-    view,
-    selected: -1,
-    selection: NO_SELECTION,
-    hoverSegment: -1,
-    guides: NO_GUIDES,
-    box: null,
-    car,
-  });
+  let state = Object.freeze({ doc, view, selected: -1, selection: NO_SELECTION, hoverSegment: -1, ...NOTHING_DRAWN, car });
   /** @type {ReturnType<typeof createHistory<Doc>>} */
   const history = createHistory(now);
   /** @type {Set<(state: State, change: Change) => void>} */

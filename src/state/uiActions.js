@@ -1,6 +1,6 @@
 /**
  * What changes the view and the editor around the document, never the document: the
- * selection of one point, the hover, a selection box and snap guides being drawn, the display
+ * selection of one point, the hover, a selection box, snap guides and a sketch being drawn, the display
  * settings and the camera. None is an undo step.
  * @param {object} ctx
  * @param {() => import('./store.js').State} ctx.getState
@@ -23,6 +23,12 @@ export function createUiActions({ getState, set }) {
     showBox(box) {
       if (box === null && getState().box === null) return;
       set({ box: box && Object.freeze({ ...box }) }, { kind: 'ui' });
+    },
+
+    /** Shows a sketch's stroke being drawn, or none. @param {Float64Array | null} stroke [x0, y0, …] world units */
+    showStroke(stroke) {
+      if (stroke === null && getState().stroke === null) return;
+      set({ stroke }, { kind: 'ui' });
     },
 
     /** Shows a snap's guides (none: []). @param {ReadonlyArray<import('../view/snap.js').Guide>} guides */

@@ -88,17 +88,23 @@ export function startApp(page, win) {
     autosave.saveNow();
     frames.request();
   };
-  const handlers = panelHandlers({ actions, guarded, work, grain, files, switchLanguage });
+  const doc = () => store.getState().doc;
+  const sketch = sketchPrefs(prefs);
+  const handlers = panelHandlers({ actions, guarded, work, grain, files, doc, sketch, switchLanguage });
 
   const hint = createFirstHint(elements.firstHint, store, prefs);
   const openRecent = (/** @type {number} */ i) => guarded(() => work.openRecent(i));
   const recentList = () => recent.list();
   const chrome = createLiveChrome({ win, page, elements, language, handlers, car, openRecent, prefs, recentList, hint });
   chrome.rebuild();
-  attachDropImport(canvas, files.importFile);
+  attachDropImport(canvas, (file) => (isSvg(file) ? void chrome.openImport(file) : files.importFile(file)));
   const { toCanvas } = stage.measure(frames.request);
   const savedOn = saved.status === 'ok' ? saved.extra.canvas : null;
-  const input = { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay: car.togglePlay, t, win };
+  const sketched = (/** @type {import('./sketchTool.js').SketchFit} */ fit, /** @type {number} */ tolerance) =>
+    files.applyFit(fit, 'sketch', { tolerance });
+  const { sketchTolerance } = sketch;
+  const togglePlay = car.togglePlay;
+  const input = { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay, t, win, sketchTolerance, sketched };
   const viewing = attachCanvasInput(canvas, input);
   const requestFrame = frames.request;
   const drawFrame = createDrawFrame({ store, derived, canvas, stage, camera, t, grain, chrome, motion, requestFrame });
@@ -115,6 +121,28 @@ export function startApp(page, win) {
 const carSettings = (car) =>
   Object.fromEntries(CAR_SETTINGS.map((r) => [r.key, /** @type {Record<string, unknown>} */ (car)[r.key]]));
 
+/**
+ * The Sketch tool's tolerance by default, px on screen: a hand's stroke wobbles by a pixel or two
+ * (and a mouse reports whole pixels), and at 1 px the knots would follow the wobble.
+ */
+const SKETCH_TOLERANCE = 3;
+
+/**
+ * The Sketch tool's tolerance, px on screen: a preference of the interface, SKETCH_TOLERANCE when it is none
+ * or out of [0.05, 100]; a value out of range is not kept.
+ * @param {ReturnType<typeof createPrefs>} prefs
+ */
+function sketchPrefs(prefs) {
+  const toleranceOf = (/** @type {unknown} */ v) => (typeof v === 'number' && v >= 0.05 && v <= 100 ? v : SKETCH_TOLERANCE);
+  return {
+    sketchTolerance: () => toleranceOf(prefs.get('sketchTolerance')),
+    setSketchTolerance: (/** @type {number} */ v) => v === toleranceOf(v) && prefs.set('sketchTolerance', v),
+  };
+}
+
+/** Whether a dropped file is an SVG image (read as a path to fit, not as the work's JSON). @param {File} file */
+const isSvg = (file) => file.type === 'image/svg+xml' || /\.svg$/i.test(file.name);
+
 /** What the work needs of the camera. @param {import('./viewCamera.js').ViewCamera} camera */
 const pick = ({ unzoomed, fitIfHidden }) => ({ unzoomed, fitIfHidden });
 
@@ -125,10 +153,12 @@ const pick = ({ unzoomed, fitIfHidden }) => ({ unzoomed, fitIfHidden });
  * @param {(run: () => void) => void} deps.guarded runs an edit, showing why it was refused
  * @param {ReturnType<typeof createWork>} deps.work
  * @param {{ start: () => void }} deps.grain
- * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict'>} deps.files
+ * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict' | 'fitPath' | 'readSvg' | 'applyFit'>} deps.files
+ * @param {() => import('../state/document.js').Doc} deps.doc the current work
+ * @param {{ sketchTolerance: () => number, setSketchTolerance: (px: number) => void }} deps.sketch the Sketch tool's tolerance
  * @param {() => void} deps.switchLanguage
  */
-function panelHandlers({ actions, guarded, work, grain, files, switchLanguage }) {
+function panelHandlers({ actions, guarded, work, grain, files, doc, sketch, switchLanguage }) {
   return {
     setOption: (/** @type {any} */ key, /** @type {unknown} */ value) => guarded(() => actions.setOption(key, value)),
     setPointOption: (/** @type {number} */ index, /** @type {string} */ key, /** @type {number | undefined} */ value) =>
@@ -149,6 +179,14 @@ function panelHandlers({ actions, guarded, work, grain, files, switchLanguage })
     download: files.download,
     copyText: files.copyText,
     codeVerdict: files.codeVerdict,
+    fitPath: files.fitPath,
+    readSvg: files.readSvg,
+    applyFit: files.applyFit,
+    ...sketch,
+    curve: () => {
+      const { tension, ends, alpha } = doc();
+      return { tension, ends, alpha };
+    },
     switchLanguage,
   };
 }

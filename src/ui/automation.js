@@ -2,7 +2,6 @@ import { validateCarSettings } from '../car/carState.js';
 import { checkCamera } from '../state/cameraSetting.js';
 import { checkOption, serialize, show, validateView } from '../state/document.js';
 import { checkTiming, DEFAULT_TIMING, KNOT_SPEED } from '../state/timingSettings.js';
-import { importPath } from '../export/importPath.js';
 
 /**
  * `window.cardinal`: a small scripting handle for the devtools console and the browser tests.
@@ -12,8 +11,8 @@ import { importPath } from '../export/importPath.js';
  * @param {{ loadExample: (name: string) => void, list: () => object[], openRecent: (index: number) => void }} deps.work
  *   replacing the work: an example, a Recent entry (list: the Recent list, newest first)
  * @param {{ shareLink: () => string }} deps.links
- * @param {{ makeFile: (name: string, options?: Record<string, unknown>) => Promise<unknown> }} [deps.files]
- *   the exports (src/ui/fileActions.js)
+ * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'makeFile' | 'fitPath' | 'applyFit'>} [deps.files]
+ *   the exports and imports (src/ui/fileActions.js)
  * @param {{ drivable: () => boolean, report: () => Record<string, unknown> }} deps.car whether the
  *   path has a length to drive, and the car as getState() reports it
  * @param {import('./viewCamera.js').ViewCamera} deps.camera
@@ -109,15 +108,15 @@ export function createAutomation({ store, work, links, car, camera, files }) {
     /**
      * An SVG path's first subpath becomes the work's points: the fewest knots whose curve (the
      * work's τ, ends, α) stays within the tolerance of it, closed when it ends in Z; one
-     * undoable edit. Throws, changing nothing, for a bad path or tolerance, or too many knots.
+     * undoable edit (the previous work goes to Recent, the view fits the new one). Throws, changing nothing, for a bad path or tolerance, or too many knots.
      * @param {string} d SVG path data, e.g. 'M0 0 C 50 0 50 100 100 100'
      * @param {{ tolerance?: number }} [options] px, in [0.05, 100], 1 by default
      * @returns {Promise<{ knots: number, maxDeviation: number }>} maxDeviation px: an upper bound
      */
     importPath: async (d, options) => {
-      const current = store.getState().doc;
-      const fit = importPath(current, d, options);
-      store.actions.loadDoc({ ...current, points: fit.points, closed: fit.closed });
+      if (!files) throw new Error('imports are not available here');
+      const fit = files.fitPath(d, options);
+      files.applyFit(fit, 'path', { tolerance: Number(options?.tolerance ?? 1) });
       return { knots: fit.knots, maxDeviation: fit.maxDeviation };
     },
     /** @returns {string} the share link of the current work (the address bar is left alone) */

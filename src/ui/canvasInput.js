@@ -1,11 +1,12 @@
 import { attachClipboard } from './clipboard.js';
 import { attachKeyboard } from './keyboard.js';
 import { attachPointerTool } from './pointerTool.js';
+import { attachSketchTool } from './sketchTool.js';
 import { attachViewing } from './viewing.js';
 
 /**
  * Everything a user does on the canvas, once it has a size: the first view (camera.start), the
- * view's gestures and toolbar, pointer editing, the keys, and copy and paste of points. The view's gestures are attached
+ * view's gestures and toolbar, pointer editing, the Sketch tool, the keys, and copy and paste of points. The view's gestures are attached
  * first, so a press that pans is known before editing looks at it.
  * @param {HTMLCanvasElement} canvas
  * @param {object} deps
@@ -19,14 +20,47 @@ import { attachViewing } from './viewing.js';
  * @param {() => void} deps.togglePlay
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
  * @param {Window} deps.win
+ * @param {() => number} deps.sketchTolerance px on screen
+ * @param {(fit: import('./sketchTool.js').SketchFit, tolerance: number) => void} deps.sketched makes a sketch the work
  */
-export function attachCanvasInput(canvas, { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay, t, win }) {
+export function attachCanvasInput(canvas, deps) {
+  const { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay, t, win } = deps;
   camera.start(/** @type {{ width?: unknown, height?: unknown } | null} */ (savedOn ?? null));
-  const viewing = attachViewing(canvas, { store, camera, toCanvas });
-  viewing.tools.rebuild(t);
+  /** @type {ReturnType<typeof attachSketchTool> | undefined} */
+  let sketch;
+  const viewing = attachViewing(canvas, { store, camera, toCanvas, sketch: () => sketch });
   const { gestures } = viewing;
-  const pointer = attachPointerTool(canvas, { store, derived, toCanvas, bounds: size, camera, gestures, notify: refused, win });
-  attachKeyboard(canvas, store, refused, { ...pointer, derived, togglePlay, camera, gestures });
+  const sketched = (/** @type {import('./sketchTool.js').SketchFit} */ fit, /** @type {number} */ px) => {
+    try {
+      deps.sketched(fit, px);
+    } catch (e) {
+      refused(e);
+    }
+  };
+  sketch = attachSketchTool(canvas, {
+    store,
+    camera,
+    toCanvas,
+    gestures,
+    tolerance: deps.sketchTolerance,
+    sketched,
+    onSwitch: () => viewing.tools.update(),
+  });
+  viewing.tools.rebuild(t);
+  // A press the Sketch tool takes is not an edit, as a pan is not.
+  const drawing = sketch;
+  const editing = { ...gestures, takes: (/** @type {PointerEvent} */ e) => gestures.takes(e) || drawing.takes(e) };
+  const pointer = attachPointerTool(canvas, {
+    store,
+    derived,
+    toCanvas,
+    bounds: size,
+    camera,
+    gestures: editing,
+    notify: refused,
+    win,
+  });
+  attachKeyboard(canvas, store, refused, { ...pointer, derived, togglePlay, camera, gestures, sketch });
   attachClipboard(canvas.ownerDocument, { store, camera, refused });
   return viewing;
 }

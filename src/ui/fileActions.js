@@ -1,5 +1,8 @@
 import { CODE_LIBRARIES } from '../export/exportCode.js';
 import { EXPORT_FORMATS, exportFormat, importFormat } from '../export/formats.js';
+import { importPath } from '../export/importPath.js';
+import { readSvgFile } from '../export/importSvg.js';
+import { validateDoc } from '../state/document.js';
 import { UserError, valueOf } from '../state/userError.js';
 import { errorText } from './errorText.js';
 import { download } from './files.js';
@@ -85,6 +88,28 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
       } catch {
         return false;
       }
+    },
+    /**
+     * Fits an SVG path's first subpath with the current curve's τ, ends and α; nothing changes
+     * yet (the import dialog shows the fit before it is applied).
+     * @param {unknown} d @param {{ tolerance?: unknown }} [options] px, in [0.05, 100]
+     * @returns {ReturnType<typeof importPath>}
+     * @throws {import('../state/userError.js').UserError} for a bad path or tolerance
+     */
+    fitPath: (d, options) => importPath(store.getState().doc, d, options),
+    /** The shapes of an SVG file (the import dialog's choice). @param {Blob} file */
+    readSvg: (file) => readSvgFile(file),
+    /**
+     * Makes a fit the work: one undoable replacement, the previous work kept in Recent, the
+     * view fitted to it; the page says how many knots and how far they stray.
+     * @param {{ points: { x: number, y: number }[], closed: boolean, knots: number, maxDeviation: number }} fit
+     * @param {'path' | 'sketch'} how @param {{ name?: string, tolerance: number }} about
+     * @throws {import('../state/userError.js').UserError} too many knots for the editor, changing nothing
+     */
+    applyFit(fit, how, { name = '', tolerance }) {
+      const next = validateDoc({ ...store.getState().doc, points: fit.points, closed: fit.closed });
+      const deviation = fit.maxDeviation.toFixed(2);
+      work.replace(next, how, { name: name || t('import.pathData'), knots: fit.knots, deviation, tolerance: String(tolerance) });
     },
     /**
      * Reads a file with import `key` (the first import when not given) and opens its work;

@@ -2,6 +2,7 @@ import { EXPORT_FORMATS } from '../export/formats.js';
 import { LIMITS } from '../state/limits.js';
 import { h } from './dom.js';
 import { createExportDialog } from './exportDialog.js';
+import { createImportDialog } from './importDialog.js';
 
 /** @typedef {(key: string, vars?: Record<string, string | number>) => string} T */
 /** @typedef {import('./panel.js').PanelHandlers} PanelHandlers */
@@ -9,10 +10,10 @@ import { createExportDialog } from './exportDialog.js';
 /**
  * The File section: one control per row of EXPORT_FORMATS that belongs here (the document's own
  * files, an import, the share link), in the table's order: a button for an export, a file picker
- * for an import; then the button that opens "Export / copy as code" (every other row: the motion,
+ * for an import; then the button that opens "Import SVG path", the one that opens "Export / copy as code" (every other row: the motion,
  * the frames, the code), the field that shows a share link to copy by hand, and the limits.
  * @param {T} t
- * @param {Pick<PanelHandlers, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict'>} on
+ * @param {Pick<PanelHandlers, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict' | 'fitPath' | 'readSvg' | 'applyFit' | 'curve'>} on
  *   what the rows call (src/ui/fileActions.js does it)
  * @param {(key: string, handler: () => void, attrs?: object) => HTMLButtonElement} button
  * @param {(n: number) => string} number
@@ -21,12 +22,16 @@ export function fileSection(t, on, button, number) {
   const { exportAs, importFile } = on;
   const here = EXPORT_FORMATS.filter((row) => row.kind === 'import' || row.group === 'document' || row.group === 'link');
   const dialog = createExportDialog(t, on);
+  const importDialog = createImportDialog(t, on);
   const controls = here.flatMap((row) =>
     row.kind === 'import'
       ? filePicker(t, row, (file) => importFile(file, row.key))
       : [button(row.key, () => exportAs(row.key), { text: t(row.label) })],
   );
-  controls.push(button('exportDialog.open', () => void dialog.open(), { 'aria-haspopup': 'dialog' }));
+  controls.push(
+    button('importPath.open', () => void importDialog.open(), { 'aria-haspopup': 'dialog' }),
+    button('exportDialog.open', () => void dialog.open(), { 'aria-haspopup': 'dialog' }),
+  );
   // Shown when the clipboard refuses the link: selectable, for copying by hand.
   const shareField = h('input', { id: 'share-link', type: 'text', readonly: true });
   const shareRow = h('div', { class: 'field', hidden: true }, [
@@ -40,10 +45,12 @@ export function fileSection(t, on, button, number) {
     shareRow,
     h('p', { class: 'hint', 'data-limits': '', text: t('limits', limits) }),
     dialog.element,
+    importDialog.element,
   ]);
   return {
     element,
     dialog,
+    importDialog,
     /** Shows the link in a selected text field, or hides the field for ''. @param {string} url */
     showShareLink(url) {
       shareRow.hidden = url === '';

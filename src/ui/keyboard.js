@@ -18,9 +18,10 @@ const SPACE_TAKEN = Object.freeze(['BUTTON', 'INPUT', 'SELECT', 'TEXTAREA', 'LAB
  * @property {() => void} togglePlay plays or pauses the car
  * @property {import('./viewCamera.js').ViewCamera} camera
  * @property {{ holdHand: (down: boolean) => void }} gestures the hand (H held: a drag pans)
+ * @property {{ toggle: () => void }} sketch the Sketch tool (P switches it)
  */
 
-/** Elements where a typed character is text: view keys (+ − 0 F H) do not act there. */
+/** Elements where a typed character is text: view keys (+ − 0 F H P) do not act there. */
 const TYPING = Object.freeze(['INPUT', 'SELECT', 'TEXTAREA']);
 
 /**
@@ -31,12 +32,12 @@ const TYPING = Object.freeze(['INPUT', 'SELECT', 'TEXTAREA']);
  * however many points there are. Anywhere: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z or Ctrl+Y redo,
  * Space plays and pauses the car (except where Space already means something: a button, a
  * field, a label), and outside text fields `+` / `-` zoom about the centre, `0` goes back to
- * 100 %, F fits the path and H held makes a drag pan. While a pointer drags a point, keys that
+ * 100 %, F fits the path, H held makes a drag pan and P switches the Sketch tool. While a pointer drags a point, keys that
  * change the points wait for its release: they never act on a point the drag is about to move.
  * @param {HTMLCanvasElement} canvas
  * @param {import('../state/store.js').Store} store
  * @param {(error: unknown) => void} notify
- * @param {Pick<Keys, 'dragging' | 'cancelDrag' | 'derived' | 'togglePlay' | 'camera' | 'gestures'>} tools
+ * @param {Pick<Keys, 'dragging' | 'cancelDrag' | 'derived' | 'togglePlay' | 'camera' | 'gestures' | 'sketch'>} tools
  */
 export function attachKeyboard(canvas, store, notify, tools) {
   /** @type {Keys} */
@@ -56,10 +57,10 @@ export function attachKeyboard(canvas, store, notify, tools) {
 
 /**
  * The view's keys, outside text fields: + (or =) and − zoom by ZOOM_STEP about the centre, 0
- * resets to 100 %, F fits the path, H held pans. Ctrl/Cmd with them is the browser's own zoom.
+ * resets to 100 %, F fits the path, H held pans, P switches the Sketch tool. Ctrl/Cmd with them is the browser's own zoom.
  * @param {KeyboardEvent} e @param {Keys} keys @returns {boolean} whether the key was one of them
  */
-function viewKey(e, { camera, gestures }) {
+function viewKey(e, { camera, gestures, sketch }) {
   if (e.ctrlKey || e.metaKey || e.altKey) return false;
   if (TYPING.includes(/** @type {HTMLElement} */ (e.target)?.tagName)) return false;
   const key = e.key.toLowerCase();
@@ -70,6 +71,7 @@ function viewKey(e, { camera, gestures }) {
     0: () => camera.resetZoom(),
     f: () => camera.fit(),
     h: () => gestures.holdHand(true),
+    p: () => sketch.toggle(),
   })[key];
   if (!act) return false;
   e.preventDefault();

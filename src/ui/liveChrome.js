@@ -68,6 +68,8 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
     },
     /** Shows a link to copy by hand in the File section ('' hides it). @param {string} url */
     showShareLink: (url) => parts?.panel.showShareLink(url),
+    /** Opens "Import SVG path" (a dropped SVG file's shapes in it). @param {Blob & { name?: string }} [svg] */
+    openImport: (svg) => parts?.panel.openImport(svg),
     updateRecent,
   };
 }

@@ -26,6 +26,12 @@ import { positionField } from './positionField.js';
  * @property {(text: string) => Promise<boolean>} copyText puts text on the clipboard; false when refused
  * @property {(name: string) => { exact: boolean, reasons: string[] } | null} codeVerdict whether a
  *   code format's library draws the current curve exactly
+ * @property {import('./importDialog.js').ImportHandlers['fitPath']} fitPath fits an SVG path, changing nothing
+ * @property {import('./importDialog.js').ImportHandlers['readSvg']} readSvg an SVG file's shapes
+ * @property {import('./importDialog.js').ImportHandlers['applyFit']} applyFit makes a fit the work (undoable)
+ * @property {import('./importDialog.js').ImportHandlers['curve']} curve the curve's settings a fit uses
+ * @property {() => number} sketchTolerance the Sketch tool's tolerance, px on screen
+ * @property {(px: number) => void} setSketchTolerance
  * @property {(key: string) => void} [changing] a control is being changed (grain: show the samples)
  */
 
@@ -67,6 +73,8 @@ export function createPanel(t, on, number) {
   return {
     sections,
     showShareLink: file.showShareLink,
+    /** Opens "Import SVG path", with a file's shapes when given. @param {Blob & { name?: string }} [svg] */
+    openImport: (svg) => file.importDialog.open(svg),
     /** @param {import('../state/store.js').State} state @param {boolean} canUndo @param {boolean} canRedo */
     update(state, canUndo, canRedo) {
       for (const u of updaters) u(state);
@@ -236,6 +244,27 @@ function editSection(t, on, button, undoRedo) {
       h('label', { for: 'ctl-example', text: t('example.label') }),
       h('div', { class: 'row' }, [exampleSelect, button('example.load', () => on.loadExample(exampleSelect.value))]),
     ]),
+    sketchField(t, on),
     h('p', { class: 'hint', text: t('help') }),
+  ]);
+}
+
+/**
+ * The Sketch tool's tolerance, with what the tool does: a number kept as a preference of the
+ * interface (not of the work); a value outside [0.05, 100] springs back.
+ * @param {T} t @param {PanelHandlers} on
+ */
+function sketchField(t, on) {
+  const input = /** @type {HTMLInputElement} */ (
+    h('input', { id: 'ctl-sketch-tolerance', type: 'number', min: 0.05, max: 100, step: 0.5, value: on.sketchTolerance() })
+  );
+  input.addEventListener('change', () => {
+    on.setSketchTolerance(Number(input.value));
+    input.value = String(on.sketchTolerance());
+  });
+  return h('div', { class: 'field' }, [
+    h('label', { for: 'ctl-sketch-tolerance', text: t('sketch.tolerance') }),
+    input,
+    h('p', { class: 'hint', text: t('sketch.hint') }),
   ]);
 }

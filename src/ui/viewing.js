@@ -9,8 +9,9 @@ import { createViewTools } from './viewTools.js';
  * @param {import('../state/store.js').Store} deps.store
  * @param {import('./viewCamera.js').ViewCamera} deps.camera
  * @param {(e: {clientX: number, clientY: number}) => {x: number, y: number}} deps.toCanvas
+ * @param {() => { on: () => boolean, toggle: () => void } | undefined} deps.sketch the Sketch tool (its button is in the toolbar)
  */
-export function attachViewing(canvas, { store, camera, toCanvas }) {
+export function attachViewing(canvas, { store, camera, toCanvas, sketch }) {
   /** @type {ReturnType<typeof createViewTools> | null} */
   let tools = null;
   const gestures = attachViewGestures(canvas, {
@@ -21,6 +22,6 @@ export function attachViewing(canvas, { store, camera, toCanvas }) {
       tools?.update();
     },
   });
-  tools = createViewTools(canvas.parentElement ?? canvas, { store, camera, gestures });
+  tools = createViewTools(canvas.parentElement ?? canvas, { store, camera, gestures, sketch });
   return { gestures, tools };
 }

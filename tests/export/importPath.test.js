@@ -78,8 +78,23 @@ describe('importPath', { timeout: 30000 }, () => {
       }
       return null;
     };
-    expect(refused('M 10 10 L 20 X 30')).toMatchObject({ code: 'import.badPath', vars: { at: 14 } });
-    expect(refused('M 10 10 L 20 X 30')?.message).toMatch(/^the path cannot be read at character 14: /);
+    expect(refused('M 10 10 L 20 X 30')).toMatchObject({ code: 'import.badNumber', vars: { at: 14 } });
+    expect(refused('M 10 10 L 20 30 X 30')).toMatchObject({ code: 'import.badCommand', vars: { at: 17, command: 'X' } });
+    expect(refused('M 10 10 L 20 30 X 30')?.message).toMatch(/^the path cannot be read: bad command X/);
+    expect(refused('M 10 10 L')).toMatchObject({ code: 'import.missingNumber', vars: { at: 10 } });
+    expect(refused('M 10 10 L 20 #')).toMatchObject({ code: 'import.badNumber', vars: { at: 14 } });
+    // svgpath reads a lone '.' as NaN rather than refusing it.
+    expect(refused('M 10 10 L 20 .')).toMatchObject({ code: 'import.unreadNumber' });
+    expect(refused('M 10 10 A 5 5 0 2 0 20 20')).toMatchObject({ code: 'import.arcFlag', vars: { at: 17 } });
+    expect(refused('L 10 10')).toMatchObject({ code: 'import.startM' });
+    expect(refused('M 10 10 L 2e6 0')).toMatchObject({ code: 'import.farCoordinate', vars: { value: '2000000', limit: 1e6 } });
+    expect(refused('M 10 10 L 1e400 0')).toMatchObject({ code: 'import.farCoordinate', vars: { value: 'Infinity' } });
+    // A long path at a fine tolerance: refused before a point is made, and the fit's limit said.
+    const long = `M 0 0 ${'H 900000 H 0 '.repeat(60)}`;
+    expect(refused(long, { tolerance: 0.05 })).toMatchObject({
+      code: 'import.tooLarge',
+      vars: { limit: 1000000 },
+    });
     expect(refused('')).toMatchObject({ code: 'import.notPath' });
     expect(refused(42)).toMatchObject({ code: 'import.notPath' });
     expect(refused('M0 0 L 10 10', { tolerance: 0 })).toMatchObject({ code: 'number.outOfRange', vars: { name: 'tolerance' } });

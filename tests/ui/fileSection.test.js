@@ -29,11 +29,16 @@ describe('fileSection', () => {
       'export.png',
       'label:import-file',
       'share',
+      'importPath.open',
       'exportDialog.open',
     ]);
     const here = EXPORT_FORMATS.filter((r) => r.kind === 'import' || r.group === 'document' || r.group === 'link');
-    expect(controls.map((el) => el.textContent)).toEqual([...here.map((r) => `«${r.label}»`), '«exportDialog.open»']);
-    expect(controls.at(-1)?.getAttribute('aria-haspopup')).toBe('dialog');
+    expect(controls.map((el) => el.textContent)).toEqual([
+      ...here.map((r) => `«${r.label}»`),
+      '«importPath.open»',
+      '«exportDialog.open»',
+    ]);
+    expect(controls.slice(-2).map((b) => b.getAttribute('aria-haspopup'))).toEqual(['dialog', 'dialog']);
   });
 
   it('calls exportAs with the row key of the button clicked', () => {

@@ -33,6 +33,8 @@ const handlers = /** @type {any} */ ({
   loadExample: noop,
   exportAs: noop,
   importFile: noop,
+  sketchTolerance: () => 1,
+  setSketchTolerance: noop,
 });
 
 /** A value the row accepts that is not its default (the default when there is no other). */
