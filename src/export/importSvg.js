@@ -43,14 +43,16 @@ export function svgShapes(text) {
   /** @type {Record<string, number>} */
   const seen = {};
   const shapes = [];
-  for (const e of root.querySelectorAll(Object.keys(SHAPES).join(','))) {
+  // Every element, in document order (a selector list is not walked in that order everywhere).
+  for (const e of root.getElementsByTagName('*')) {
     const tag = e.localName;
+    if (!Object.hasOwn(SHAPES, tag)) continue;
     // What is only referred to (a clip, a marker, a symbol) is not drawn where it stands.
     if (e.closest('defs, clipPath, mask, marker, pattern, symbol')) continue;
-    seen[tag] = (seen[tag] ?? 0) + 1;
     const n = (/** @type {string} */ name) => Number.parseFloat(e.getAttribute(name) ?? '0') || 0;
     const outline = SHAPES[tag](n, e).trim();
     if (outline === '') continue;
+    seen[tag] = (seen[tag] ?? 0) + 1;
     const transform = transformOf(e);
     const d = transform ? svgpath(outline).transform(transform).toString() : outline;
     shapes.push({ label: e.id ? `#${e.id}` : `${tag} ${seen[tag]}`, d, tag });

@@ -109,11 +109,15 @@ const PATH_ERRORS = Object.freeze([
 
 /** svgpath's message as a UserError in the page's words. @param {string} message */
 function pathError(message) {
+  // "SvgPath: param should start with 0..9 or `.` (at pos 13)": what, and where from 0.
+  const [, reason, pos] = /^SvgPath: (.*?)(?: \(at pos (\d+)\))?$/.exec(message) ?? [message, message];
+  const said =
+    pos === undefined ? `the path cannot be read: ${reason}` : `the path cannot be read at character ${+pos + 1}: ${reason}`;
   for (const { pattern, code, params } of PATH_ERRORS) {
     const m = pattern.exec(message);
-    if (m) return new UserError(code, params(m), `the path cannot be read: ${message.replace(/^SvgPath: /, '')}`);
+    if (m) return new UserError(code, params(m), said);
   }
-  return new UserError('import.badPath', { reason: message }, `the path cannot be read: ${message}`);
+  return new UserError('import.badPath', { reason }, said);
 }
 
 /**

@@ -30,19 +30,28 @@ export function createImportDialog(t, on) {
   const { dialog, fileInput, fileLabel, shapeSelect, shapeRow, text, tolerance, canvas, result, apply, cancel } = elementsOf(t);
   /** @type {import('../export/importSvg.js').SvgShape[]} */
   let shapes = [];
-  let name = '';
-  /** @type {PathFit | null} */
+  let [name, fitted, timer] = ['', '', 0];
+  /** @type {PathFit | null} the fit of `fitted` (the tolerance and the text): what Import applies */
   let fit = null;
-  let timer = 0;
+  const asked = () => `${Number(tolerance.value)} ${text.value}`;
 
   const show = (/** @type {PathFit | null} */ made, /** @type {string} */ message) => {
     fit = made;
+    fitted = made ? asked() : '';
     apply.disabled = made === null;
     result.textContent = message;
     preview(canvas, made && { ...on.curve(), d: text.value, points: made.points, closed: made.closed });
   };
-  const refit = () => {
+  // What Import would apply is always the fit of the text shown: none while a new one is due.
+  const stale = () => {
     clearTimeout(timer);
+    fit = null;
+    apply.disabled = true;
+  };
+  const refit = () => {
+    // The same text and tolerance again (a field left with what it had): the fit stands.
+    if (fit && fitted === asked()) return;
+    stale();
     if (text.value.trim() === '') return show(null, t('importPath.empty'));
     result.textContent = t('importPath.fitting');
     // Fitted after the page has painted "Fitting…": a long path takes a moment.
@@ -56,7 +65,8 @@ export function createImportDialog(t, on) {
       }
     }, 0);
   };
-  const load = async (/** @type {Blob & { name?: string }} */ file) => {
+  /** @param {Blob & { name?: string }} file */
+  const load = async (file) => {
     try {
       shapes = await on.readSvg(file);
     } catch (e) {
@@ -69,37 +79,31 @@ export function createImportDialog(t, on) {
     refit();
   };
 
-  fileInput.addEventListener('change', () => {
-    const file = fileInput.files?.[0];
-    if (file) void load(file);
-    fileInput.value = '';
-  });
-  fileLabel.addEventListener('keydown', (e) => {
-    if (e.key === 'Enter' || e.key === ' ') {
-      e.preventDefault();
-      fileInput.click();
-    }
-  });
+  pickFile(fileInput, fileLabel, load);
   shapeSelect.addEventListener('change', () => {
     text.value = shapes[Number(shapeSelect.value)]?.d ?? '';
     refit();
   });
-  text.addEventListener('input', () => {
-    clearTimeout(timer);
+  const typed = () => {
+    if (fit && fitted === asked()) return;
+    stale();
     timer = window.setTimeout(refit, SETTLE_MS);
-  });
+  };
+  text.addEventListener('input', typed);
+  tolerance.addEventListener('input', typed);
   tolerance.addEventListener('change', refit);
   apply.addEventListener('click', () => {
     if (!fit) return;
-    const label = shapes.length > 1 ? `${name} ${shapes[Number(shapeSelect.value)]?.label ?? ''}`.trim() : name;
+    // The shape by its name too when the file had several.
+    const label = shapes.length > 1 ? `${name} ${shapes[Number(shapeSelect.value)].label}` : name;
     try {
       on.applyFit(fit, 'path', { name: label, tolerance: Number(tolerance.value) });
-      dialog.close();
+      dialog.close?.();
     } catch (e) {
       show(null, t('importPath.failed', { reason: errorText(t, e) }));
     }
   });
-  cancel.addEventListener('click', () => dialog.close());
+  cancel.addEventListener('click', () => dialog.close?.());
   dialog.addEventListener('close', () => clearTimeout(timer));
 
   return {
@@ -116,6 +120,25 @@ export function createImportDialog(t, on) {
       (file ? apply : text).focus();
     },
   };
+}
+
+/**
+ * A file input opened by its label (a button to the eye and the one Tab stop, Enter or Space
+ * opens it), each chosen file handed over.
+ * @param {HTMLInputElement} input @param {HTMLElement} label @param {(file: File) => void} chosen
+ */
+function pickFile(input, label, chosen) {
+  input.addEventListener('change', () => {
+    const file = input.files?.[0];
+    if (file) chosen(file);
+    input.value = '';
+  });
+  label.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' || e.key === ' ') {
+      e.preventDefault();
+      input.click();
+    }
+  });
 }
 
 /** The dialog and its controls. @param {T} t */

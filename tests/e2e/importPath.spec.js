@@ -1,6 +1,38 @@
-// cardinal.importPath in the page: an SVG path becomes the work's knots as one undoable edit,
-// and bad input is refused with the page's message, changing nothing.
+// Import in the page: an SVG path (from a script, a file, a drop or pasted) and a sketched stroke
+// become the work's knots as one undoable edit within the tolerance they report; bad input is
+// refused with the page's message, changing nothing.
+import { createPath } from '../../src/spline/index.js';
 import { expect, nextFrame, openApp, state, test } from './fixtures.js';
+
+const SHAPES = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 600 400">
+  <defs><path id="unused" d="M 0 0 L 5 5"/></defs>
+  <g transform="translate(300 0)"><path id="wave" d="M 0 200 q 50 -120 100 0 t 100 0"/></g>
+  <circle id="ring" cx="150" cy="200" r="90"/>
+</svg>`;
+
+/** The farthest a point of `from` is from the polyline `line` ([x0, y0, …]), brute force. */
+function farthestFrom(from, line) {
+  let worst = 0;
+  for (const p of from) {
+    let best = Infinity;
+    for (let j = 0; j + 3 < line.length; j += 2) {
+      const [ax, ay, bx, by] = [line[j], line[j + 1], line[j + 2], line[j + 3]];
+      const [dx, dy] = [bx - ax, by - ay];
+      const l2 = dx * dx + dy * dy;
+      const u = l2 > 0 ? Math.min(1, Math.max(0, ((p.x - ax) * dx + (p.y - ay) * dy) / l2)) : 0;
+      best = Math.min(best, Math.hypot(p.x - ax - u * dx, p.y - ay - u * dy));
+    }
+    worst = Math.max(worst, best);
+  }
+  return worst;
+}
+
+/** The fit the status line reports: knots, and the deviation in px. @param {string} text */
+function reported(text) {
+  const m = /(\d+) knots, max deviation ([\d.]+) px/.exec(text);
+  if (!m) throw new Error(`no fit in "${text}"`);
+  return { knots: Number(m[1]), deviation: Number(m[2]) };
+}
 
 test('cardinal.importPath fits a path as one undoable edit, and refuses a bad one changing nothing', async ({ page }) => {
   await openApp(page);
@@ -30,4 +62,133 @@ test('cardinal.importPath fits a path as one undoable edit, and refuses a bad on
   );
   expect(refused).toBe('the path cannot be read at character 14: param should start with 0..9 or `.`');
   expect((await state(page)).points).toEqual(before.points);
+});
+
+test('an SVG file’s chosen shape is imported from the dialog, its transform applied, within the tolerance it reports', async ({
+  page,
+}) => {
+  await openApp(page);
+  const before = await state(page);
+  await page.click('[data-action="importPath.open"]');
+  await page.setInputFiles('#import-svg-file', { name: 'shapes.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(SHAPES) });
+  await expect(page.locator('#import-shape option')).toHaveText([/^#wave — /, /^#ring — /]);
+  await page.selectOption('#import-shape', '1');
+  await page.fill('#import-tolerance', '0.5');
+  await page.locator('#import-tolerance').dispatchEvent('change');
+  await page.clock.runFor(300);
+  await expect(page.locator('#import-result')).toHaveText(/^\d+ knots, max deviation 0\.\d\d px/);
+  const shown = reported(await page.textContent('#import-result'));
+  await page.click('[data-action="import.apply"]');
+  await nextFrame(page);
+  await expect(page.locator('#import-dialog')).not.toBeVisible();
+  await expect(page.locator('#status')).toHaveText(/^Imported shapes\.svg #ring: \d+ knots.*tolerance 0\.5 px.* in Recent$/);
+  expect(reported(await page.textContent('#status'))).toEqual(shown);
+  const after = await state(page);
+  expect(after.closed).toBe(true);
+  expect(after.points).toHaveLength(shown.knots);
+  // The whole curve near the true circle, and every knot on it.
+  const path = createPath(after.points, { tension: after.tension, closed: true });
+  for (let i = 0; i < 400; i++) {
+    const p = path.pointAt((path.length * i) / 400);
+    expect(Math.abs(Math.hypot(p.x - 150, p.y - 200) - 90)).toBeLessThanOrEqual(shown.deviation + 0.01);
+  }
+  // The view fits what came in: every knot on the canvas.
+  const size = await page.evaluate(() => ({
+    w: document.getElementById('stage').clientWidth,
+    h: document.getElementById('stage').clientHeight,
+  }));
+  for (const p of after.points) {
+    const s = await page.evaluate((q) => /** @type {any} */ (window).cardinal.toScreen(q), p);
+    expect(s.x).toBeGreaterThan(0);
+    expect(s.x).toBeLessThan(size.w);
+    expect(s.y).toBeGreaterThan(0);
+    expect(s.y).toBeLessThan(size.h);
+  }
+  await page.keyboard.press('Control+z');
+  expect((await state(page)).points).toEqual(before.points);
+});
+
+test('a dropped SVG file opens the dialog with its shapes; a bad pasted path is refused in the page’s language', async ({
+  page,
+}) => {
+  await openApp(page, '?lang=zh');
+  const before = await state(page);
+  await page.evaluate((text) => {
+    const data = new DataTransfer();
+    data.items.add(new File([text], 'drop.svg', { type: 'image/svg+xml' }));
+    document
+      .getElementById('stage')
+      .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, SHAPES);
+  await expect(page.locator('#import-dialog')).toBeVisible();
+  await expect(page.locator('#import-shape option')).toHaveCount(2);
+  await page.fill('#import-d', 'M 10 10 L 20 30 X 30');
+  await page.clock.runFor(300);
+  await expect(page.locator('#import-result')).toHaveText(
+    '无法导入：路径在第 17 个字符处无法读取：“X”不是路径命令（M、L、H、V、C、S、Q、T、A 或 Z）。',
+  );
+  await expect(page.locator('[data-action="import.apply"]')).toBeDisabled();
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#import-dialog')).not.toBeVisible();
+  expect((await state(page)).points).toEqual(before.points);
+});
+
+test('a sketched stroke becomes knots within the tolerance on screen, at any zoom, as one undo step', async ({ page }) => {
+  await openApp(page);
+  const before = await state(page);
+  await page.keyboard.press('+');
+  await page.keyboard.press('p');
+  await expect(page.locator('[data-action="view.sketch"]')).toHaveAttribute('aria-pressed', 'true');
+  const box = await page.locator('#stage').boundingBox();
+  const at = (i) => ({ x: box.x + 150 + 3 * i, y: box.y + 300 + 120 * Math.sin(i / 25) + ((i * 7) % 3) - 1 });
+  const stroke = [];
+  await page.mouse.move(at(0).x, at(0).y);
+  await page.mouse.down();
+  for (let i = 0; i <= 150; i++) {
+    await page.mouse.move(at(i).x, at(i).y);
+    stroke.push(at(i));
+  }
+  await page.mouse.up();
+  await nextFrame(page);
+  const shown = reported(await page.textContent('#status'));
+  expect(await page.textContent('#status')).toMatch(/^Sketched: .* on screen \(tolerance 3 px\)/);
+  const after = await state(page);
+  expect(after.points).toHaveLength(shown.knots);
+  expect(shown.knots).toBeLessThan(30);
+  expect(after.camera.zoom).toBeGreaterThan(1);
+  // Both ways, on screen: the curve near the stroke and the stroke near the curve.
+  const path = createPath(after.points, { tension: after.tension });
+  const curve = [];
+  for (let i = 0; i <= 600; i++) curve.push(path.pointAt((path.length * i) / 600));
+  const onScreen = await page.evaluate(
+    ([pts, r]) =>
+      pts.map((p) => {
+        const s = /** @type {any} */ (window).cardinal.toScreen(p);
+        return { x: s.x + r.x, y: s.y + r.y };
+      }),
+    [curve, box],
+  );
+  const flat = (pts) => pts.flatMap((p) => [p.x, p.y]);
+  expect(farthestFrom(onScreen, flat(stroke))).toBeLessThanOrEqual(shown.deviation + 0.02);
+  expect(farthestFrom(stroke, flat(onScreen))).toBeLessThanOrEqual(shown.deviation + 0.02);
+  expect(shown.deviation).toBeLessThanOrEqual(3);
+
+  // Escape drops a stroke being drawn; a click draws nothing: neither changes the work.
+  const sketched = await state(page);
+  await page.mouse.move(box.x + 100, box.y + 100);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 300, box.y + 200, { steps: 5 });
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
+  await page.mouse.click(box.x + 400, box.y + 150);
+  await nextFrame(page);
+  expect((await state(page)).points).toEqual(sketched.points);
+
+  await page.keyboard.press('Control+z');
+  expect((await state(page)).points).toEqual(before.points);
+  // With the tool off, a click adds a point again.
+  await page.keyboard.press('p');
+  await page.mouse.click(box.x + 400, box.y + 150);
+  await nextFrame(page);
+  expect((await state(page)).points).toHaveLength(before.points.length + 1);
 });

@@ -80,7 +80,7 @@ describe('importPath', { timeout: 30000 }, () => {
     };
     expect(refused('M 10 10 L 20 X 30')).toMatchObject({ code: 'import.badNumber', vars: { at: 14 } });
     expect(refused('M 10 10 L 20 30 X 30')).toMatchObject({ code: 'import.badCommand', vars: { at: 17, command: 'X' } });
-    expect(refused('M 10 10 L 20 30 X 30')?.message).toMatch(/^the path cannot be read: bad command X/);
+    expect(refused('M 10 10 L 20 30 X 30')?.message).toBe('the path cannot be read at character 17: bad command X');
     expect(refused('M 10 10 L')).toMatchObject({ code: 'import.missingNumber', vars: { at: 10 } });
     expect(refused('M 10 10 L 20 #')).toMatchObject({ code: 'import.badNumber', vars: { at: 14 } });
     // svgpath reads a lone '.' as NaN rather than refusing it.
