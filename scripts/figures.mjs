@@ -10,6 +10,10 @@ import { createServer } from 'vite';
 import { DEFAULT_VIEW } from '../src/state/document.js';
 import { CHROMIUM_ARGS, findChromium } from './findChromium.mjs';
 
+/** A heart with a cusp at each end, as a drawing program writes it (relative curves). */
+const HEART =
+  'M 320 120 c -30 -70 -150 -60 -150 30 c 0 70 90 110 150 190 c 60 -80 150 -120 150 -190 c 0 -90 -120 -100 -150 -30 z';
+
 const root = fileURLToPath(new URL('..', import.meta.url));
 const out = process.argv[2] ? resolve(process.argv[2]) : join(root, 'docs', 'figures');
 mkdirSync(out, { recursive: true });
@@ -205,6 +209,15 @@ try {
     ctx.fillText("the lab's slope × 20°", 20, 54);
   });
   await canvasShot('heading.png');
+
+  // Import: an SVG shape in the dialog, the path (grey) under the fewest knots within 1 px.
+  await page.evaluate(() => /** @type {any} */ (window).cardinal.loadExample('road'));
+  await page.click('[data-action="importPath.open"]');
+  await page.fill('#import-d', HEART);
+  await page.clock.runFor(300);
+  await page.locator('#import-dialog').screenshot({ path: join(out, 'import-fit.png') });
+  written.push('import-fit.png');
+  await page.click('[data-action="import.cancel"]');
   await page.close();
 } finally {
   await browser.close();
