@@ -100,6 +100,33 @@ describe('fitKnots', () => {
     );
   }, 120000);
 
+  it('reports an upper bound on scribbles that cross and double back on themselves (property)', () => {
+    // Where the input runs back over itself, the nearest piece is not where the search looked
+    // last: the bound must hold there too.
+    fc.assert(
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: 0, max: 200 }), fc.integer({ min: 0, max: 200 })), { minLength: 4, maxLength: 12 }),
+        fc.integer({ min: 1, max: 1000 }),
+        fc.constantFrom(0, 0.5),
+        fc.constantFrom(1, 3),
+        (corners, seed, tension, tolerance) => {
+          let s = seed;
+          const noise = () => ((s = (s * 16807) % 2147483647) / 2147483647 - 0.5) * 1;
+          const xy = [];
+          for (let i = 1; i < corners.length; i++) {
+            const [[x0, y0], [x1, y1]] = [corners[i - 1], corners[i]];
+            const steps = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 2));
+            for (let j = i === 1 ? 0 : 1; j <= steps; j++)
+              xy.push(x0 + ((x1 - x0) * j) / steps + noise(), y0 + ((y1 - y0) * j) / steps + noise());
+          }
+          const fit = fitKnots(xy, { tension, tolerance });
+          expect(hausdorff(xy, fit, { tension })).toBeLessThanOrEqual(fit.maxDeviation + 1e-6);
+        },
+      ),
+      { numRuns: 12, seed: 7, endOnFailure: true },
+    );
+  }, 120000);
+
   it('refuses a tolerance that is not a positive number and a point that is not finite', () => {
     expect(() => fitKnots([0, 0, 1, 1], { tolerance: 0 })).toThrow('tolerance must be a positive number of px, got 0');
     expect(() => fitKnots([0, 0, NaN, 1])).toThrow('point 1 is not finite');
