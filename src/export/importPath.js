@@ -1,4 +1,4 @@
-import { fitKnots } from '../spline/fitKnots.js';
+import { fitKnotsSteps } from '../spline/fitKnots.js';
 import { UserError, valueOf } from '../state/userError.js';
 import { pathPolyline } from './pathPolyline.js';
 
@@ -17,17 +17,33 @@ const TOLERANCE = Object.freeze({ min: 0.05, max: 100 });
  * @throws {UserError} naming what is wrong: the tolerance, or the path and where
  */
 export function importPath(doc, d, options = {}) {
+  const steps = importPathSteps(doc, d, options);
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+  }
+}
+
+/**
+ * importPath in steps (see fitKnotsSteps): the path is read at once, the fit made a bounded
+ * piece at a time, so that a page can stay responsive, show progress and give up.
+ * @param {import('../state/document.js').Doc} doc @param {unknown} d @param {{ tolerance?: unknown }} [options]
+ * @returns {Generator<void, ReturnType<typeof importPath>, void>}
+ * @throws {UserError} as importPath, on the first step
+ */
+export function* importPathSteps(doc, d, options = {}) {
   const tolerance = options.tolerance ?? 1;
   if (typeof tolerance !== 'number' || !(tolerance >= TOLERANCE.min && tolerance <= TOLERANCE.max)) {
     throw new UserError(
       'number.outOfRange',
-      { name: 'tolerance', min: TOLERANCE.min, max: TOLERANCE.max, value: valueOf(tolerance) },
+      { name: 'tolerance', label: 'importPath.tolerance', min: TOLERANCE.min, max: TOLERANCE.max, value: valueOf(tolerance) },
       `tolerance must be a number in [${TOLERANCE.min}, ${TOLERANCE.max}], got ${String(tolerance)}`,
     );
   }
   // Pieces as long as the tolerance: a curve's chords stray from it by far less (length² · κ / 8),
   // and a corner has points within it on both sides to hold it.
   const { xy, closed, joints, subpaths } = pathPolyline(d, tolerance);
-  const fit = fitKnots(xy, { tension: doc.tension, ends: doc.ends, alpha: doc.alpha, closed, tolerance, anchors: joints });
+  const curve = { tension: doc.tension, ends: doc.ends, alpha: doc.alpha, closed };
+  const fit = yield* fitKnotsSteps(xy, { ...curve, tolerance, anchors: joints });
   return { points: fit.points, closed, knots: fit.points.length, maxDeviation: fit.maxDeviation, subpaths };
 }

@@ -35,7 +35,10 @@ const SHAPES = Object.freeze({
  * @throws {UserError} 'import.notSvg' (not SVG markup), 'import.noShape' (nothing to import)
  */
 export function svgShapes(text) {
-  const xml = new DOMParser().parseFromString(text, 'image/svg+xml');
+  // Styles go before parsing: only the geometry is read, and a parsed style is reported as a
+  // violation of the page's style-src policy even in a document that is never shown.
+  const bare = text.replace(/<style[\s\S]*?<\/style\s*>/gi, '').replace(/\sstyle\s*=\s*("[^"]*"|'[^']*')/gi, '');
+  const xml = new DOMParser().parseFromString(bare, 'image/svg+xml');
   const root = xml.documentElement;
   if (xml.getElementsByTagName('parsererror').length > 0 || root.localName !== 'svg') {
     throw new UserError('import.notSvg', {}, 'the file is not an SVG image');

@@ -23,6 +23,8 @@ export function pathPolyline(d, step) {
       `a path must be SVG path data such as "M0 0 L10 10", got ${String(d)}`,
     );
   }
+  // svgpath would first complain of what follows a stray letter ("hello": h is a command).
+  if (!/^[\s,]*[Mm]/.test(d)) throw new UserError('import.startM', {}, 'a path must start with M (a move to its first point)');
   const parsed = /** @type {any} */ (svgpath(d));
   if (parsed.err) throw pathError(String(parsed.err));
   const segments = /** @type {(string | number)[][]} */ (parsed.abs().unarc().unshort().segments);
@@ -38,18 +40,21 @@ export function pathPolyline(d, step) {
   /** @type {number[]} */
   const joints = [];
   let [x, y] = [0, 0];
-  let closed = false;
-  let subpaths = 0;
+  let [closed, subpaths, last] = [false, 0, ''];
   for (const [command, ...a] of segments) {
     const v = /** @type {number[]} */ (a);
+    // After a Z, a command that is not a move begins another subpath where the last one began.
+    if (command === 'M' || last === 'Z') subpaths++;
+    last = String(command);
+    if (subpaths > 1) continue;
     if (command === 'M') {
-      subpaths++;
-      if (subpaths > 1) continue;
       [x, y] = v;
       out.push(x, y);
-    } else if (subpaths > 1) continue;
-    else if (command === 'Z') closed = true;
-    else if (command === 'L' || command === 'H' || command === 'V') {
+    } else if (command === 'Z') {
+      // The closing line is part of the outline: in pieces like any other, back to the start.
+      cubicPoints(out, [x, y, x, y, out[0], out[1], out[0], out[1]], step);
+      closed = true;
+    } else if (command === 'L' || command === 'H' || command === 'V') {
       const [x1, y1] = command === 'L' ? v : command === 'H' ? [v[0], y] : [x, v[0]];
       // A line in pieces too: a fit needs points near its corners to hold them tight.
       cubicPoints(out, [x, y, x, y, x1, y1, x1, y1], step);

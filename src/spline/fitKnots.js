@@ -35,6 +35,22 @@ import { dxAt, dyAt, xAt, yAt } from './evaluate.js';
  * @throws {RangeError} for a tolerance that is not a positive number, or a point that is not finite
  */
 export function fitKnots(xy, options = {}) {
+  const steps = fitKnotsSteps(xy, options);
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+  }
+}
+
+/**
+ * fitKnots in steps, for a caller that must stay responsive (a page fitting a large import): a
+ * generator that yields after every bounded piece of work (a few hundred segments measured, or
+ * a few dozen knots weighed) and returns the fit. Nothing is shared between two of them.
+ * @param {ArrayLike<number>} xy @param {Parameters<typeof fitKnots>[1]} [options] as fitKnots
+ * @returns {Generator<void, Fit, void>}
+ * @throws {RangeError} as fitKnots, on the first step
+ */
+export function* fitKnotsSteps(xy, options = {}) {
   const tolerance = options.tolerance ?? 1;
   if (!(typeof tolerance === 'number' && tolerance > 0 && Number.isFinite(tolerance))) {
     throw new RangeError(`tolerance must be a positive number of px, got ${String(tolerance)}`);
@@ -45,11 +61,14 @@ export function fitKnots(xy, options = {}) {
   const point = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
   if (n <= 2) return { points: Array.from({ length: n }, (_, i) => point(i)), maxDeviation: 0, tolerance };
   const fit = createFit(input, curve, tolerance / 4);
-  const passes = (/** @type {number[]} */ k) => fit.worst(k, tolerance) <= tolerance;
+  /** @param {number[]} k @returns {Generator<void, boolean, void>} */
+  const passes = function* (k) {
+    return (yield* fit.worst(k, tolerance)) <= tolerance;
+  };
   const anchored = anchorKnots(options.anchors, n, curve.closed);
-  const start = anchored && passes(anchored) ? anchored : fewestSpread(input, curve.closed, passes);
-  const idx = prune(start, fit, curve.closed, tolerance);
-  return { points: idx.map(point), maxDeviation: fit.worst(idx, Infinity), tolerance };
+  const start = anchored && (yield* passes(anchored)) ? anchored : yield* fewestSpread(input, curve.closed, passes);
+  const idx = yield* prune(start, fit, curve.closed, tolerance);
+  return { points: idx.map(point), maxDeviation: yield* fit.worst(idx, Infinity), tolerance };
 }
 
 /**
@@ -57,17 +76,17 @@ export function fitKnots(xy, options = {}) {
  * bendWeights), that pass: counts grow by a quarter until one passes, then a bisection between
  * the last that failed and the first that passed finds the fewest.
  * @param {Float64Array} input @param {boolean} closed
- * @param {(idx: number[]) => boolean} passes
- * @returns {number[]} knot indices, ascending
+ * @param {(idx: number[]) => Generator<void, boolean, void>} passes
+ * @returns {Generator<void, number[], void>} knot indices, ascending
  */
-function fewestSpread(input, closed, passes) {
+function* fewestSpread(input, closed, passes) {
   const n = input.length >> 1;
   const weights = bendWeights(input);
   const least = closed ? 3 : 2;
   let failed = least - 1;
   let count = least;
   let found = spread(weights, count, closed);
-  while (!passes(found) && count < n) {
+  while (!(yield* passes(found)) && count < n) {
     failed = count;
     count = Math.min(n, Math.ceil(count * 1.25) + 1);
     found = spread(weights, count, closed);
@@ -76,7 +95,7 @@ function fewestSpread(input, closed, passes) {
   while (hi - lo > 1) {
     const mid = (lo + hi) >> 1;
     const knots = spread(weights, mid, closed);
-    if (passes(knots)) [hi, found] = [mid, knots];
+    if (yield* passes(knots)) [hi, found] = [mid, knots];
     else lo = mid;
   }
   return found;
@@ -99,13 +118,19 @@ function anchorKnots(anchors, n, closed) {
  * Knots taken away, one at a time while the curve stays within the tolerance, the cheapest first
  * (what each would cost is kept, and made again only round a knot taken away).
  * @param {number[]} start @param {ReturnType<typeof createFit>} fit @param {boolean} closed @param {number} tolerance
+ * @returns {Generator<void, number[], void>}
  */
-function prune(start, fit, closed, tolerance) {
+function* prune(start, fit, closed, tolerance) {
   const idx = [...start];
   const least = closed ? 3 : 2;
   const movable = (/** @type {number} */ j) => closed || (j > 0 && j < idx.length - 1);
-  const costs = idx.map((_, j) => (movable(j) ? fit.costWithout(idx, j, tolerance) : Infinity));
-  while (idx.length > least) {
+  const costs = [];
+  for (let j = 0; j < idx.length; j++) {
+    costs.push(movable(j) ? fit.costWithout(idx, j, tolerance) : Infinity);
+    if (j % STEP_KNOTS === STEP_KNOTS - 1) yield;
+  }
+  for (let removed = 1; idx.length > least; removed++) {
+    if (removed % STEP_KNOTS === 0) yield;
     let best = 0;
     for (let j = 1; j < costs.length; j++) if (costs[j] < costs[best]) best = j;
     if (!(costs[best] <= tolerance)) break;
@@ -215,10 +240,21 @@ function createFit(input, curve, step) {
     costWithout(idx, j, cap) {
       return worstOf((i) => idx[i < j ? i : i + 1], idx.length - 1, j - 2, j + 1, cap);
     },
-    /** The worst deviation of the whole curve (as costWithout for the cap). @param {number[]} idx @param {number} cap */
-    worst(idx, cap) {
+    /**
+     * The worst deviation of the whole curve (as costWithout for the cap), a step at a time.
+     * @param {number[]} idx @param {number} cap @returns {Generator<void, number, void>}
+     */
+    *worst(idx, cap) {
       const segments = curve.closed ? idx.length : idx.length - 1;
-      return worstOf((i) => idx[i], idx.length, 0, segments - 1, cap);
+      let worst = 0;
+      for (let a = 0; a < segments && worst <= cap; a += STEP_SEGMENTS) {
+        worst = Math.max(
+          worst,
+          worstOf((i) => idx[i], idx.length, a, Math.min(segments, a + STEP_SEGMENTS) - 1, cap),
+        );
+        yield;
+      }
+      return worst;
     },
   };
 }
@@ -278,8 +314,12 @@ function farthest(from, first, last, line, worst, cap) {
   return worst;
 }
 
+/** The work between two steps of fitKnotsSteps: segments measured, knots weighed. */
+const STEP_SEGMENTS = 256;
+const STEP_KNOTS = 32;
+
 /** How many pieces behind (and, beyond the expected step, ahead of) the last nearest one a search looks first. */
-const WINDOW = 12;
+const WINDOW = 4;
 /** The piece `nearest` last found. */
 let nearestAt = 0;
 

@@ -29,7 +29,7 @@ export { splineToSvgPath } from './splineToSvgPath.js';
 export { createPath, createPathFromSpline, updatePath } from './createPath.js';
 export { headingAt } from './heading.js';
 export { affectedSegments, moveSplinePoint, setKnotValue, updateSamples } from './localUpdate.js';
-export { fitKnots } from './fitKnots.js';
+export { fitKnots, fitKnotsSteps } from './fitKnots.js';
 
 /** @typedef {import('./createPath.js').Path} Path */
 /** @typedef {import('./createPath.js').PathPoint} PathPoint */

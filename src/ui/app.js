@@ -3,6 +3,7 @@ import { createRecent } from '../state/recent.js';
 import { startState } from '../state/startState.js';
 import { createStorage } from '../state/storage.js';
 import { createStore } from '../state/store.js';
+import { UserError, valueOf } from '../state/userError.js';
 import { createAutomation } from './automation.js';
 import { startAutosave } from './autosave.js';
 import { attachCanvasInput } from './canvasInput.js';
@@ -136,7 +137,14 @@ function sketchPrefs(prefs) {
   const toleranceOf = (/** @type {unknown} */ v) => (typeof v === 'number' && v >= 0.05 && v <= 100 ? v : SKETCH_TOLERANCE);
   return {
     sketchTolerance: () => toleranceOf(prefs.get('sketchTolerance')),
-    setSketchTolerance: (/** @type {number} */ v) => v === toleranceOf(v) && prefs.set('sketchTolerance', v),
+    /** @param {number} v @throws {UserError} out of range (the field springs back, the page says why) */
+    setSketchTolerance(v) {
+      if (v !== toleranceOf(v)) {
+        const params = { name: 'sketchTolerance', label: 'sketch.tolerance', min: 0.05, max: 100, value: valueOf(v) };
+        throw new UserError('number.outOfRange', params, `the sketch tolerance must be in [0.05, 100], got ${v}`);
+      }
+      prefs.set('sketchTolerance', v);
+    },
   };
 }
 
@@ -153,7 +161,7 @@ const pick = ({ unzoomed, fitIfHidden }) => ({ unzoomed, fitIfHidden });
  * @param {(run: () => void) => void} deps.guarded runs an edit, showing why it was refused
  * @param {ReturnType<typeof createWork>} deps.work
  * @param {{ start: () => void }} deps.grain
- * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict' | 'fitPath' | 'readSvg' | 'applyFit'>} deps.files
+ * @param {Pick<ReturnType<typeof import('./fileActions.js').createFileActions>, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict' | 'fitSteps' | 'readSvg' | 'applyFit'>} deps.files
  * @param {() => import('../state/document.js').Doc} deps.doc the current work
  * @param {{ sketchTolerance: () => number, setSketchTolerance: (px: number) => void }} deps.sketch the Sketch tool's tolerance
  * @param {() => void} deps.switchLanguage
@@ -179,10 +187,11 @@ function panelHandlers({ actions, guarded, work, grain, files, doc, sketch, swit
     download: files.download,
     copyText: files.copyText,
     codeVerdict: files.codeVerdict,
-    fitPath: files.fitPath,
+    fitSteps: files.fitSteps,
     readSvg: files.readSvg,
     applyFit: files.applyFit,
-    ...sketch,
+    sketchTolerance: sketch.sketchTolerance,
+    setSketchTolerance: (/** @type {number} */ v) => guarded(() => sketch.setSketchTolerance(v)),
     curve: () => {
       const { tension, ends, alpha } = doc();
       return { tension, ends, alpha };

@@ -47,9 +47,14 @@ export function attachCanvasInput(canvas, deps) {
     onSwitch: () => viewing.tools.update(),
   });
   viewing.tools.rebuild(t);
-  // A press the Sketch tool takes is not an edit, as a pan is not.
+  // While the Sketch tool is on, presses draw: no point is added, moved, highlighted or deleted
+  // (a double-click is two short strokes), as while the hand is on.
   const drawing = sketch;
-  const editing = { ...gestures, takes: (/** @type {PointerEvent} */ e) => gestures.takes(e) || drawing.takes(e) };
+  const editing = {
+    ...gestures,
+    takes: (/** @type {PointerEvent} */ e) => gestures.takes(e) || drawing.takes(e),
+    hand: () => gestures.hand() || drawing.on(),
+  };
   const pointer = attachPointerTool(canvas, {
     store,
     derived,

@@ -1,6 +1,6 @@
 import { CODE_LIBRARIES } from '../export/exportCode.js';
 import { EXPORT_FORMATS, exportFormat, importFormat } from '../export/formats.js';
-import { importPath } from '../export/importPath.js';
+import { importPath, importPathSteps } from '../export/importPath.js';
 import { readSvgFile } from '../export/importSvg.js';
 import { validateDoc } from '../state/document.js';
 import { UserError, valueOf } from '../state/userError.js';
@@ -97,6 +97,11 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
      * @throws {import('../state/userError.js').UserError} for a bad path or tolerance
      */
     fitPath: (d, options) => importPath(store.getState().doc, d, options),
+    /**
+     * fitPath in steps (the import dialog runs it in slices, so that a large path never
+     * freezes the page). @param {unknown} d @param {{ tolerance?: unknown }} [options]
+     */
+    fitSteps: (d, options) => importPathSteps(store.getState().doc, d, options),
     /** The shapes of an SVG file (the import dialog's choice). @param {Blob} file */
     readSvg: (file) => readSvgFile(file),
     /**

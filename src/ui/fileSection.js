@@ -13,7 +13,7 @@ import { createImportDialog } from './importDialog.js';
  * for an import; then the button that opens "Import SVG path", the one that opens "Export / copy as code" (every other row: the motion,
  * the frames, the code), the field that shows a share link to copy by hand, and the limits.
  * @param {T} t
- * @param {Pick<PanelHandlers, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict' | 'fitPath' | 'readSvg' | 'applyFit' | 'curve'>} on
+ * @param {Pick<PanelHandlers, 'exportAs' | 'importFile' | 'makeFile' | 'download' | 'copyText' | 'codeVerdict' | 'fitSteps' | 'readSvg' | 'applyFit' | 'curve'>} on
  *   what the rows call (src/ui/fileActions.js does it)
  * @param {(key: string, handler: () => void, attrs?: object) => HTMLButtonElement} button
  * @param {(n: number) => string} number

@@ -265,6 +265,9 @@ export const MESSAGES = Object.freeze({
     'importPath.result': '{knots} knots, max deviation {deviation} px (τ, ends and α as the curve has them)',
     'importPath.subpaths': 'Only the first of its {count} subpaths is imported.',
     'importPath.fitting': 'Fitting…',
+    'importPath.fittingFor': 'Fitting… {seconds} s (Cancel stops it)',
+    'importPath.over':
+      'That is more than the tolerance: not even a knot at every point of the path holds the curve this close (sharp corners; a τ nearer 1 follows them closer).',
     'importPath.empty': 'Choose an SVG file, or paste path data.',
     'importPath.failed': 'Cannot import: {reason}.',
     'importPath.apply': 'Import',
@@ -637,6 +640,8 @@ export const MESSAGES = Object.freeze({
     'importPath.result': '{knots} 个控制点，最大偏差 {deviation} px（τ、端点条件和 α 取曲线当前的设置）',
     'importPath.subpaths': '它有 {count} 条子路径，只导入第一条。',
     'importPath.fitting': '正在拟合…',
+    'importPath.fittingFor': '正在拟合… {seconds} 秒（按“取消”可停止）',
+    'importPath.over': '这超过了容差：即使把路径上的每个点都作为控制点，曲线也贴不到这么近（尖角处；τ 越接近 1，越能贴住尖角）。',
     'importPath.empty': '请选择 SVG 文件，或粘贴路径数据。',
     'importPath.failed': '无法导入：{reason}。',
     'importPath.apply': '导入',

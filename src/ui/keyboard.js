@@ -45,6 +45,8 @@ export function attachKeyboard(canvas, store, notify, tools) {
   const page = canvas.ownerDocument;
   canvas.addEventListener('keydown', (e) => canvasKey(e, keys));
   page.addEventListener('keydown', (e) => {
+    // A modal dialog (export, import) has the keyboard: nothing acts behind it.
+    if (/** @type {Element | null} */ (e.target)?.closest?.('dialog')) return;
     if (e.key === ' ') playKey(e, keys);
     else if (!viewKey(e, keys) && !selectAllKey(e, keys)) undoKey(e, keys);
   });

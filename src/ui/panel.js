@@ -26,7 +26,7 @@ import { positionField } from './positionField.js';
  * @property {(text: string) => Promise<boolean>} copyText puts text on the clipboard; false when refused
  * @property {(name: string) => { exact: boolean, reasons: string[] } | null} codeVerdict whether a
  *   code format's library draws the current curve exactly
- * @property {import('./importDialog.js').ImportHandlers['fitPath']} fitPath fits an SVG path, changing nothing
+ * @property {import('./importDialog.js').ImportHandlers['fitSteps']} fitSteps fits an SVG path in steps, changing nothing
  * @property {import('./importDialog.js').ImportHandlers['readSvg']} readSvg an SVG file's shapes
  * @property {import('./importDialog.js').ImportHandlers['applyFit']} applyFit makes a fit the work (undoable)
  * @property {import('./importDialog.js').ImportHandlers['curve']} curve the curve's settings a fit uses
@@ -256,7 +256,7 @@ function editSection(t, on, button, undoRedo) {
  */
 function sketchField(t, on) {
   const input = /** @type {HTMLInputElement} */ (
-    h('input', { id: 'ctl-sketch-tolerance', type: 'number', min: 0.05, max: 100, step: 0.5, value: on.sketchTolerance() })
+    h('input', { id: 'ctl-sketch-tolerance', type: 'number', min: 0.05, max: 100, step: 'any', value: on.sketchTolerance() })
   );
   input.addEventListener('change', () => {
     on.setSketchTolerance(Number(input.value));

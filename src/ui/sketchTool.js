@@ -44,10 +44,16 @@ export function attachSketchTool(canvas, { store, camera, toCanvas, gestures, to
   };
 
   canvas.addEventListener('pointerdown', (e) => {
-    if (!on || stroke || e.button !== 0 || gestures.takes(e)) return;
+    // A second finger makes the gesture a pinch: the stroke it interrupts is dropped, not fitted.
+    if (stroke && e.pointerId !== stroke.id) return drop();
+    if (!on || e.button !== 0 || gestures.takes(e)) return;
     stroke = { id: e.pointerId, xy: [] };
     add(e);
-    canvas.setPointerCapture?.(e.pointerId);
+    try {
+      canvas.setPointerCapture(e.pointerId);
+    } catch {
+      // No capture (the pointer is already gone): its up or cancel still ends the stroke.
+    }
     show();
   });
   canvas.addEventListener('pointermove', (e) => {

@@ -128,6 +128,12 @@ test('a dropped SVG file opens the dialog with its shapes; a bad pasted path is 
     '无法导入：路径在第 17 个字符处无法读取：“X”不是路径命令（M、L、H、V、C、S、Q、T、A 或 Z）。',
   );
   await expect(page.locator('[data-action="import.apply"]')).toBeDisabled();
+  // The dialog has the keyboard: the canvas's keys do not act behind it.
+  await page.focus('[data-action="import.cancel"]');
+  await page.keyboard.press('p');
+  await page.keyboard.press('+');
+  await expect(page.locator('[data-action="view.sketch"]')).toHaveAttribute('aria-pressed', 'false');
+  expect((await state(page)).camera.zoom).toBe(before.camera.zoom);
   await page.keyboard.press('Escape');
   await expect(page.locator('#import-dialog')).not.toBeVisible();
   expect((await state(page)).points).toEqual(before.points);
@@ -181,6 +187,36 @@ test('a sketched stroke becomes knots within the tolerance on screen, at any zoo
   await page.keyboard.press('Escape');
   await page.mouse.up();
   await page.mouse.click(box.x + 400, box.y + 150);
+  await nextFrame(page);
+  expect((await state(page)).points).toEqual(sketched.points);
+
+  // A second finger mid-stroke makes it a pinch: the stroke is dropped, not fitted. A
+  // double-click on a knot is two short strokes: it deletes nothing.
+  await page.evaluate(() => {
+    const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+    const r = c.getBoundingClientRect();
+    const at = (id, type, x, y) =>
+      c.dispatchEvent(
+        new PointerEvent(type, {
+          pointerId: id,
+          pointerType: 'touch',
+          isPrimary: id === 11,
+          clientX: r.left + x,
+          clientY: r.top + y,
+          button: 0,
+          buttons: 1,
+          bubbles: true,
+        }),
+      );
+    at(11, 'pointerdown', 100, 100);
+    for (let i = 1; i <= 10; i++) at(11, 'pointermove', 100 + 20 * i, 100 + 5 * i);
+    at(12, 'pointerdown', 400, 300);
+    at(12, 'pointermove', 420, 320);
+    at(11, 'pointerup', 300, 150);
+    at(12, 'pointerup', 420, 320);
+  });
+  const knot = await page.evaluate((p) => /** @type {any} */ (window).cardinal.toScreen(p), sketched.points[3]);
+  await page.mouse.dblclick(box.x + knot.x, box.y + knot.y);
   await nextFrame(page);
   expect((await state(page)).points).toEqual(sketched.points);
 

@@ -69,6 +69,26 @@ describe('importPath', { timeout: 30000 }, () => {
     expect(strayFrom(fit.points, { tension: 0.5 }, pathPolyline(d, 0.2).xy)).toBeLessThanOrEqual(1.01);
   });
 
+  it('holds a closed polygon within the tolerance along its closing line too, wherever it starts', () => {
+    for (const d of ['M 0 0 L 200 0 L 200 200 L 0 200 Z', 'M 100 0 L 200 0 L 200 200 L 0 200 L 0 0 Z']) {
+      const fit = importPath(work, d);
+      expect(fit.closed).toBe(true);
+      expect(fit.maxDeviation).toBeLessThanOrEqual(1);
+      // The left side (x = 0) is the closing line of the first: the curve keeps to it.
+      const path = createPath(fit.points, { tension: 0.5, closed: true });
+      for (let i = 0; i < 400; i++) {
+        const p = path.pointAt((path.length * i) / 400);
+        if (p.y > 20 && p.y < 180 && p.x < 100) expect(Math.abs(p.x)).toBeLessThanOrEqual(1);
+      }
+    }
+  });
+
+  it('counts what follows a Z as another subpath, and takes only the first', () => {
+    const fit = importPath(work, 'M 0 0 L 100 0 L 100 100 Z L 300 300');
+    expect(fit.subpaths).toBe(2);
+    for (const p of fit.points) expect(p.x).toBeLessThanOrEqual(100);
+  });
+
   it('refuses bad data, saying what and where, and a tolerance out of range', () => {
     const refused = (d, options) => {
       try {
@@ -87,6 +107,7 @@ describe('importPath', { timeout: 30000 }, () => {
     expect(refused('M 10 10 L 20 .')).toMatchObject({ code: 'import.unreadNumber' });
     expect(refused('M 10 10 A 5 5 0 2 0 20 20')).toMatchObject({ code: 'import.arcFlag', vars: { at: 17 } });
     expect(refused('L 10 10')).toMatchObject({ code: 'import.startM' });
+    expect(refused('hello')).toMatchObject({ code: 'import.startM' });
     expect(refused('M 10 10 L 2e6 0')).toMatchObject({ code: 'import.farCoordinate', vars: { value: '2000000', limit: 1e6 } });
     expect(refused('M 10 10 L 1e400 0')).toMatchObject({ code: 'import.farCoordinate', vars: { value: 'Infinity' } });
     // A long path at a fine tolerance: refused before a point is made, and the fit's limit said.

@@ -20,8 +20,11 @@ const fitOf = (d, tolerance) => ({
 
 function build() {
   const on = {
-    fitPath: vi.fn((d, { tolerance }) => {
+    // In steps, as importPathSteps: a refusal comes on the first step.
+    fitSteps: vi.fn(function* (d, { tolerance }) {
       if (d.includes('X')) throw new UserError('import.badCommand', { at: d.indexOf('X') + 1, command: 'X' }, 'bad');
+      yield;
+      yield;
       return fitOf(d, tolerance);
     }),
     readSvg: vi.fn(async (file) => {
@@ -66,7 +69,7 @@ describe('the import dialog', () => {
   it('asks for a file or a path when empty, and offers nothing to import', async () => {
     const { dialog, ui } = build();
     await dialog.open();
-    vi.runAllTimers();
+    await vi.runAllTimersAsync();
     expect(ui.result.textContent).toBe('«importPath.empty»');
     expect(ui.apply.disabled).toBe(true);
   });
@@ -75,9 +78,9 @@ describe('the import dialog', () => {
     const { dialog, on, ui, type } = build();
     await dialog.open();
     type(ui.text, 'M 0 0 L 100 0');
-    expect(on.fitPath).not.toHaveBeenCalled();
-    vi.runAllTimers();
-    expect(on.fitPath).toHaveBeenLastCalledWith('M 0 0 L 100 0', { tolerance: 1 });
+    expect(on.fitSteps).not.toHaveBeenCalled();
+    await vi.runAllTimersAsync();
+    expect(on.fitSteps).toHaveBeenLastCalledWith('M 0 0 L 100 0', { tolerance: 1 });
     expect(ui.result.textContent).toBe('«importPath.result»{"knots":2,"deviation":"0.50"}');
     expect(ui.apply.disabled).toBe(false);
     ui.apply.click();
@@ -88,14 +91,14 @@ describe('the import dialog', () => {
     const { dialog, on, ui, type } = build();
     await dialog.open();
     type(ui.text, 'M 0 0 L 100 0');
-    vi.runAllTimers();
+    await vi.runAllTimersAsync();
     type(ui.text, 'M 0 0 L 100 0 L 200 50');
     expect(ui.apply.disabled).toBe(true);
     ui.apply.click();
     expect(on.applyFit).not.toHaveBeenCalled();
     type(ui.tolerance, '4');
     ui.tolerance.dispatchEvent(new Event('change'));
-    vi.runAllTimers();
+    await vi.runAllTimersAsync();
     ui.apply.click();
     expect(on.applyFit).toHaveBeenCalledWith(fitOf('M 0 0 L 100 0 L 200 50', 4), 'path', { name: '', tolerance: 4 });
   });
@@ -104,13 +107,13 @@ describe('the import dialog', () => {
     const { dialog, on, ui, type } = build();
     await dialog.open();
     type(ui.text, 'M 0 0 L 100 0');
-    vi.runAllTimers();
-    const calls = on.fitPath.mock.calls.length;
+    await vi.runAllTimersAsync();
+    const calls = on.fitSteps.mock.calls.length;
     ui.tolerance.dispatchEvent(new Event('change'));
     type(ui.text, 'M 0 0 L 100 0');
     expect(ui.apply.disabled).toBe(false);
-    vi.runAllTimers();
-    expect(on.fitPath).toHaveBeenCalledTimes(calls);
+    await vi.runAllTimersAsync();
+    expect(on.fitSteps).toHaveBeenCalledTimes(calls);
     ui.apply.click();
     expect(on.applyFit).toHaveBeenCalledTimes(1);
   });
@@ -119,8 +122,10 @@ describe('the import dialog', () => {
     const { dialog, on, ui, type } = build();
     await dialog.open();
     type(ui.text, 'M 10 10 L 20 30 X 30');
-    vi.runAllTimers();
-    expect(ui.result.textContent).toBe('«importPath.failed»{"reason":"«error.import.badCommand»{\\"at\\":17,\\"command\\":\\"X\\"}"}');
+    await vi.runAllTimersAsync();
+    expect(ui.result.textContent).toBe(
+      '«importPath.failed»{"reason":"«error.import.badCommand»{\\"at\\":17,\\"command\\":\\"X\\"}"}',
+    );
     expect(ui.apply.disabled).toBe(true);
     ui.apply.click();
     expect(on.applyFit).not.toHaveBeenCalled();
@@ -130,30 +135,86 @@ describe('the import dialog', () => {
     const { dialog, ui, type } = build();
     await dialog.open();
     type(ui.text, 'M 0 0 L 1 1 M 5 5 L 6 6');
-    vi.runAllTimers();
+    await vi.runAllTimersAsync();
     expect(ui.result.textContent).toContain('«importPath.subpaths»{"count":2}');
   });
 
   it('offers a file’s shapes to choose from, and names the file and the shape it imported', async () => {
     const { dialog, on, ui } = build();
-    await dialog.open(new File(['<svg/>'], 'art.svg', { type: 'image/svg+xml' }));
+    const opened = dialog.open(new File(['<svg/>'], 'art.svg', { type: 'image/svg+xml' }));
+    await vi.runAllTimersAsync();
+    await opened;
     expect(ui.shapeRow.hidden).toBe(false);
     expect([...ui.shape.options].map((o) => o.textContent)).toEqual(['#a — M 0 0 L 10 0', 'circle 1 — M 0 0 A 5 5 0 1 0 10 0']);
     expect(ui.text.value).toBe('M 0 0 L 10 0');
     ui.shape.value = '1';
     ui.shape.dispatchEvent(new Event('change'));
     expect(ui.text.value).toBe('M 0 0 A 5 5 0 1 0 10 0');
-    vi.runAllTimers();
+    await vi.runAllTimersAsync();
     ui.apply.click();
     expect(on.applyFit).toHaveBeenCalledWith(expect.anything(), 'path', { name: 'art.svg circle 1', tolerance: 1 });
+  });
+
+  it('names an import "path data" once the file’s path has been edited, or after a file that failed', async () => {
+    const { dialog, on, ui, type } = build();
+    let opened = dialog.open(new File(['<svg/>'], 'art.svg', { type: 'image/svg+xml' }));
+    await vi.runAllTimersAsync();
+    await opened;
+    expect(document.activeElement).toBe(ui.apply);
+    type(ui.text, 'M 0 0 C 100 -100 200 100 300 0');
+    await vi.runAllTimersAsync();
+    ui.apply.click();
+    expect(on.applyFit).toHaveBeenLastCalledWith(expect.anything(), 'path', { name: '', tolerance: 1 });
+    opened = dialog.open(new File(['{}'], 'broken.svg'));
+    await vi.runAllTimersAsync();
+    await opened;
+    expect(ui.shapeRow.hidden).toBe(true);
+    ui.tolerance.value = '2';
+    ui.tolerance.dispatchEvent(new Event('change'));
+    await vi.runAllTimersAsync();
+    ui.apply.click();
+    expect(on.applyFit).toHaveBeenLastCalledWith(expect.anything(), 'path', { name: '', tolerance: 2 });
+  });
+
+  it('says so when the fit could not keep within the tolerance', async () => {
+    const { dialog, on, ui, type } = build();
+    on.fitSteps.mockImplementation(function* (d, { tolerance }) {
+      yield;
+      return { ...fitOf(d, tolerance), maxDeviation: 7.5 };
+    });
+    await dialog.open();
+    type(ui.text, 'M 0 0 L 200 0 L 200 200 Z');
+    await vi.runAllTimersAsync();
+    expect(ui.result.textContent).toBe('«importPath.result»{"knots":2,"deviation":"7.50"} «importPath.over»');
+  });
+
+  it('gives up a fit under way when the dialog closes: nothing is shown or kept from it', async () => {
+    const { dialog, on, ui, type } = build();
+    // A long fit: far more steps than one slice takes (each look at the clock finds 1 ms gone).
+    let now = 0;
+    vi.spyOn(performance, 'now').mockImplementation(() => (now += 1));
+    on.fitSteps.mockImplementation(function* (d, { tolerance }) {
+      for (let i = 0; i < 2000; i++) yield;
+      return fitOf(d, tolerance);
+    });
+    await dialog.open();
+    type(ui.text, 'M 0 0 L 100 0');
+    await vi.advanceTimersByTimeAsync(260);
+    expect(ui.result.textContent).toMatch(/^«importPath.fittingFor»/);
+    dialog.element.dispatchEvent(new Event('close'));
+    await vi.runAllTimersAsync();
+    expect(ui.result.textContent).toMatch(/^«importPath.fitting/);
+    expect(ui.apply.disabled).toBe(true);
   });
 
   it('says why a file cannot be read, and keeps what was there', async () => {
     const { dialog, ui, type } = build();
     await dialog.open();
     type(ui.text, 'M 0 0 L 100 0');
-    vi.runAllTimers();
-    await dialog.open(new File(['{}'], 'broken.svg'));
+    await vi.runAllTimersAsync();
+    const opened = dialog.open(new File(['{}'], 'broken.svg'));
+    await vi.runAllTimersAsync();
+    await opened;
     expect(ui.result.textContent).toBe('«importPath.failed»{"reason":"«error.import.notSvg»"}');
     expect(ui.text.value).toBe('M 0 0 L 100 0');
     expect(ui.apply.disabled).toBe(true);
@@ -166,8 +227,10 @@ describe('the import dialog', () => {
     });
     await dialog.open();
     type(ui.text, 'M 0 0 L 100 0');
-    vi.runAllTimers();
+    await vi.runAllTimersAsync();
     ui.apply.click();
-    expect(ui.result.textContent).toBe('«importPath.failed»{"reason":"«error.points.tooMany»{\\"count\\":20001,\\"limit\\":20000}"}');
+    expect(ui.result.textContent).toBe(
+      '«importPath.failed»{"reason":"«error.points.tooMany»{\\"count\\":20001,\\"limit\\":20000}"}',
+    );
   });
 });
