@@ -21,6 +21,15 @@ function differences(rows) {
   return { why: held.map(([, , text]) => text), reasons: held.map(([, key]) => key) };
 }
 
+/**
+ * The difference every library shares: each draws a Cardinal spline, not a B-spline or a natural one.
+ * @param {import('../state/document.js').Doc} doc @returns {[boolean, string, string]}
+ */
+const familyRow = (doc) => [
+  doc.curve !== 'cardinal',
+  'libraries.why.family',
+  `it draws Cardinal splines, and this curve is a ${doc.curve} one`,
+];
 /** @param {import('../state/document.js').Doc} doc */
 const pointList = (doc) => `[${doc.points.map((p) => `[${num(p.x)}, ${num(p.y)}]`).join(', ')}]`;
 /** @param {import('../state/document.js').Doc} doc */
@@ -37,6 +46,7 @@ const isClosed = (doc) => doc.closed && doc.points.length >= 3;
  */
 export function codeCardinalSplineJs(doc) {
   const { why, reasons } = differences([
+    familyRow(doc),
     [doc.alpha !== 0, 'libraries.why.uniformOnly', 'it has only the uniform parametrization (α = 0)'],
     [
       !isClosed(doc) && doc.ends !== 'duplicate',
@@ -66,6 +76,7 @@ export function codeCardinalSplineJs(doc) {
  */
 export function codeThree(doc) {
   const { why, reasons } = differences([
+    familyRow(doc),
     [
       doc.alpha !== 0,
       'libraries.why.noTensionCentripetal',
@@ -105,6 +116,7 @@ export function codeThree(doc) {
 export function codeD3(doc) {
   const closed = isClosed(doc);
   const { why, reasons } = differences([
+    familyRow(doc),
     [doc.alpha !== 0, 'libraries.why.d3Uniform', 'curveCardinal is uniform (α = 0); curveCatmullRom.alpha() takes no tension'],
     [
       !closed,

@@ -1,4 +1,6 @@
+import { bSplineCoefficients } from './bSplineCoefficients.js';
 import { cardinalCoefficients } from './cardinalCoefficients.js';
+import { naturalCoefficients } from './naturalCoefficients.js';
 import { showValue } from './showValue.js';
 
 /**
@@ -16,6 +18,10 @@ import { showValue } from './showValue.js';
  * @property {number} reachAfter
  * @property {number} knotReachBefore a per-knot value at k changes segments k − knotReachBefore … k + knotReachAfter
  * @property {number} knotReachAfter
+ * @property {boolean} interpolates the curve passes through the control points (its ends are
+ *   the first and last point exactly); a B-spline only passes near them
+ * @property {boolean} global every segment depends on every point: computed all at once, never
+ *   a few segments at a time (a natural spline's solve is O(n) per call)
  */
 
 /** @type {Readonly<Record<string, CurveFamily>>} */
@@ -28,6 +34,28 @@ export const CURVE_FAMILIES = Object.freeze({
     reachAfter: 1,
     knotReachBefore: 1,
     knotReachAfter: 0,
+    interpolates: true,
+    global: false,
+  }),
+  // The same four points per segment as the Cardinal, another matrix; no per-knot value enters it.
+  'b-spline': Object.freeze({
+    coefficients: bSplineCoefficients,
+    reachBefore: 2,
+    reachAfter: 1,
+    knotReachBefore: 0,
+    knotReachAfter: -1,
+    interpolates: false,
+    global: false,
+  }),
+  // One tridiagonal solve over all the points: a move reaches every segment.
+  natural: Object.freeze({
+    coefficients: naturalCoefficients,
+    reachBefore: Infinity,
+    reachAfter: Infinity,
+    knotReachBefore: 0,
+    knotReachAfter: -1,
+    interpolates: true,
+    global: true,
   }),
 });
 

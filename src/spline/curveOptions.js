@@ -39,7 +39,7 @@ export const CURVE_OPTIONS = Object.freeze([
     key: 'curve',
     type: 'enum',
     default: 'cardinal',
-    values: ['cardinal'],
+    values: ['cardinal', 'b-spline', 'natural'],
     label: 'curve.label',
     help: 'explain.curve',
     share: 'f',

@@ -7,6 +7,8 @@ export { CURVE_FAMILIES, curveFamily } from './curveFamilies.js';
 export { cardinalCoefficients } from './cardinalCoefficients.js';
 export { valueOf, formatValue, showValue } from './showValue.js';
 export { cardinalMatrix } from './cardinalMatrix.js';
+export { B_SPLINE_MATRIX, bSplineCoefficients } from './bSplineCoefficients.js';
+export { naturalCoefficients, secondDerivatives } from './naturalCoefficients.js';
 export { computeCoefficients, STRIDE } from './coefficients.js';
 export { segmentGeometry } from './geometry.js';
 export { segmentCount, isClosed } from './segmentCount.js';

@@ -91,7 +91,9 @@ export function setKnotValue(spline, index, key, value) {
 
 /** @param {import('./buildSpline.js').Spline} spline @param {number[]} changed */
 function recompute(spline, changed) {
-  for (const k of changed) computeCoefficients(spline.xy, spline.options, spline.coeffs, k, k, 0, spline.knots);
+  if (curveFamily(spline.options.curve).global) {
+    computeCoefficients(spline.xy, spline.options, spline.coeffs, 0, Infinity, 0, spline.knots);
+  } else for (const k of changed) computeCoefficients(spline.xy, spline.options, spline.coeffs, k, k, 0, spline.knots);
 }
 
 /**
@@ -105,6 +107,6 @@ function recompute(spline, changed) {
 export function updateSamples(samples, spline, changed) {
   const { grain } = spline.options;
   for (const k of changed) writeSamples(spline.coeffs, grain, samples, k, k);
-  if (spline.n >= 2) finishSamples(spline.xy, spline.closed, samples);
+  if (spline.n >= 2) finishSamples(spline.xy, spline.options, samples, spline.coeffs);
   return samples;
 }

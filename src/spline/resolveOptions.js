@@ -4,7 +4,7 @@ import { showValue } from './showValue.js';
 
 /**
  * @typedef {object} SplineOptions
- * @property {'cardinal'} [curve] the family (see curveFamilies.js)
+ * @property {'cardinal' | 'b-spline' | 'natural'} [curve] the family (see curveFamilies.js)
  * @property {number} [tension] τ, any finite number; [0, 1] is the meaningful range.
  * @property {number} [grain] samples per segment, an integer ≥ 1.
  * @property {boolean} [closed]
@@ -14,7 +14,7 @@ import { showValue } from './showValue.js';
 
 /**
  * @typedef {object} ResolvedOptions
- * @property {'cardinal'} curve
+ * @property {'cardinal' | 'b-spline' | 'natural'} curve
  * @property {number} tension
  * @property {number} grain
  * @property {boolean} closed

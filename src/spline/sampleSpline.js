@@ -1,4 +1,5 @@
 import { computeCoefficients, STRIDE } from './coefficients.js';
+import { curveFamily } from './curveFamilies.js';
 import { readKnots, readPoints } from './readPoints.js';
 import { resolveOptions } from './resolveOptions.js';
 import { isClosed, segmentCount } from './segmentCount.js';
@@ -54,7 +55,7 @@ export function sampleSpline(points, options, out) {
     return target;
   }
   sampleInBlocks(xy, opts, target, segmentCount(n, opts.closed), knots);
-  finishSamples(xy, opts.closed, target);
+  finishSamples(xy, opts, target);
   return target;
 }
 
@@ -64,6 +65,11 @@ export function sampleSpline(points, options, out) {
  */
 function sampleInBlocks(xy, opts, target, segments, knots) {
   const grain = opts.grain;
+  if (curveFamily(opts.curve).global) {
+    // A global family solves for every segment at once; a block at a time would solve n/BLOCK times.
+    writeSamples(computeCoefficients(xy, opts, undefined, 0, Infinity, 0, knots), grain, target, 0, segments - 1);
+    return;
+  }
   for (let first = 0; first < segments; first += BLOCK) {
     const last = Math.min(segments, first + BLOCK) - 1;
     computeCoefficients(xy, opts, block, first, last, first, knots);
@@ -110,17 +116,25 @@ export function writeSamples(coeffs, grain, target, first, last, base = 0) {
 
 /**
  * Writes the closing sample: the last control point (open) or the first sample again (closed),
- * exactly, not as P(1) with its rounding.
- * @param {Float64Array} xy @param {boolean} closed @param {Float64Array} target
+ * exactly, not as P(1) with its rounding; for a family that only passes near its points (the
+ * B-spline), the last segment's P(1) itself (from `coeffs`, or computed when not given).
+ * @param {Float64Array} xy @param {import('./resolveOptions.js').ResolvedOptions} opts
+ * @param {Float64Array} target @param {Float64Array} [coeffs] every segment's, when known
  */
-export function finishSamples(xy, closed, target) {
+export function finishSamples(xy, opts, target, coeffs) {
   const end = target.length - 2;
-  if (isClosed(xy.length >> 1, closed)) {
-    target[end] = xy[0];
-    target[end + 1] = xy[1];
-  } else {
+  const n = xy.length >> 1;
+  if (isClosed(n, opts.closed)) {
+    target[end] = target[0];
+    target[end + 1] = target[1];
+  } else if (curveFamily(opts.curve).interpolates) {
     target[end] = xy[xy.length - 2];
     target[end + 1] = xy[xy.length - 1];
+  } else {
+    const k = segmentCount(n, opts.closed) - 1;
+    const c = coeffs ? coeffs.subarray(STRIDE * k, STRIDE * (k + 1)) : computeCoefficients(xy, opts, undefined, k, k, k);
+    target[end] = c[0] + c[1] + c[2] + c[3];
+    target[end + 1] = c[4] + c[5] + c[6] + c[7];
   }
 }
 
@@ -140,7 +154,7 @@ export function sampleBuilt(spline, out) {
     target[1] = xy[1];
   } else if (n >= 2) {
     writeSamples(spline.coeffs, grain, target, 0, segments - 1);
-    finishSamples(xy, spline.closed, target);
+    finishSamples(xy, spline.options, target, spline.coeffs);
   }
   return target;
 }

@@ -1,9 +1,10 @@
 import { buildSpline } from './buildSpline.js';
 import { STRIDE } from './coefficients.js';
+import { curveFamily } from './curveFamilies.js';
 
 /**
- * The exact cubic Bézier form of every segment: b₀ = p_k, b₁ = p_k + m_k/3,
- * b₂ = p_{k+1} − m_{k+1}/3, b₃ = p_{k+1}, where m are the segment's end tangents dP/du.
+ * The exact cubic Bézier form of every segment: b₀ = P(0), b₁ = b₀ + P′(0)/3,
+ * b₂ = b₃ − P′(1)/3, b₃ = P(1); for a family through its points P(0) = p_k and P(1) = p_{k+1}.
  * Computed from the same polynomials the evaluator uses, so both draw one curve.
  * @param {ArrayLike<import('./readPoints.js').PointLike>} points
  * @param {import('./resolveOptions.js').SplineOptions} [options]
@@ -24,6 +25,8 @@ export function splineToBezier(points, options) {
 export function coefficientsToBezier(spline, out, which) {
   const { coeffs, segments, xy, n, closed } = spline;
   const target = out && out.length >= 8 * segments ? out : new Float64Array(8 * segments);
+  // A B-spline only passes near its points: its joints are the segments' own P(0).
+  const through = curveFamily(spline.options.curve).interpolates;
   for (const k of which ?? range(segments)) {
     const o = STRIDE * k;
     const next = closed ? (k + 1) % n : k + 1;
@@ -31,9 +34,10 @@ export function coefficientsToBezier(spline, out, which) {
       const a = coeffs[o + 4 * axis],
         b = coeffs[o + 4 * axis + 1],
         c = coeffs[o + 4 * axis + 2];
-      // End points are copied from the control points, not recomputed, so joints match exactly.
-      const p0 = xy[2 * k + axis];
-      const p1 = xy[2 * next + axis];
+      // End points are copied (from the control points, or the next segment's start), not
+      // recomputed, so joints match exactly.
+      const p0 = through ? xy[2 * k + axis] : coeffs[o + 4 * axis + 3];
+      const p1 = through ? xy[2 * next + axis] : endOf(coeffs, k, segments, closed, axis);
       const m0 = c; // P′(0)
       const m1 = 3 * a + 2 * b + c; // P′(1)
       target[8 * k + axis] = p0;
@@ -43,6 +47,17 @@ export function coefficientsToBezier(spline, out, which) {
     }
   }
   return target;
+}
+
+/**
+ * Where segment k of a curve that does not pass through its points ends: the next segment's
+ * start (a closed curve's last one: the first's), the open curve's last one at P(1).
+ * @param {Float64Array} coeffs @param {number} k @param {number} segments @param {boolean} closed @param {number} axis 0 x, 1 y
+ */
+function endOf(coeffs, k, segments, closed, axis) {
+  if (k + 1 < segments || closed) return coeffs[STRIDE * ((k + 1) % segments) + 4 * axis + 3];
+  const o = STRIDE * k + 4 * axis;
+  return coeffs[o] + coeffs[o + 1] + coeffs[o + 2] + coeffs[o + 3];
 }
 
 /** @param {number} n */

@@ -14,8 +14,9 @@ export function splineToSvgPath(points, options, digits) {
   if (spline.n === 0) return '';
   const f = digits === undefined ? String : (/** @type {number} */ v) => String(+v.toFixed(digits));
   const { xy } = spline;
-  let d = `M${f(xy[0])},${f(xy[1])}`;
   const b = coefficientsToBezier(spline);
+  // The curve's own start: a B-spline begins near its first point, not on it.
+  let d = b.length > 0 ? `M${f(b[0])},${f(b[1])}` : `M${f(xy[0])},${f(xy[1])}`;
   for (let i = 0; i < b.length; i += 8) {
     d += `C${f(b[i + 2])},${f(b[i + 3])} ${f(b[i + 4])},${f(b[i + 5])} ${f(b[i + 6])},${f(b[i + 7])}`;
   }

@@ -35,7 +35,7 @@ export const POINT_OPTIONS = Object.freeze([...KNOT_OPTIONS, KNOT_SPEED]);
  *
  * @typedef {object} Doc the undoable part of the state: the curve and its settings
  * @property {ReadonlyArray<Readonly<DocPoint>>} points
- * @property {'cardinal'} curve the family (since version 3)
+ * @property {'cardinal' | 'b-spline' | 'natural'} curve the family (since version 3; 'b-spline' and 'natural' are values, not fields: no new version)
  * @property {number} tension τ ∈ [0, 1]
  * @property {number} grain integer ∈ [1, 100]
  * @property {boolean} closed

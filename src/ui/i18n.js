@@ -22,6 +22,7 @@ export const MESSAGES = Object.freeze({
     'libraries.hint':
       'd3 takes τ itself; three.js and cardinal-spline-js take s = (1 − τ)/2, the s of the matrix. The ends, α and a point’s own τ decide whether a library draws this very curve. Its code: File → Export / copy as code.',
     'libraries.why.uniformOnly': 'it has only the uniform curve (α = 0)',
+    'libraries.why.family': 'it draws Cardinal splines, and this curve is of another family',
     'libraries.why.doubledEnds': 'it doubles the end points (our “duplicate” ends)',
     'libraries.why.reflectedEnds': 'it reflects the end points (our “reflect” ends)',
     'libraries.why.oneTension': 'it has one tension for every point',
@@ -39,6 +40,8 @@ export const MESSAGES = Object.freeze({
     'knot.number': '{name}, as a number',
     'curve.label': 'Curve family',
     'curve.cardinal': 'Cardinal spline',
+    'curve.b-spline': 'uniform B-spline',
+    'curve.natural': 'natural spline',
     'grain.label': 'Grain (samples per segment)',
     'closed.label': 'Closed curve',
     'closed.needs': 'A closed curve needs at least {n} points: the curve is drawn open until then.',
@@ -48,7 +51,7 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       'An open curve has no p₋₁ before p₀ (nor one after the last point), so a phantom point stands in: duplicate repeats the end point (p₋₁ = p₀, as the lab did); reflect mirrors the neighbour (p₋₁ = 2p₀ − p₁). Both start along the first chord; reflect gives a tangent twice as long.',
     'explain.curve':
-      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents mₖ = s·(pₖ₊₁ − pₖ₋₁); more families are to come.',
+      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents mₖ = s·(pₖ₊₁ − pₖ₋₁): moving a point changes four segments. The uniform B-spline uses the same four points per segment with another matrix, M_B: it only passes near the points, but it is C² (its curvature never jumps); τ and α do not enter it. The natural spline passes through every point and is C² too, with zero curvature at its ends, but it is global: its second derivatives solve one system over all the points, so moving one point changes every segment; τ, α and the end condition do not enter it.',
     'explain.alpha':
       'How the knots are spaced. Uniform: every segment takes the same parameter time (the lab’s matrix M_C). Centripetal (α = 0.5): spacing by the square root of the chord length, which never makes cusps or loops inside a segment. Chordal (α = 1): spacing by the chord length.',
     'explain.bezier':
@@ -158,6 +161,13 @@ export const MESSAGES = Object.freeze({
     'matrix.geometry': 'Geometry G = [p_{k−1}, p_k, p_{k+1}, p_{k+2}]',
     'matrix.phantom': 'phantom',
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
+    'matrix.coefficients.b-spline': '[a b c d]ᵀ = M_B · G',
+    'matrix.coefficients.natural': 'a = (M_{k+1} − M_k)/6, b = M_k/2, c = p_{k+1} − p_k − (2M_k + M_{k+1})/6, d = p_k',
+    'matrix.bSpline':
+      'M_B = (1/6)·[−1 3 −3 1; 3 −6 3 0; −3 0 3 0; 1 4 1 0]: no tension enters it. A joint is (p_{k−1} + 4p_k + p_{k+1})/6, near p_k, not on it.',
+    'matrix.naturalFormula': 'P(u) = a·u³ + b·u² + c·u + d, from the second derivatives M_i at the points',
+    'matrix.natural':
+      'No matrix per segment: the M_i solve M_{i−1} + 4M_i + M_{i+1} = 6(p_{i−1} − 2p_i + p_{i+1}) over all the points at once (M = 0 at the ends of an open curve), so every point moves every segment.',
     'matrix.horner': 'Evaluated by Horner: P(u) = ((a·u + b)·u + c)·u + d',
     'matrix.source':
       'computed by cardinalCoefficients() in src/spline/cardinalCoefficients.js (the Cardinal family of computeCoefficients()), sampled by writeSamples() in src/spline/sampleSpline.js',
@@ -404,6 +414,7 @@ export const MESSAGES = Object.freeze({
     'libraries.hint':
       'd3 直接使用张量 τ；three.js 和 cardinal-spline-js 使用 s = (1 − τ)/2，即矩阵中的 s。端点条件、α 和控制点自己的 τ 决定一个库画出的是否正是这条曲线。代码见：文件 → 导出 / 复制为代码。',
     'libraries.why.uniformOnly': '它只有均匀参数化（α = 0）',
+    'libraries.why.family': '它画的是 Cardinal 样条，而这条曲线属于另一个曲线族',
     'libraries.why.doubledEnds': '它重复端点（即我们的“复制端点”）',
     'libraries.why.reflectedEnds': '它反射相邻点（即我们的“反射端点”）',
     'libraries.why.oneTension': '它对所有控制点只有一个张量',
@@ -420,6 +431,8 @@ export const MESSAGES = Object.freeze({
     'knot.number': '{name}（数值）',
     'curve.label': '曲线族',
     'curve.cardinal': 'Cardinal 样条',
+    'curve.b-spline': '均匀 B 样条',
+    'curve.natural': '自然样条',
     'grain.label': '插值密度 grain（每段采样点数）',
     'closed.label': '闭合曲线',
     'closed.needs': '闭合曲线至少需要 {n} 个控制点：在此之前曲线按开放曲线绘制。',
@@ -429,7 +442,7 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       '开放曲线在 p₀ 之前没有 p₋₁（最后一点之后也没有），所以用隐含点代替：复制端点即 p₋₁ = p₀（实验的做法）；反射端点即 p₋₁ = 2p₀ − p₁。两者都沿第一条弦出发，反射端点的切向量长一倍。',
     'explain.curve':
-      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 mₖ = s·(pₖ₊₁ − pₖ₋₁)；以后会加入更多曲线族。',
+      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 mₖ = s·(pₖ₊₁ − pₖ₋₁)：移动一个点只改变四段。均匀 B 样条每段用同样的四个点，但换成矩阵 M_B：它只从控制点附近经过，却是 C² 连续的（曲率不会跳变）；τ 和 α 对它不起作用。自然样条经过每个控制点，也是 C² 连续的，两端曲率为零，但它是全局的：二阶导数由所有点组成的一个方程组解出，移动一个点会改变每一段；τ、α 和端点条件对它不起作用。',
     'explain.alpha':
       '节点的间距。均匀：每段占相同的参数区间（实验的矩阵 M_C）。向心（α = 0.5）：按弦长的平方根，段内不会出现尖点或自交。弦长（α = 1）：按弦长。',
     'explain.bezier':
@@ -534,6 +547,13 @@ export const MESSAGES = Object.freeze({
     'matrix.geometry': '几何向量 G = [p_{k−1}, p_k, p_{k+1}, p_{k+2}]',
     'matrix.phantom': '隐含点',
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
+    'matrix.coefficients.b-spline': '[a b c d]ᵀ = M_B · G',
+    'matrix.coefficients.natural': 'a = (M_{k+1} − M_k)/6，b = M_k/2，c = p_{k+1} − p_k − (2M_k + M_{k+1})/6，d = p_k',
+    'matrix.bSpline':
+      'M_B = (1/6)·[−1 3 −3 1; 3 −6 3 0; −3 0 3 0; 1 4 1 0]：其中没有张力参数。段的连接点是 (p_{k−1} + 4p_k + p_{k+1})/6，在 p_k 附近而不在 p_k 上。',
+    'matrix.naturalFormula': 'P(u) = a·u³ + b·u² + c·u + d，由各控制点处的二阶导数 M_i 求得',
+    'matrix.natural':
+      '每段没有单独的矩阵：M_i 由所有点一起组成的方程组 M_{i−1} + 4M_i + M_{i+1} = 6(p_{i−1} − 2p_i + p_{i+1}) 解出（开曲线两端 M = 0），所以每个点都会影响每一段。',
     'matrix.horner': '按 Horner 法求值：P(u) = ((a·u + b)·u + c)·u + d',
     'matrix.source':
       '由 src/spline/cardinalCoefficients.js 中的 cardinalCoefficients()（computeCoefficients() 的 Cardinal 曲线族）计算，由 src/spline/sampleSpline.js 中的 writeSamples() 采样',

@@ -1,9 +1,11 @@
-import { cardinalMatrix, segmentGeometry, STRIDE } from '../spline/index.js';
+import { B_SPLINE_MATRIX, cardinalMatrix, segmentGeometry, STRIDE } from '../spline/index.js';
 import { subscript } from '../render/drawGuides.js';
 import { h } from './dom.js';
 
 /** The lab's formula, in the same TeX-like notation as the translated strings: richText sets it. */
 const FORMULA = 'P(u) = [u³ u² u 1] · M_C · [p_{k−1} p_k p_{k+1} p_{k+2}]ᵀ';
+/** The B-spline's: the same product with its own matrix. */
+const FORMULA_B = 'P(u) = [u³ u² u 1] · M_B · [p_{k−1} p_k p_{k+1} p_{k+2}]ᵀ';
 /** U+2212: a hyphen-minus is a dash in running text and sets too short and too high in formulas. */
 const MINUS = '\u2212';
 
@@ -15,12 +17,13 @@ const MINUS = '\u2212';
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
  */
 export function createMatrixPanel(t) {
+  const formula = h('p', { class: 'mono', 'data-matrix': 'formula' });
   const sLine = h('p', { class: 'mono', 'data-matrix': 's' });
   const matrix = h('table', { class: 'matrix', 'data-matrix': 'mc' });
   const segment = h('div', { 'data-matrix': 'segment' });
   const element = h('section', { class: 'matrix-panel' }, [
     h('h2', { text: t('section.matrix') }),
-    h('p', { class: 'mono', 'data-matrix': 'formula' }, richText(FORMULA)),
+    formula,
     sLine,
     matrix,
     segment,
@@ -39,27 +42,51 @@ export function createMatrixPanel(t) {
       const k = segmentShown(state, spline.segments);
       const [t0, t1] = k >= 0 ? segmentTensions(state.doc, spline, k) : [tension, tension];
       const coeffKey = k >= 0 ? Array.from(spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8)).join(',') : '';
-      const key = `${t0}|${t1}|${state.doc.alpha}|${k}|${coeffKey}`;
+      const { curve } = state.doc;
+      const key = `${curve}|${t0}|${t1}|${state.doc.alpha}|${k}|${coeffKey}`;
       if (key === lastKey) return;
       lastKey = key;
+      if (curve !== 'cardinal') return showFamily(t, curve, { formula, sLine, matrix, segment }, state, spline, k);
+      formula.replaceChildren(...richText(FORMULA));
+      matrix.hidden = false;
 
       const s =
         t0 === t1 ? t('matrix.s', { s: fmt((1 - t0) / 2) }) : t('matrix.sOwn', { s0: fmt((1 - t0) / 2), s1: fmt((1 - t1) / 2) });
       sLine.replaceChildren(...richText(s));
-      const m = cardinalMatrix(t0, t1);
-      matrix.replaceChildren(
-        ...[0, 1, 2, 3].map((r) =>
-          h(
-            'tr',
-            {},
-            [0, 1, 2, 3].map((c) => h('td', { text: fmt(m[4 * r + c]) })),
-          ),
-        ),
-      );
+      matrix.replaceChildren(...matrixRows(cardinalMatrix(t0, t1)));
       if (k < 0) segment.replaceChildren(h('p', { class: 'hint', text: t('matrix.pick') }));
       else segment.replaceChildren(...segmentDetails(t, state, spline, k));
     },
   };
+}
+
+/** A 4 × 4 matrix's rows, its numbers as the panel writes them. @param {ArrayLike<number>} m row-major */
+function matrixRows(m) {
+  return [0, 1, 2, 3].map((r) =>
+    h(
+      'tr',
+      {},
+      [0, 1, 2, 3].map((c) => h('td', { text: fmt(m[4 * r + c]) })),
+    ),
+  );
+}
+
+/**
+ * The panel for the other families: the B-spline's product with M_B (no tension enters it), or
+ * the natural spline's global solve in words; then the segment's coefficients and Horner lines.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t @param {string} curve
+ * @param {{ formula: HTMLElement, sLine: HTMLElement, matrix: HTMLElement, segment: HTMLElement }} ui
+ * @param {import('../state/store.js').State} state @param {import('../spline/buildSpline.js').Spline} spline
+ * @param {number} k the segment shown, −1 for none
+ */
+function showFamily(t, curve, { formula, sLine, matrix, segment }, state, spline, k) {
+  const b = curve === 'b-spline';
+  formula.replaceChildren(...richText(b ? FORMULA_B : t('matrix.naturalFormula')));
+  sLine.replaceChildren(...richText(t(b ? 'matrix.bSpline' : 'matrix.natural')));
+  matrix.hidden = !b;
+  matrix.replaceChildren(...(b ? matrixRows(B_SPLINE_MATRIX) : []));
+  if (k < 0) segment.replaceChildren(h('p', { class: 'hint', text: t('matrix.pick') }));
+  else segment.replaceChildren(...segmentDetails(t, state, spline, k));
 }
 
 /**
@@ -94,7 +121,8 @@ function segmentShown(state, segments) {
  * @returns {HTMLElement[]}
  */
 function segmentDetails(t, state, spline, k) {
-  const n = spline.n;
+  const { n } = spline;
+  const { curve } = state.doc;
   const c = spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8);
   const coeffRows = ['a', 'b', 'c', 'd'].map((name, i) =>
     h('tr', {}, [h('th', { text: name }), h('td', { text: fmt(c[i]) }), h('td', { text: fmt(c[4 + i]) })]),
@@ -103,12 +131,13 @@ function segmentDetails(t, state, spline, k) {
     h('h3', {
       text: t('matrix.segment', { k, from: `p${subscript(k)}`, to: `p${subscript(spline.closed ? (k + 1) % n : k + 1)}` }),
     }),
-    knotLine(t, state.doc, spline, k),
-    h('p', { class: 'mono' }, richText(t('matrix.geometry'))),
-    h('table', { class: 'geometry' }, geometryRows(t, spline, k)),
-    h('p', { class: 'mono' }, richText(t('matrix.coefficients'))),
+    // τ enters only the Cardinal; G only the families with a matrix (the natural spline's is a solve).
+    curve === 'cardinal' ? knotLine(t, state.doc, spline, k) : null,
+    curve !== 'natural' ? h('p', { class: 'mono' }, richText(t('matrix.geometry'))) : null,
+    curve !== 'natural' ? h('table', { class: 'geometry' }, geometryRows(t, spline, k)) : null,
+    h('p', { class: 'mono' }, richText(t(curve === 'cardinal' ? 'matrix.coefficients' : `matrix.coefficients.${curve}`))),
     h('table', { class: 'coefficients' }, [h('tr', {}, [h('th'), h('th', { text: 'x' }), h('th', { text: 'y' })]), ...coeffRows]),
-    state.doc.alpha !== 0 ? h('p', { class: 'hint' }, richText(t('matrix.nonuniform'))) : null,
+    state.doc.alpha !== 0 && curve === 'cardinal' ? h('p', { class: 'hint' }, richText(t('matrix.nonuniform'))) : null,
     h('p', { class: 'mono' }, richText(t('matrix.horner'))),
     h('p', { class: 'mono', 'data-matrix': 'horner-x', text: `x(u) = ${hornerText(c[0], c[1], c[2], c[3])}` }),
     h('p', { class: 'mono', 'data-matrix': 'horner-y', text: `y(u) = ${hornerText(c[4], c[5], c[6], c[7])}` }),

@@ -1,0 +1,49 @@
+import { segmentGeometry } from './geometry.js';
+import { segmentCount } from './segmentCount.js';
+import { STRIDE } from './stride.js';
+
+/**
+ * The uniform cubic B-spline's basis matrix M_B of P(u) = [u³ u² u 1] · M_B · [p_{k−1} p_k
+ * p_{k+1} p_{k+2}]ᵀ, row-major: (1/6)·[−1 3 −3 1; 3 −6 3 0; −3 0 3 0; 1 4 1 0]. Its rows are
+ * the cubic B-spline basis functions' coefficients; at u = 0 the weights are 1/6, 4/6, 1/6, 0.
+ */
+// prettier-ignore
+export const B_SPLINE_MATRIX = Object.freeze([
+  -1 / 6, 3 / 6, -3 / 6, 1 / 6,
+  3 / 6, -6 / 6, 3 / 6, 0,
+  -3 / 6, 0, 3 / 6, 0,
+  1 / 6, 4 / 6, 1 / 6, 0,
+]);
+
+const g = new Float64Array(8);
+
+/**
+ * Per-segment coefficients of the uniform cubic B-spline on the control points, stored as
+ * cardinalCoefficients stores them ([ax, bx, cx, dx, ay, by, cy, dy] per segment): the same four
+ * points per segment (the `ends` phantoms and the closed wrap as for the Cardinal), a different
+ * matrix. It approximates: the curve passes near the points, not through them, and is C²
+ * everywhere. τ, α and a point's own τ do not enter it (the basis has no tension and is uniform).
+ * @param {Float64Array} xy control points [x0, y0, …]
+ * @param {import('./resolveOptions.js').ResolvedOptions} opts
+ * @param {Float64Array} [out] @param {number} [first] @param {number} [last] @param {number} [base]
+ *   as cardinalCoefficients
+ * @returns {Float64Array} out (or the new array)
+ */
+export function bSplineCoefficients(xy, opts, out, first = 0, last = Infinity, base = 0) {
+  const n = xy.length >> 1;
+  const end = Math.min(last, segmentCount(n, opts.closed) - 1);
+  const size = STRIDE * (end - base + 1);
+  const c = out && out.length >= size ? out : new Float64Array(size);
+  const m = B_SPLINE_MATRIX;
+  for (let k = Math.max(0, first); k <= end; k++) {
+    segmentGeometry(xy, k, opts.closed, opts.ends, g);
+    const o = STRIDE * (k - base);
+    for (let axis = 0; axis < 2; axis++) {
+      const [p0, p1, p2, p3] = [g[axis], g[2 + axis], g[4 + axis], g[6 + axis]];
+      for (let r = 0; r < 4; r++) {
+        c[o + 4 * axis + r] = m[4 * r] * p0 + m[4 * r + 1] * p1 + m[4 * r + 2] * p2 + m[4 * r + 3] * p3;
+      }
+    }
+  }
+  return c;
+}

@@ -1,0 +1,44 @@
+// The curve families in the page: the select switches the curve (one undo step), the canvas and
+// the matrix panel follow, and the car and the exports use the family's curve.
+import { buildSpline, createPath } from '../../src/spline/index.js';
+import { curvePixels, expect, nextFrame, openApp, state, test } from './fixtures.js';
+
+test('switching the family redraws the curve, explains it in the matrix panel, and is one undo step', async ({ page }) => {
+  await openApp(page);
+  const before = await state(page);
+  const drawn = async () => {
+    await nextFrame(page);
+    return page.evaluate(() => /** @type {HTMLCanvasElement} */ (document.getElementById('stage')).toDataURL());
+  };
+  const cardinal = await drawn();
+  await page.selectOption('#ctl-curve', 'b-spline');
+  const bSpline = await drawn();
+  expect(bSpline === cardinal, 'the B-spline is drawn').toBe(false);
+  expect(await curvePixels(page)).toBeGreaterThan(500);
+  await expect(page.locator('[data-matrix="formula"]')).toContainText('M');
+  await expect(page.locator('[data-matrix="s"]')).toContainText('no tension enters it');
+  await expect(page.locator('[data-matrix="mc"] td').first()).toHaveText('−0.167');
+  // The exported SVG is the B-spline, which starts near p₀, not on it.
+  const s = await state(page);
+  const svg = await page.evaluate(() => /** @type {any} */ (window).cardinal.exportAs('svg'));
+  const [, mx, my] = /<path[^>]* d="M\s*([-\d.]+)[ ,]([-\d.]+)/.exec(svg.text) ?? [];
+  const coeffs = buildSpline(s.points, { ...s, curve: 'b-spline' }).coeffs;
+  expect(Number(mx)).toBeCloseTo(coeffs[3], 1);
+  expect(Number(my)).toBeCloseTo(coeffs[7], 1);
+  expect(Math.hypot(coeffs[3] - s.points[0].x, coeffs[7] - s.points[0].y)).toBeGreaterThan(5);
+
+  await page.selectOption('#ctl-curve', 'natural');
+  const natural = await drawn();
+  expect(natural === bSpline, 'the natural spline is drawn').toBe(false);
+  await expect(page.locator('[data-matrix="s"]')).toContainText('every point moves every segment');
+  await expect(page.locator('[data-matrix="mc"]')).toBeHidden();
+  // The car drives the natural spline: its length is the natural spline's.
+  const length = await page.evaluate(() => /** @type {any} */ (window).cardinal.getState().car.length);
+  expect(length).toBeCloseTo(createPath(s.points, { ...s, curve: 'natural' }).length, 0);
+
+  await page.keyboard.press('Control+z');
+  await page.keyboard.press('Control+z');
+  expect((await state(page)).curve).toBe('cardinal');
+  expect((await state(page)).points).toEqual(before.points);
+  expect((await drawn()) === natural, 'the Cardinal is drawn again').toBe(false);
+});

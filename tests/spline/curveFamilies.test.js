@@ -1,0 +1,208 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  buildSpline,
+  createPath,
+  moveSplinePoint,
+  sampleSpline,
+  secondDerivatives,
+  splineToBezier,
+  splineToSvgPath,
+  STRIDE,
+} from '../../src/spline/index.js';
+
+const POINTS = [
+  { x: 40, y: 300 },
+  { x: 160, y: 80 },
+  { x: 300, y: 260 },
+  { x: 420, y: 60 },
+  { x: 560, y: 320 },
+  { x: 700, y: 140 },
+];
+
+/** P, P′ and P″ of segment k at u, from its coefficients. */
+function at(coeffs, k, u) {
+  const c = coeffs.subarray(STRIDE * k, STRIDE * k + 8);
+  const p = (o) => ((c[o] * u + c[o + 1]) * u + c[o + 2]) * u + c[o + 3];
+  const d1 = (o) => (3 * c[o] * u + 2 * c[o + 1]) * u + c[o + 2];
+  const d2 = (o) => 6 * c[o] * u + 2 * c[o + 1];
+  return { p: [p(0), p(4)], d1: [d1(0), d1(4)], d2: [d2(0), d2(4)] };
+}
+
+/** The largest gap between the values f gives at the end of each segment and the start of the next. */
+function jointGap(spline, f) {
+  let worst = 0;
+  const joints = spline.closed ? spline.segments : spline.segments - 1;
+  for (let k = 0; k < joints; k++) {
+    const a = f(at(spline.coeffs, k, 1));
+    const b = f(at(spline.coeffs, (k + 1) % spline.segments, 0));
+    worst = Math.max(worst, Math.hypot(a[0] - b[0], a[1] - b[1]));
+  }
+  return worst;
+}
+
+describe('the uniform B-spline', () => {
+  it('puts each joint at (p_{k−1} + 4p_k + p_{k+1})/6: the 1/6, 4/6, 1/6 weights', () => {
+    const spline = buildSpline(POINTS, { curve: 'b-spline' });
+    for (let k = 1; k < POINTS.length - 1; k++) {
+      const [x, y] = at(spline.coeffs, k, 0).p;
+      expect(x).toBeCloseTo((POINTS[k - 1].x + 4 * POINTS[k].x + POINTS[k + 1].x) / 6, 10);
+      expect(y).toBeCloseTo((POINTS[k - 1].y + 4 * POINTS[k].y + POINTS[k + 1].y) / 6, 10);
+    }
+  });
+
+  it('is C² at every joint, open and closed, and does not pass through its interior points', () => {
+    for (const closed of [false, true]) {
+      const spline = buildSpline(POINTS, { curve: 'b-spline', closed });
+      expect(jointGap(spline, (v) => v.p)).toBeLessThan(1e-9);
+      expect(jointGap(spline, (v) => v.d1)).toBeLessThan(1e-9);
+      expect(jointGap(spline, (v) => v.d2)).toBeLessThan(1e-9);
+    }
+    const [x, y] = at(buildSpline(POINTS, { curve: 'b-spline' }).coeffs, 1, 0).p;
+    expect(Math.hypot(x - POINTS[1].x, y - POINTS[1].y)).toBeGreaterThan(10);
+  });
+
+  it('stays in the convex hull of each segment’s four points (its weights are ≥ 0 and sum to 1)', () => {
+    const spline = buildSpline(POINTS, { curve: 'b-spline' });
+    for (let k = 1; k < POINTS.length - 2; k++) {
+      const g = POINTS.slice(k - 1, k + 3);
+      const [minX, maxX] = [Math.min(...g.map((p) => p.x)), Math.max(...g.map((p) => p.x))];
+      const [minY, maxY] = [Math.min(...g.map((p) => p.y)), Math.max(...g.map((p) => p.y))];
+      for (let i = 0; i <= 20; i++) {
+        const [x, y] = at(spline.coeffs, k, i / 20).p;
+        expect(x).toBeGreaterThanOrEqual(minX - 1e-9);
+        expect(x).toBeLessThanOrEqual(maxX + 1e-9);
+        expect(y).toBeGreaterThanOrEqual(minY - 1e-9);
+        expect(y).toBeLessThanOrEqual(maxY + 1e-9);
+      }
+    }
+  });
+
+  it('ignores τ, and its samples, SVG path and arc length start and end where the curve does', () => {
+    const a = sampleSpline(POINTS, { curve: 'b-spline', tension: 0 });
+    expect(sampleSpline(POINTS, { curve: 'b-spline', tension: 0.9 })).toEqual(a);
+    const spline = buildSpline(POINTS, { curve: 'b-spline' });
+    const end = at(spline.coeffs, spline.segments - 1, 1).p;
+    expect(a[a.length - 2]).toBeCloseTo(end[0], 9);
+    expect(a[a.length - 1]).toBeCloseTo(end[1], 9);
+    const b = splineToBezier(POINTS, { curve: 'b-spline' });
+    expect(splineToSvgPath(POINTS, { curve: 'b-spline' }).startsWith(`M${b[0]},${b[1]}C`)).toBe(true);
+    expect(b[0]).not.toBe(POINTS[0].x);
+    const path = createPath(POINTS, { curve: 'b-spline' });
+    const first = path.pointAt(0);
+    expect(first.x).toBeCloseTo(a[0], 9);
+    expect(path.pointAt(path.length).x).toBeCloseTo(end[0], 6);
+  });
+});
+
+describe('the natural spline', () => {
+  /** The second derivatives by a dense Gaussian elimination, as a check on the tridiagonal solves. */
+  function denseSecond(points, closed) {
+    const n = points.length;
+    const out = [];
+    for (const axis of ['x', 'y']) {
+      const size = closed ? n : n - 2;
+      const rows = Array.from({ length: size }, () => new Array(size + 1).fill(0));
+      for (let r = 0; r < size; r++) {
+        const i = closed ? r : r + 1;
+        const p = (j) => points[(j + n) % n][axis];
+        rows[r][size] = 6 * (p(i - 1) - 2 * p(i) + p(i + 1));
+        rows[r][r] = 4;
+        if (closed) {
+          rows[r][(r + size - 1) % size] += 1;
+          rows[r][(r + 1) % size] += 1;
+        } else {
+          if (r > 0) rows[r][r - 1] = 1;
+          if (r < size - 1) rows[r][r + 1] = 1;
+        }
+      }
+      for (let c = 0; c < size; c++) {
+        for (let r = c + 1; r < size; r++) {
+          const f = rows[r][c] / rows[c][c];
+          for (let j = c; j <= size; j++) rows[r][j] -= f * rows[c][j];
+        }
+      }
+      const x = new Array(size).fill(0);
+      for (let r = size - 1; r >= 0; r--) {
+        let v = rows[r][size];
+        for (let j = r + 1; j < size; j++) v -= rows[r][j] * x[j];
+        x[r] = v / rows[r][r];
+      }
+      out.push(closed ? x : [0, ...x, 0]);
+    }
+    return out;
+  }
+
+  it('solves for the second derivatives as a dense solve does, open (zero at the ends) and closed (round the loop)', () => {
+    for (const closed of [false, true]) {
+      const xy = Float64Array.from(POINTS.flatMap((p) => [p.x, p.y]));
+      const fast = secondDerivatives(xy, POINTS.length, closed);
+      const [mx, my] = denseSecond(POINTS, closed);
+      for (let i = 0; i < POINTS.length; i++) {
+        expect(fast[2 * i]).toBeCloseTo(mx[i], 9);
+        expect(fast[2 * i + 1]).toBeCloseTo(my[i], 9);
+      }
+      if (!closed) expect([fast[0], fast[1], fast.at(-2), fast.at(-1)]).toEqual([0, 0, 0, 0]);
+    }
+  });
+
+  it('passes through every point, is C² at every joint, and has P″ = 0 at the ends of an open curve', () => {
+    for (const closed of [false, true]) {
+      const spline = buildSpline(POINTS, { curve: 'natural', closed });
+      for (let k = 0; k < spline.segments; k++) {
+        const [x, y] = at(spline.coeffs, k, 0).p;
+        expect([x, y]).toEqual([POINTS[k].x, POINTS[k].y]);
+      }
+      expect(jointGap(spline, (v) => v.p)).toBeLessThan(1e-9);
+      expect(jointGap(spline, (v) => v.d1)).toBeLessThan(1e-9);
+      expect(jointGap(spline, (v) => v.d2)).toBeLessThan(1e-9);
+      if (!closed) {
+        expect(at(spline.coeffs, 0, 0).d2.map(Math.abs)).toEqual([0, 0]);
+        for (const v of at(spline.coeffs, spline.segments - 1, 1).d2) expect(Math.abs(v)).toBeLessThan(1e-9);
+      }
+    }
+  });
+
+  it('is global: moving one point changes every segment, and the local update equals a full rebuild', () => {
+    const spline = buildSpline(POINTS, { curve: 'natural' });
+    const before = Float64Array.from(spline.coeffs);
+    const changed = moveSplinePoint(spline, 2, 330, 200);
+    expect(changed).toEqual([0, 1, 2, 3, 4]);
+    for (let k = 0; k < spline.segments; k++) {
+      const moved = spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8).some((v, i) => v !== before[STRIDE * k + i]);
+      expect(moved, `segment ${k}`).toBe(true);
+    }
+    const moved = POINTS.map((p, i) => (i === 2 ? { x: 330, y: 200 } : p));
+    expect(Array.from(spline.coeffs)).toEqual(Array.from(buildSpline(moved, { curve: 'natural' }).coeffs));
+    // The Cardinal is local: the same move reaches four segments.
+    expect(moveSplinePoint(buildSpline(POINTS, {}), 2, 330, 200)).toEqual([0, 1, 2, 3]);
+  });
+
+  it('is a straight line through two points', () => {
+    const spline = buildSpline(POINTS.slice(0, 2), { curve: 'natural' });
+    const mid = at(spline.coeffs, 0, 0.5).p;
+    expect(mid[0]).toBeCloseTo(100, 12);
+    expect(mid[1]).toBeCloseTo(190, 12);
+  });
+});
+
+describe('every family', () => {
+  it('gives finite samples, Bézier form and length for any points, coincident ones included (property)', () => {
+    const point = fc.record({ x: fc.integer({ min: -500, max: 500 }), y: fc.integer({ min: -500, max: 500 }) });
+    fc.assert(
+      fc.property(
+        fc.array(point, { minLength: 1, maxLength: 9 }).chain((pts) => fc.constant([...pts, ...pts.slice(0, 2)])),
+        fc.constantFrom('cardinal', 'b-spline', 'natural'),
+        fc.boolean(),
+        fc.constantFrom('duplicate', 'reflect'),
+        (points, curve, closed, ends) => {
+          const options = { curve, closed, ends, grain: 5 };
+          expect(sampleSpline(points, options).every(Number.isFinite)).toBe(true);
+          expect(splineToBezier(points, options).every(Number.isFinite)).toBe(true);
+          expect(Number.isFinite(createPath(points, options).length)).toBe(true);
+        },
+      ),
+      { numRuns: 150, seed: 15 },
+    );
+  });
+});
