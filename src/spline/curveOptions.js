@@ -20,6 +20,8 @@
  *   choices of a number, such as α's three named parametrizations)
  * @property {Readonly<Record<string, string>>} [valueNotes] English names of values, for messages
  * @property {boolean} [perKnot] a point may carry its own value, which replaces this one there
+ * @property {readonly string[]} [families] the curve families it enters (all when absent): under
+ *   another, the panel shows it disabled and says so
  * @property {string} label i18n key of the control's label
  * @property {string} [hint] i18n key of a hint under the control
  * @property {string} [help] i18n key of a "?" explanation
@@ -53,6 +55,7 @@ export const CURVE_OPTIONS = Object.freeze([
     core: { min: -Infinity, max: Infinity },
     limit: { min: 0, max: 1 },
     perKnot: true,
+    families: ['cardinal'],
     label: 'tension.label',
     hint: 'tension.hint',
     share: 't',
@@ -85,6 +88,7 @@ export const CURVE_OPTIONS = Object.freeze([
     type: 'enum',
     default: 'duplicate',
     values: ['duplicate', 'reflect'],
+    families: ['cardinal', 'b-spline'],
     label: 'ends.label',
     help: 'explain.ends',
     share: 'e',
@@ -100,6 +104,7 @@ export const CURVE_OPTIONS = Object.freeze([
     coreNote: '0 uniform, 0.5 centripetal, 1 chordal',
     values: [0, 0.5, 1],
     valueNotes: { 0: 'uniform', 0.5: 'centripetal', 1: 'chordal' },
+    families: ['cardinal'],
     label: 'alpha.label',
     help: 'explain.alpha',
     share: 'a',

@@ -23,6 +23,7 @@ import { VIEW_OPTIONS } from '../state/viewOptions.js';
  * @property {readonly (string | number)[]} [values] a select's values; their names are `<key>.<value>`
  * @property {number} [minPoints] below this many points the control does not act, and says why
  * @property {string} [disabledHint] i18n key of that reason
+ * @property {readonly string[]} [families] the curve families it enters (all when absent)
  */
 
 /** @type {readonly ControlRow[]} */
@@ -44,6 +45,7 @@ export const CONTROLS = Object.freeze([
       values: r.values,
       minPoints: r.control.minPoints,
       disabledHint: r.control.disabledHint,
+      families: r.families,
     }),
   ),
   // Right after the option it overrides: the selected point's own value.
@@ -60,6 +62,7 @@ export const CONTROLS = Object.freeze([
       max: r.limit?.max,
       step: r.control.step,
       digits: r.control.digits,
+      families: r.families,
     }),
   ),
   // The selected point's x and y, just before its own values.

@@ -121,7 +121,37 @@ function slider(t, row, on, updaters) {
     readout.textContent = value.toFixed(row.digits);
   });
   const { head, text } = labelled(t, row, h('label', { for: id }, [t(row.label), ' ', readout]));
-  return h('div', { class: 'field' }, [head, text, input, row.hint ? h('div', { class: 'hint', text: t(row.hint) }) : null]);
+  const hint = row.hint ? h('div', { class: 'hint', text: t(row.hint) }) : null;
+  return h('div', { class: 'field' }, [head, text, input, hint, familyGate(t, row, [input], updaters)]);
+}
+
+/**
+ * A setting that the current curve family does not use (τ under the B-spline, α under the
+ * natural spline): its controls disabled, and a line that says so. Written only when it changes.
+ * @param {T} t @param {Row} row @param {HTMLInputElement[] | HTMLSelectElement[] | HTMLElement[]} controls
+ * @param {Updater[]} updaters
+ * @returns {HTMLElement | null} the line, or null for a setting every family uses
+ */
+function familyGate(t, row, controls, updaters) {
+  const families = row.families;
+  if (!families) return null;
+  const note = h('div', { class: 'hint', id: `ctl-${row.key}-${row.scope}-family`, hidden: true });
+  let shown = '';
+  updaters.push((state) => {
+    const { curve } = state.doc;
+    const off = !families.includes(curve);
+    const key = off ? curve : '';
+    if (key === shown) return;
+    shown = key;
+    note.hidden = !off;
+    note.textContent = off ? t('family.ignores', { family: t(`curve.${curve}`) }) : '';
+    for (const c of controls) {
+      /** @type {HTMLInputElement} */ (c).disabled = off;
+      if (off) c.setAttribute('aria-describedby', note.id);
+      else c.removeAttribute('aria-describedby');
+    }
+  });
+  return note;
 }
 
 /** @param {T} t @param {Row} row @param {PanelHandlers} on @param {Updater[]} updaters */
@@ -141,7 +171,7 @@ function choice(t, row, on, updaters) {
     if (select.value !== value) select.value = value;
   });
   const { head, text } = labelled(t, row, h('label', { for: id, text: t(row.label) }));
-  return h('div', { class: 'field' }, [head, text, select]);
+  return h('div', { class: 'field' }, [head, text, select, familyGate(t, row, [select], updaters)]);
 }
 
 /** @param {T} t @param {Row} row @param {PanelHandlers} on @param {Updater[]} updaters */
@@ -198,6 +228,7 @@ function knotField(t, row, on, updaters) {
     h('div', { class: 'row' }, [input, exact]),
     reset,
     h('div', { class: 'hint', text: t(/** @type {string} */ (row.hint)) }),
+    familyGate(t, row, [input, exact], updaters),
   ]);
   updaters.push((state) => {
     index = state.selected;

@@ -18,6 +18,11 @@ test('switching the family redraws the curve, explains it in the matrix panel, a
   await expect(page.locator('[data-matrix="formula"]')).toContainText('M');
   await expect(page.locator('[data-matrix="s"]')).toContainText('no tension enters it');
   await expect(page.locator('[data-matrix="mc"] td').first()).toHaveText('−0.167');
+  // What the B-spline does not use is disabled, and says so; its ends it uses.
+  await expect(page.locator('#ctl-tension')).toBeDisabled();
+  await expect(page.locator('#ctl-alpha')).toBeDisabled();
+  await expect(page.locator('#ctl-ends')).toBeEnabled();
+  await expect(page.locator('#ctl-tension-doc-family')).toHaveText('The uniform B-spline does not use this setting.');
   // The exported SVG is the B-spline, which starts near p₀, not on it.
   const s = await state(page);
   const svg = await page.evaluate(() => /** @type {any} */ (window).cardinal.exportAs('svg'));
@@ -32,6 +37,7 @@ test('switching the family redraws the curve, explains it in the matrix panel, a
   expect(natural === bSpline, 'the natural spline is drawn').toBe(false);
   await expect(page.locator('[data-matrix="s"]')).toContainText('every point moves every segment');
   await expect(page.locator('[data-matrix="mc"]')).toBeHidden();
+  await expect(page.locator('#ctl-ends')).toBeDisabled();
   // The car drives the natural spline: its length is the natural spline's.
   const length = await page.evaluate(() => /** @type {any} */ (window).cardinal.getState().car.length);
   expect(length).toBeCloseTo(createPath(s.points, { ...s, curve: 'natural' }).length, 0);
@@ -39,6 +45,9 @@ test('switching the family redraws the curve, explains it in the matrix panel, a
   await page.keyboard.press('Control+z');
   await page.keyboard.press('Control+z');
   expect((await state(page)).curve).toBe('cardinal');
+  await nextFrame(page);
+  await expect(page.locator('#ctl-tension')).toBeEnabled();
+  await expect(page.locator('#ctl-tension-doc-family')).toBeHidden();
   expect((await state(page)).points).toEqual(before.points);
   expect((await drawn()) === natural, 'the Cardinal is drawn again').toBe(false);
 });
