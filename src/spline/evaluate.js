@@ -116,16 +116,44 @@ export function secondDerivativeOnSegment(coeffs, k, u) {
 
 /**
  * Signed curvature κ = (x′y″ − y′x″) / |P′|³, in 1/units; positive turns towards +y
- * (clockwise on a y-down screen). 0 where the tangent vanishes, never NaN.
+ * (clockwise on a y-down screen). Finite everywhere: where the tangent vanishes (tangentVanishes:
+ * a τ = 1 joint, coincident points) the ratio has no value, and what it gives is κ a step of
+ * 10⁻³ in u away, on the side the curve arrives from (0 on a segment with no length at all).
+ * Before, rounding left |P′| at 10⁻¹⁴ there and κ came out near −6·10²⁸.
  * @param {Float64Array} coeffs @param {number} k @param {number} u ∈ [0, 1]
  */
 export function curvatureOnSegment(coeffs, k, u) {
   const o = STRIDE * k;
-  const x1 = dxAt(coeffs, o, u);
-  const y1 = dyAt(coeffs, o, u);
-  const speed = Math.hypot(x1, y1);
-  if (!(speed > 0)) return 0;
-  return (x1 * ddyAt(coeffs, o, u) - y1 * ddxAt(coeffs, o, u)) / (speed * speed * speed);
+  const floor = vanishingSpeed(coeffs, o);
+  const side = u > 0 ? -1 : 1;
+  // u itself first; then 10⁻³ away and nearer, never closer than rounding lets P′ be read
+  // (a step of 10⁻⁶ leaves P′ at 10⁻¹⁰ relative error there, and κ divides by |P′|³).
+  for (let h = 0; h > 1e-12 || h === 0; h = h === 0 ? 1e-3 : h / 2) {
+    const at = Math.min(1, Math.max(0, u + side * h));
+    const x1 = dxAt(coeffs, o, at);
+    const y1 = dyAt(coeffs, o, at);
+    const speed = Math.hypot(x1, y1);
+    if (speed > floor) return (x1 * ddyAt(coeffs, o, at) - y1 * ddxAt(coeffs, o, at)) / (speed * speed * speed);
+  }
+  return 0;
+}
+
+/**
+ * Whether the tangent vanishes at u: |P′| within rounding of zero (10⁻⁹ of the segment's own
+ * scale). There the curve may turn a corner while staying C¹ (it is not G¹), and the car's
+ * heading jumps: a place to mark, not a curvature to show.
+ * @param {Float64Array} coeffs @param {number} k @param {number} u ∈ [0, 1]
+ */
+export function tangentVanishes(coeffs, k, u) {
+  const o = STRIDE * k;
+  return !(Math.hypot(dxAt(coeffs, o, u), dyAt(coeffs, o, u)) > vanishingSpeed(coeffs, o));
+}
+
+/** Speeds below this are rounding, not motion: 10⁻⁹ of the segment's a, b, c. @param {Float64Array} coeffs @param {number} o */
+function vanishingSpeed(coeffs, o) {
+  let scale = 0;
+  for (const i of [0, 1, 2, 4, 5, 6]) scale += Math.abs(coeffs[o + i]);
+  return 1e-9 * scale;
 }
 
 /**

@@ -17,6 +17,7 @@ export {
   tangentOnSegment,
   secondDerivativeOnSegment,
   curvatureOnSegment,
+  tangentVanishes,
   xAt,
   yAt,
   dxAt,

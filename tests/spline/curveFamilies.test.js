@@ -3,12 +3,14 @@ import { describe, expect, it } from 'vitest';
 import {
   buildSpline,
   createPath,
+  curvatureOnSegment,
   moveSplinePoint,
   sampleSpline,
   secondDerivatives,
   splineToBezier,
   splineToSvgPath,
   STRIDE,
+  tangentVanishes,
 } from '../../src/spline/index.js';
 
 const POINTS = [
@@ -203,6 +205,58 @@ describe('every family', () => {
         },
       ),
       { numRuns: 150, seed: 15 },
+    );
+  });
+});
+
+describe('curvature where the tangent vanishes', () => {
+  it('is finite at τ = 1 joints, where the tangent vanishes and the curve turns a corner', () => {
+    const spline = buildSpline(POINTS, { tension: 1 });
+    for (let k = 1; k < spline.segments; k++) {
+      expect(tangentVanishes(spline.coeffs, k, 0)).toBe(true);
+      // Each segment is its straight chord: no curvature anywhere, the joint included (a radius
+      // of a million px and more is rounding).
+      expect(Math.abs(curvatureOnSegment(spline.coeffs, k, 0))).toBeLessThan(1e-6);
+      expect(Math.abs(curvatureOnSegment(spline.coeffs, k - 1, 1))).toBeLessThan(1e-6);
+    }
+    expect(tangentVanishes(spline.coeffs, 1, 0.5)).toBe(false);
+    expect(tangentVanishes(buildSpline(POINTS, { tension: 0.5 }).coeffs, 1, 0)).toBe(false);
+  });
+
+  it('agrees with finite differences of the heading along the curve, for every family', () => {
+    for (const curve of ['cardinal', 'b-spline', 'natural']) {
+      const spline = buildSpline(POINTS, { curve });
+      for (const [k, u] of [
+        [1, 0.3],
+        [2, 0.7],
+        [3, 0.5],
+      ]) {
+        // κ = dθ/ds: the turn between two nearby tangents over the distance between them.
+        const h = 1e-5;
+        const [a, b] = [at(spline.coeffs, k, u - h), at(spline.coeffs, k, u + h)];
+        const turn = Math.atan2(b.d1[1], b.d1[0]) - Math.atan2(a.d1[1], a.d1[0]);
+        const ds = Math.hypot(b.p[0] - a.p[0], b.p[1] - a.p[1]);
+        expect(curvatureOnSegment(spline.coeffs, k, u)).toBeCloseTo(turn / ds, 6);
+      }
+    }
+  });
+
+  it('is never NaN or infinite, for any family and any points, coincident ones included (property)', () => {
+    const point = fc.record({ x: fc.integer({ min: -50, max: 50 }), y: fc.integer({ min: -50, max: 50 }) });
+    fc.assert(
+      fc.property(
+        fc.array(point, { minLength: 2, maxLength: 7 }).chain((pts) => fc.constant([pts[0], ...pts, pts.at(-1)])),
+        fc.constantFrom('cardinal', 'b-spline', 'natural'),
+        fc.constantFrom(0, 0.5, 1),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (points, curve, tension, u) => {
+          const spline = buildSpline(points, { curve, tension });
+          for (let k = 0; k < spline.segments; k++) {
+            for (const v of [0, u, 1]) expect(Number.isFinite(curvatureOnSegment(spline.coeffs, k, v))).toBe(true);
+          }
+        },
+      ),
+      { numRuns: 200, seed: 3 },
     );
   });
 });
