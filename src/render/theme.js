@@ -45,6 +45,8 @@ export const THEME = Object.freeze({
    * screen, the car's place now; axes with ticks and a title. `margin` leaves room for the tick
    * labels (left, bottom) and the title (top), CSS px.
    */
+  /** The four blending functions, p_{k−1} … p_{k+2} (Okabe–Ito: told apart with any colour vision). */
+  basis: Object.freeze(['#0072b2', '#d55e00', '#009e73', '#cc79a7']),
   plot: Object.freeze({
     background: '#fff',
     axis: '#9ca3af',

@@ -16,6 +16,7 @@ import { DEFAULT_VIEW } from './document.js';
  * @property {number} selected index of the selected point the panel shows, −1 for none
  * @property {ReadonlyArray<number>} selection every selected point, ascending (with `selected`)
  * @property {number} hoverSegment segment under the pointer, −1 for none
+ * @property {number} hoverU where on that segment, u ∈ [0, 1]; NaN for none
  * @property {ReadonlyArray<import('../view/snap.js').Guide>} guides the alignment guides of a snap
  *   under way (a drag), world units; empty otherwise
  * @property {import('../view/camera.js').Bounds | null} box a selection box being drawn, world units
@@ -43,7 +44,16 @@ const NOTHING_DRAWN = Object.freeze({ guides: NO_GUIDES, box: null, stroke: null
  */
 export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now = () => performance.now() }) {
   /** @type {State} */
-  let state = Object.freeze({ doc, view, selected: -1, selection: NO_SELECTION, hoverSegment: -1, ...NOTHING_DRAWN, car });
+  let state = Object.freeze({
+    doc,
+    view,
+    selected: -1,
+    selection: NO_SELECTION,
+    hoverSegment: -1,
+    hoverU: NaN,
+    ...NOTHING_DRAWN,
+    car,
+  });
   /** @type {ReturnType<typeof createHistory<Doc>>} */
   const history = createHistory(now);
   /** @type {Set<(state: State, change: Change) => void>} */

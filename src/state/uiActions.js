@@ -14,9 +14,10 @@ export function createUiActions({ getState, set }) {
       if (i !== getState().selected || getState().selection.length > 1) set({ selected: i }, { kind: 'ui' });
     },
 
-    /** @param {number} segment −1 for none */
-    hover(segment) {
-      if (segment !== getState().hoverSegment) set({ hoverSegment: segment }, { kind: 'ui' });
+    /** @param {number} segment −1 for none @param {number} [u] where on it, ∈ [0, 1] (NaN: not known) */
+    hover(segment, u = NaN) {
+      const { hoverSegment, hoverU } = getState();
+      if (segment !== hoverSegment || !Object.is(u, hoverU)) set({ hoverSegment: segment, hoverU: u }, { kind: 'ui' });
     },
 
     /** Shows a selection box being drawn, or none. @param {import('../view/camera.js').Bounds | null} box */

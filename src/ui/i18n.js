@@ -162,6 +162,11 @@ export const MESSAGES = Object.freeze({
     'matrix.geometry': 'Geometry G = [p_{k−1}, p_k, p_{k+1}, p_{k+2}]',
     'matrix.phantom': 'phantom',
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
+    'matrix.basis': 'The four blending functions of u: the weight of each point in P(u)',
+    'matrix.basisHint':
+      'The blending functions: P(u) = b₀(u)·pₖ₋₁ + b₁(u)·pₖ + b₂(u)·pₖ₊₁ + b₃(u)·pₖ₊₂. Where a Cardinal one dips below 0, the curve can swing past its points; the B-spline’s never do.',
+    'matrix.basisTitle': 'blending functions',
+    'matrix.basisPick': 'Hover the curve to read the four weights at that u.',
     'matrix.coefficients.b-spline': '[a b c d]ᵀ = M_B · G',
     'matrix.coefficients.natural': 'a = (M_{k+1} − M_k)/6, b = M_k/2, c = p_{k+1} − p_k − (2M_k + M_{k+1})/6, d = p_k',
     'matrix.bSpline':
@@ -172,6 +177,10 @@ export const MESSAGES = Object.freeze({
     'matrix.horner': 'Evaluated by Horner: P(u) = ((a·u + b)·u + c)·u + d',
     'matrix.source':
       'computed by cardinalCoefficients() in src/spline/cardinalCoefficients.js (the Cardinal family of computeCoefficients()), sampled by writeSamples() in src/spline/sampleSpline.js',
+    'matrix.source.b-spline':
+      'computed by bSplineCoefficients() in src/spline/bSplineCoefficients.js (the B-spline family of computeCoefficients()), sampled by writeSamples() in src/spline/sampleSpline.js',
+    'matrix.source.natural':
+      'computed by naturalCoefficients() in src/spline/naturalCoefficients.js (one solve for every segment), sampled by writeSamples() in src/spline/sampleSpline.js',
     'matrix.nonuniform': 'α ≠ 0: the tangents come from the knot spacing (Hermite form), not from M_C.',
     'section.car': 'Car',
     'car.play': 'Play',
@@ -549,6 +558,11 @@ export const MESSAGES = Object.freeze({
     'matrix.geometry': '几何向量 G = [p_{k−1}, p_k, p_{k+1}, p_{k+2}]',
     'matrix.phantom': '隐含点',
     'matrix.coefficients': '[a b c d]ᵀ = M_C · G',
+    'matrix.basis': 'u 的四个混合函数：P(u) 中每个点的权重',
+    'matrix.basisHint':
+      '混合函数：P(u) = b₀(u)·pₖ₋₁ + b₁(u)·pₖ + b₂(u)·pₖ₊₁ + b₃(u)·pₖ₊₂。Cardinal 的混合函数低于 0 的地方，曲线会越过控制点；B 样条的混合函数从不低于 0。',
+    'matrix.basisTitle': '混合函数',
+    'matrix.basisPick': '将鼠标悬停在曲线上，可读出该 u 处的四个权重。',
     'matrix.coefficients.b-spline': '[a b c d]ᵀ = M_B · G',
     'matrix.coefficients.natural': 'a = (M_{k+1} − M_k)/6，b = M_k/2，c = p_{k+1} − p_k − (2M_k + M_{k+1})/6，d = p_k',
     'matrix.bSpline':
@@ -559,6 +573,10 @@ export const MESSAGES = Object.freeze({
     'matrix.horner': '按 Horner 法求值：P(u) = ((a·u + b)·u + c)·u + d',
     'matrix.source':
       '由 src/spline/cardinalCoefficients.js 中的 cardinalCoefficients()（computeCoefficients() 的 Cardinal 曲线族）计算，由 src/spline/sampleSpline.js 中的 writeSamples() 采样',
+    'matrix.source.b-spline':
+      '由 src/spline/bSplineCoefficients.js 中的 bSplineCoefficients()（computeCoefficients() 的 B 样条曲线族）计算，由 src/spline/sampleSpline.js 中的 writeSamples() 采样',
+    'matrix.source.natural':
+      '由 src/spline/naturalCoefficients.js 中的 naturalCoefficients()（一次求解所有段）计算，由 src/spline/sampleSpline.js 中的 writeSamples() 采样',
     'matrix.nonuniform': 'α ≠ 0：切向量由节点间距决定（Hermite 形式），不再是 M_C。',
     'section.car': '小车',
     'car.play': '播放',

@@ -1,5 +1,6 @@
 import { B_SPLINE_MATRIX, cardinalMatrix, segmentGeometry, STRIDE } from '../spline/index.js';
 import { subscript } from '../render/drawGuides.js';
+import { blendingWeights, drawBasis } from '../render/drawBasis.js';
 import { h } from './dom.js';
 
 /** The lab's formula, in the same TeX-like notation as the translated strings: richText sets it. */
@@ -21,11 +22,13 @@ export function createMatrixPanel(t) {
   const sLine = h('p', { class: 'mono', 'data-matrix': 's' });
   const matrix = h('table', { class: 'matrix', 'data-matrix': 'mc' });
   const segment = h('div', { 'data-matrix': 'segment' });
+  const basis = createBasisPlot(t);
   const element = h('section', { class: 'matrix-panel' }, [
     h('h2', { text: t('section.matrix') }),
     formula,
     sLine,
     matrix,
+    basis.element,
     segment,
   ]);
   let lastKey = '';
@@ -43,9 +46,12 @@ export function createMatrixPanel(t) {
       const [t0, t1] = k >= 0 ? segmentTensions(state.doc, spline, k) : [tension, tension];
       const coeffKey = k >= 0 ? Array.from(spline.coeffs.subarray(STRIDE * k, STRIDE * k + 8)).join(',') : '';
       const { curve } = state.doc;
-      const key = `${curve}|${t0}|${t1}|${state.doc.alpha}|${k}|${coeffKey}`;
+      // Where the pointer is on the segment shown: the blending functions mark it.
+      const u = k >= 0 && state.hoverSegment === k ? state.hoverU : NaN;
+      const key = `${curve}|${t0}|${t1}|${state.doc.alpha}|${k}|${coeffKey}|${u}`;
       if (key === lastKey) return;
       lastKey = key;
+      basis.show(curve === 'natural' ? null : curve === 'b-spline' ? B_SPLINE_MATRIX : cardinalMatrix(t0, t1), u);
       if (curve !== 'cardinal') return showFamily(t, curve, { formula, sLine, matrix, segment }, state, spline, k);
       formula.replaceChildren(...richText(FORMULA));
       matrix.hidden = false;
@@ -56,6 +62,43 @@ export function createMatrixPanel(t) {
       matrix.replaceChildren(...matrixRows(cardinalMatrix(t0, t1)));
       if (k < 0) segment.replaceChildren(h('p', { class: 'hint', text: t('matrix.pick') }));
       else segment.replaceChildren(...segmentDetails(t, state, spline, k));
+    },
+  };
+}
+
+/** The plot's size, CSS px. */
+const BASIS = Object.freeze({ width: 300, height: 130 });
+
+/**
+ * The blending functions of the matrix shown, plotted over u, and at the hovered u the four
+ * weights in numbers: what each of p_{k−1} … p_{k+2} contributes to P(u).
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ */
+function createBasisPlot(t) {
+  const canvas = /** @type {HTMLCanvasElement} */ (
+    h('canvas', { class: 'basis-plot', 'data-matrix': 'basis', role: 'img', 'aria-label': t('matrix.basis') })
+  );
+  const weights = h('p', { class: 'mono', 'data-matrix': 'weights' });
+  const element = h('div', {}, [h('p', { class: 'hint', text: t('matrix.basisHint') }), canvas, weights]);
+  const names = ['pₖ₋₁', 'pₖ', 'pₖ₊₁', 'pₖ₊₂'];
+  return {
+    element,
+    /** @param {ArrayLike<number> | null} m null: no matrix (the natural spline) @param {number} u NaN: none */
+    show(m, u) {
+      element.hidden = m === null;
+      if (!m) return;
+      const dpr = window.devicePixelRatio || 1;
+      canvas.width = BASIS.width * dpr;
+      canvas.height = BASIS.height * dpr;
+      const ctx = canvas.getContext('2d');
+      if (ctx) {
+        ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+        const text = { title: t('matrix.basisTitle'), x: '', y: 'bⱼ(u)', names };
+        drawBasis(ctx, m, u, BASIS, text);
+      }
+      const w = blendingWeights(m, u);
+      const line = u >= 0 ? `u = ${fmt(u)}: ${names.map((n, j) => `${n} ${fmt(w[j])}`).join(', ')}` : t('matrix.basisPick');
+      weights.textContent = line;
     },
   };
 }
@@ -141,7 +184,7 @@ function segmentDetails(t, state, spline, k) {
     h('p', { class: 'mono' }, richText(t('matrix.horner'))),
     h('p', { class: 'mono', 'data-matrix': 'horner-x', text: `x(u) = ${hornerText(c[0], c[1], c[2], c[3])}` }),
     h('p', { class: 'mono', 'data-matrix': 'horner-y', text: `y(u) = ${hornerText(c[4], c[5], c[6], c[7])}` }),
-    h('p', { class: 'hint', text: t('matrix.source') }),
+    h('p', { class: 'hint', text: t(curve === 'cardinal' ? 'matrix.source' : `matrix.source.${curve}`) }),
   ];
   return children.filter((e) => e !== null);
 }

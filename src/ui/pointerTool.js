@@ -144,7 +144,8 @@ function attachHover(canvas, { store, derived, camera, toCanvas, idle }) {
   canvas.addEventListener('pointermove', (e) => {
     if (e.pointerType === 'touch' || !idle()) return;
     const aim = target(store, derived, camera.toWorld(toCanvas(e)), worldRadius(e.pointerType, camera));
-    store.actions.hover(aim.kind === 'insert' ? aim.near.segment : -1);
+    if (aim.kind === 'insert') store.actions.hover(aim.near.segment, aim.near.u);
+    else store.actions.hover(-1);
   });
   canvas.addEventListener('pointerleave', () => store.actions.hover(-1));
 }

@@ -1,7 +1,7 @@
 // The curve families in the page: the select switches the curve (one undo step), the canvas and
 // the matrix panel follow, and the car and the exports use the family's curve.
 import { buildSpline, createPath } from '../../src/spline/index.js';
-import { curvePixels, expect, nextFrame, openApp, state, test } from './fixtures.js';
+import { curvePixels, expect, nextFrame, openApp, pointOnCurve, state, test, toPage } from './fixtures.js';
 
 test('switching the family redraws the curve, explains it in the matrix panel, and is one undo step', async ({ page }) => {
   await openApp(page);
@@ -50,4 +50,19 @@ test('switching the family redraws the curve, explains it in the matrix panel, a
   await expect(page.locator('#ctl-tension-doc-family')).toBeHidden();
   expect((await state(page)).points).toEqual(before.points);
   expect((await drawn()) === natural, 'the Cardinal is drawn again').toBe(false);
+});
+
+test('the matrix panel plots the blending functions and reads their weights at the u under the pointer', async ({ page }) => {
+  await openApp(page);
+  await expect(page.locator('[data-matrix="weights"]')).toHaveText('Hover the curve to read the four weights at that u.');
+  const on = await toPage(page, await pointOnCurve(page, 1, 0.5));
+  await page.mouse.move(on.x, on.y);
+  await nextFrame(page);
+  // τ = 0.5 at u = 0.5: −s/8, (4 − s)/8 … with s = 0.25 gives −0.031, 0.531, 0.531, −0.031.
+  await expect(page.locator('[data-matrix="weights"]')).toHaveText(
+    /^u = 0\.5\d*: pₖ₋₁ −0\.03\d*, pₖ 0\.53\d*, pₖ₊₁ 0\.53\d*, pₖ₊₂ −0\.03\d*$/,
+  );
+  await page.selectOption('#ctl-curve', 'natural');
+  await nextFrame(page);
+  await expect(page.locator('[data-matrix="basis"]')).toBeHidden();
 });
