@@ -13,7 +13,7 @@ import { dxAt, dyAt, xAt, yAt } from './evaluate.js';
  * @property {number} tolerance px, what was asked
  */
 
-/** @typedef {{ tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed: boolean }} CurveOptions */
+/** @typedef {{ curve?: 'cardinal' | 'b-spline', tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed: boolean }} CurveOptions */
 
 /**
  * Few knots, taken from the input's own points, whose Cardinal spline (with the curve's τ, ends
@@ -27,12 +27,14 @@ import { dxAt, dyAt, xAt, yAt } from './evaluate.js';
  * least the distance to the whole input, and its samples are close enough that what lies
  * between them is counted: `maxDeviation` is an upper bound.
  * @param {ArrayLike<number>} xy the input polyline [x0, y0, x1, y1, …], px; ≥ 1 point
- * @param {{ tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed?: boolean, tolerance?: number, anchors?: number[] }} [options]
+ * @param {{ curve?: 'cardinal' | 'b-spline', tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed?: boolean, tolerance?: number, anchors?: number[] }} [options]
+ *   curve: the family (a local one; the Cardinal by default);
  *   the curve's options, the tolerance in px (> 0, 1 by default), and anchors: input indices
  *   that are natural knots (where an SVG path's commands meet), tried first: a path the app
  *   exported comes back as its own knots
  * @returns {Fit}
- * @throws {RangeError} for a tolerance that is not a positive number, or a point that is not finite
+ * @throws {RangeError} for a tolerance that is not a positive number, a point that is not finite, or a
+ *   family that is not local
  */
 export function fitKnots(xy, options = {}) {
   const steps = fitKnotsSteps(xy, options);
@@ -57,7 +59,14 @@ export function* fitKnotsSteps(xy, options = {}) {
   }
   const input = distinct(xy, options.closed === true);
   const n = input.length >> 1;
-  const curve = { tension: options.tension, ends: options.ends, alpha: options.alpha, closed: options.closed === true && n >= 3 };
+  if (options.curve !== undefined && !LOCAL_FAMILIES.includes(options.curve)) {
+    throw new RangeError(`fitKnots fits the local families (${LOCAL_FAMILIES.join(', ')}), not ${String(options.curve)}`);
+  }
+  const curve = {
+    curve: options.curve ?? 'cardinal',
+    ...{ tension: options.tension, ends: options.ends, alpha: options.alpha },
+    closed: options.closed === true && n >= 3,
+  };
   const point = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
   if (n <= 2) return { points: Array.from({ length: n }, (_, i) => point(i)), maxDeviation: 0, tolerance };
   const fit = createFit(input, curve, tolerance / 4);
@@ -313,6 +322,13 @@ function farthest(from, first, last, line, worst, cap) {
   }
   return worst;
 }
+
+/**
+ * The families a fit can measure a segment at a time: a segment of them depends on four knots
+ * only, so a window of knots round it gives it exactly. A natural spline's segments depend on
+ * every knot, and a window would measure another curve.
+ */
+const LOCAL_FAMILIES = Object.freeze(['cardinal', 'b-spline']);
 
 /** The work between two steps of fitKnotsSteps: segments measured, knots weighed. */
 const STEP_SEGMENTS = 256;

@@ -17,6 +17,9 @@ import { finishSamples, writeSamples } from './sampleSpline.js';
  * @returns {number[]} distinct segment indices, ascending, at most before + after + 1
  */
 export function affectedSegments(index, segments, closed, before = 2, after = 1) {
+  // A reach without bound (a global family): every segment, without the search below, which is
+  // quadratic in the count (0.3 s a drag frame at 20 000 points).
+  if (before === Infinity || after === Infinity) return Array.from({ length: Math.max(0, segments) }, (_, k) => k);
   /** @type {number[]} */
   const out = [];
   // Clamped, so that a family whose reach is every segment (Infinity) visits each once.

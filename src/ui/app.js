@@ -193,8 +193,8 @@ function panelHandlers({ actions, guarded, work, grain, files, doc, sketch, swit
     sketchTolerance: sketch.sketchTolerance,
     setSketchTolerance: (/** @type {number} */ v) => guarded(() => sketch.setSketchTolerance(v)),
     curve: () => {
-      const { tension, ends, alpha } = doc();
-      return { tension, ends, alpha };
+      const { curve, tension, ends, alpha } = doc();
+      return { curve, tension, ends, alpha };
     },
     switchLanguage,
   };

@@ -107,14 +107,19 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
     /**
      * Makes a fit the work: one undoable replacement, the previous work kept in Recent, the
      * view fitted to it; the page says how many knots and how far they stray.
-     * @param {{ points: { x: number, y: number }[], closed: boolean, knots: number, maxDeviation: number }} fit
+     * @param {{ points: { x: number, y: number }[], closed: boolean, curve: 'cardinal' | 'b-spline', knots: number, maxDeviation: number }} fit
+     *   curve: the family it was fitted in, which the work takes (a natural spline's becomes a Cardinal, and the page says so)
      * @param {'path' | 'sketch'} how @param {{ name?: string, tolerance: number }} about
      * @throws {import('../state/userError.js').UserError} too many knots for the editor, changing nothing
      */
     applyFit(fit, how, { name = '', tolerance }) {
-      const next = validateDoc({ ...store.getState().doc, points: fit.points, closed: fit.closed });
+      const { doc } = store.getState();
+      const next = validateDoc({ ...doc, points: fit.points, closed: fit.closed, curve: fit.curve });
       const deviation = fit.maxDeviation.toFixed(2);
-      work.replace(next, how, { name: name || t('import.pathData'), knots: fit.knots, deviation, tolerance: String(tolerance) });
+      // A natural spline is global: the fit is a Cardinal one, and the work becomes one.
+      const family = fit.curve === doc.curve ? '' : t('import.asFamily', { family: t(`curve.${fit.curve}`) });
+      const vars = { name: name || t('import.pathData'), knots: fit.knots, deviation, tolerance: String(tolerance), family };
+      work.replace(next, how, vars);
     },
     /**
      * Reads a file with import `key` (the first import when not given) and opens its work;

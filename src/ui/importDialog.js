@@ -11,7 +11,7 @@ import { errorText } from './errorText.js';
  *   fits in steps (importPathSteps), changing nothing
  * @property {(file: Blob) => Promise<import('../export/importSvg.js').SvgShape[]>} readSvg
  * @property {(fit: PathFit, how: 'path', about: { name?: string, tolerance: number }) => void} applyFit
- * @property {() => { tension: number, ends: 'duplicate' | 'reflect', alpha: number }} curve the
+ * @property {() => { curve: string, tension: number, ends: 'duplicate' | 'reflect', alpha: number }} curve the
  *   curve's settings the fit uses (for the preview)
  */
 
@@ -46,7 +46,7 @@ export function createImportDialog(t, on) {
     fitted = made ? asked() : '';
     apply.disabled = made === null;
     result.textContent = message;
-    preview(canvas, made && { ...on.curve(), d: text.value, points: made.points, closed: made.closed });
+    preview(canvas, made && { ...on.curve(), curve: made.curve, d: text.value, points: made.points, closed: made.closed });
   };
   // What Import would apply is always the fit of the text shown: none while a new one is due.
   const stale = () => {
@@ -65,7 +65,7 @@ export function createImportDialog(t, on) {
     const outcome = await runner.run(() => on.fitSteps(d, { tolerance: value }));
     if (outcome === null) return;
     if ('error' in outcome) return show(null, failed(outcome.error));
-    show(outcome.fit, fitReport(t, outcome.fit, value));
+    show(outcome.fit, fitReport(t, outcome.fit, value, on.curve().curve));
   };
   /** @param {Blob & { name?: string }} file */
   const load = async (file) => {
@@ -168,12 +168,17 @@ function createRunner(t, status) {
   };
 }
 
-/** "n knots, max deviation x px", and what it means when that is more than was asked. @param {T} t @param {PathFit} fit @param {number} tolerance */
-function fitReport(t, fit, tolerance) {
+/**
+ * "n knots, max deviation x px", and what it means when that is more than was asked, or when the
+ * fit is in another family than the work's (a natural spline's is a Cardinal).
+ * @param {T} t @param {PathFit} fit @param {number} tolerance @param {string} family the work's
+ */
+function fitReport(t, fit, tolerance, family) {
   const counts = t('importPath.result', { knots: fit.knots, deviation: fit.maxDeviation.toFixed(2) });
   const notes = [counts];
   if (fit.maxDeviation > tolerance) notes.push(t('importPath.over'));
   if (fit.subpaths > 1) notes.push(t('importPath.subpaths', { count: fit.subpaths }));
+  if (fit.curve !== family) notes.push(t('importPath.asFamily', { family: t(`curve.${fit.curve}`) }));
   return notes.join(' ');
 }
 

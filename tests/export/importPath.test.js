@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { importPath } from '../../src/export/importPath.js';
 import { pathPolyline } from '../../src/export/pathPolyline.js';
-import { createPath, splineToSvgPath } from '../../src/spline/index.js';
+import { createPath, fitKnots, splineToSvgPath } from '../../src/spline/index.js';
 import { makeDoc } from '../../src/state/document.js';
 
 const work = makeDoc([
@@ -81,6 +81,20 @@ describe('importPath', { timeout: 30000 }, () => {
         if (p.y > 20 && p.y < 180 && p.x < 100) expect(Math.abs(p.x)).toBeLessThanOrEqual(1);
       }
     }
+  });
+
+  it('fits in the work’s family when it is local, and as a Cardinal for the global natural spline', () => {
+    const d = 'M 10 80 Q 52.5 10, 95 80 T 180 80 T 265 80';
+    const reference = pathPolyline(d, 0.1).xy;
+    const bSpline = importPath({ ...work, curve: 'b-spline' }, d);
+    expect(bSpline.curve).toBe('b-spline');
+    // Measured on the B-spline itself, which passes near its knots, not through them.
+    expect(strayFrom(bSpline.points, { curve: 'b-spline', tension: 0.5 }, reference)).toBeLessThanOrEqual(
+      bSpline.maxDeviation + 0.01,
+    );
+    expect(bSpline.maxDeviation).toBeLessThanOrEqual(1);
+    expect(importPath({ ...work, curve: 'natural' }, d).curve).toBe('cardinal');
+    expect(() => fitKnots([0, 0, 10, 10, 20, 0], { curve: 'natural' })).toThrow(RangeError);
   });
 
   it('counts what follows a Z as another subpath, and takes only the first', () => {
