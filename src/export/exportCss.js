@@ -1,6 +1,5 @@
-import { pointBounds } from '../view/camera.js';
 import { carMarkup } from './carMarkup.js';
-import { checkMotionOptions, motionPlan, num } from './motionPlan.js';
+import { checkMotionOptions, curveBounds, motionPlan, num } from './motionPlan.js';
 
 /**
  * @typedef {object} MotionOptions what an animation export is asked for
@@ -76,8 +75,9 @@ export function motionCss(plan, selector) {
  */
 export function motionPage(doc, plan, css, options) {
   const size = options.size ?? 48;
-  const b = pointBounds(doc.points) ?? { minX: 0, minY: 0, maxX: 0, maxY: 0 };
-  const pad = 80;
+  // The whole curve (its Bézier hull: a natural spline swings well past its points) and the car.
+  const b = curveBounds(plan, size, doc.points);
+  const pad = b.pad;
   // The stage's origin is the world's: shifted in so that a path at negative coordinates shows.
   const left = pad - Math.min(0, b.minX);
   const top = pad - Math.min(0, b.minY);

@@ -49,15 +49,15 @@ export function svgShapes(text) {
   // Every element, in document order (a selector list is not walked in that order everywhere).
   for (const e of root.getElementsByTagName('*')) {
     const tag = e.localName;
-    if (!Object.hasOwn(SHAPES, tag)) continue;
+    // SVG's own elements only (or a file without namespaces): not another vocabulary's <path> in metadata.
+    if (!Object.hasOwn(SHAPES, tag) || (e.namespaceURI !== SVG_NS && e.namespaceURI !== null)) continue;
     // What is only referred to (a clip, a marker, a symbol) is not drawn where it stands.
     if (e.closest('defs, clipPath, mask, marker, pattern, symbol')) continue;
-    const n = (/** @type {string} */ name) => Number.parseFloat(e.getAttribute(name) ?? '0') || 0;
+    const n = (/** @type {string} */ name) => finite(Number.parseFloat(e.getAttribute(name) ?? '0') || 0);
     const outline = SHAPES[tag](n, e).trim();
     if (outline === '') continue;
     seen[tag] = (seen[tag] ?? 0) + 1;
-    const transform = transformOf(e);
-    const d = transform ? svgpath(outline).transform(transform).toString() : outline;
+    const d = transformed(outline, e);
     shapes.push({ label: e.id ? `#${e.id}` : `${tag} ${seen[tag]}`, d, tag });
   }
   if (shapes.length === 0) {
@@ -81,14 +81,40 @@ export async function readSvgFile(file) {
   return svgShapes(await file.text());
 }
 
-/** The transforms from the root down to an element, as one SVG transform list ('' for none). @param {Element} e */
-function transformOf(e) {
-  const lists = [];
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/** A shape's number, refused when it is infinite (r="1e400"). @param {number} v */
+function finite(v) {
+  if (Number.isFinite(v)) return v;
+  throw new UserError('import.farCoordinate', { value: String(v), limit: LIMITS.maxCoordinate }, `a shape's size is ${v}`);
+}
+
+/**
+ * An outline with the transforms of its element and the element's groups applied, the
+ * element's own first, one element at a time (a malformed list then spoils only its own). A
+ * path svgpath cannot read is kept as it was, so that the import says where it went wrong in
+ * the text the user wrote.
+ * @param {string} outline @param {Element} e
+ * @throws {UserError} 'import.farCoordinate' when a transform sends it to infinity
+ */
+function transformed(outline, e) {
+  let path = /** @type {any} */ (svgpath(outline));
+  if (path.err) return outline;
+  let moved = false;
   for (let at = /** @type {Element | null} */ (e); at && at.localName !== 'svg'; at = at.parentElement) {
     const t = at.getAttribute('transform');
-    if (t) lists.unshift(t);
+    if (t) [path, moved] = [path.transform(t), true];
   }
-  return lists.join(' ');
+  if (!moved) return outline;
+  const d = path.toString();
+  if (/Infinity|NaN/.test(d)) {
+    throw new UserError(
+      'import.farCoordinate',
+      { value: 'Infinity', limit: LIMITS.maxCoordinate },
+      'a transform sends the path to infinity',
+    );
+  }
+  return d;
 }
 
 /** An ellipse as two arcs, from its leftmost point. @param {number} cx @param {number} cy @param {number} rx @param {number} ry */

@@ -1,8 +1,8 @@
 import { fittedFamily } from '../export/importPath.js';
 import { fitKnots } from '../spline/fitKnots.js';
 
-/** A stroke shorter than this on screen (px) is a click, not a sketch: it changes nothing. */
-const SHORTEST = 4;
+/** A stroke shorter than this on screen (px) is a click or a tap, not a sketch: it changes nothing (a finger slides further than a mouse). */
+const SHORTEST = Object.freeze({ mouse: 4, touch: 12 });
 /** A stroke that ends this near its start on screen (px), and is long enough to go round, closes the curve. */
 const CLOSES_WITHIN = 12;
 
@@ -33,7 +33,7 @@ const CLOSES_WITHIN = 12;
  */
 export function attachSketchTool(canvas, { store, camera, toCanvas, gestures, tolerance, sketched, onSwitch }) {
   let on = false;
-  /** @type {{ id: number, xy: number[] } | null} */
+  /** @type {{ id: number, xy: number[], touch: boolean } | null} */
   let stroke = null;
   const show = () => store.actions.showStroke(stroke ? Float64Array.from(stroke.xy) : null);
   const drop = () => {
@@ -49,7 +49,7 @@ export function attachSketchTool(canvas, { store, camera, toCanvas, gestures, to
     // A second finger makes the gesture a pinch: the stroke it interrupts is dropped, not fitted.
     if (stroke && e.pointerId !== stroke.id) return drop();
     if (!on || e.button !== 0 || gestures.takes(e)) return;
-    stroke = { id: e.pointerId, xy: [] };
+    stroke = { id: e.pointerId, xy: [], touch: e.pointerType === 'touch' };
     add(e);
     try {
       canvas.setPointerCapture(e.pointerId);
@@ -60,16 +60,24 @@ export function attachSketchTool(canvas, { store, camera, toCanvas, gestures, to
   });
   canvas.addEventListener('pointermove', (e) => {
     if (!stroke || e.pointerId !== stroke.id) return;
-    // Every position the pointer reported since the last event, not only the last one.
-    for (const c of e.getCoalescedEvents?.() ?? [e]) add(c);
+    // A release that never came (it happened over another window): the stroke ends there.
+    if (e.pointerType === 'mouse' && (e.buttons & 1) === 0) return end();
+    // Every position the pointer reported since the last event, not only the last one (a
+    // script's event reports none).
+    const coalesced = e.getCoalescedEvents?.();
+    for (const c of coalesced?.length ? coalesced : [e]) add(c);
     show();
   });
   canvas.addEventListener('pointerup', (e) => {
-    if (!stroke || e.pointerId !== stroke.id) return;
-    const xy = stroke.xy;
-    drop();
-    finish(xy);
+    if (stroke && e.pointerId === stroke.id) end();
   });
+  /** The stroke is done: it becomes knots. */
+  function end() {
+    if (!stroke) return;
+    const { xy, touch } = stroke;
+    drop();
+    finish(xy, touch ? SHORTEST.touch : SHORTEST.mouse);
+  }
   canvas.addEventListener('pointercancel', (e) => {
     if (stroke && e.pointerId === stroke.id) drop();
   });
@@ -77,13 +85,13 @@ export function attachSketchTool(canvas, { store, camera, toCanvas, gestures, to
     if (e.key === 'Escape' && stroke) drop();
   });
 
-  /** The stroke as knots, made the work. @param {number[]} xy world units */
-  function finish(xy) {
+  /** The stroke as knots, made the work. @param {number[]} xy world units @param {number} shortest px on screen */
+  function finish(xy, shortest) {
     const zoom = camera.current().zoom;
     const screen = (/** @type {number} */ i, /** @type {number} */ j) => Math.hypot(xy[i] - xy[j], xy[i + 1] - xy[j + 1]) * zoom;
     let length = 0;
     for (let i = 2; i < xy.length; i += 2) length += screen(i, i - 2);
-    if (length < SHORTEST) return;
+    if (length < shortest) return;
     const closed = length > 4 * CLOSES_WITHIN && screen(0, xy.length - 2) <= CLOSES_WITHIN;
     const { tension, ends, alpha, curve: family } = store.getState().doc;
     const curve = fittedFamily(family);

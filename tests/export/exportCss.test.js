@@ -147,3 +147,22 @@ describe('what the motion exports are given beyond the work', () => {
     );
   });
 });
+
+describe('the motion page’s stage', () => {
+  it('holds the whole curve, where it swings past its points (a closed natural spline)', () => {
+    const square = makeDoc(
+      [
+        { x: 0, y: 0 },
+        { x: 1000, y: 0 },
+        { x: 1000, y: 1000 },
+        { x: 0, y: 1000 },
+      ],
+      { closed: true, curve: 'natural' },
+    );
+    const text = exportCss({ doc: square }, { page: true }).text;
+    const [, left, top] = /#stage \{ position: relative; left: ([\d.]+)px; top: ([\d.]+)px;/.exec(text) ?? [];
+    // The curve reaches x, y = −188 (the points only 0): the stage's origin is that far in, and more.
+    expect(Number(left)).toBeGreaterThan(188);
+    expect(Number(top)).toBeGreaterThan(188);
+  });
+});

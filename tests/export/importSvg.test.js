@@ -43,6 +43,21 @@ describe('svgShapes', () => {
     expect(bounds(shape.d)).toEqual({ minX: 120, minY: expect.closeTo(20, 9), maxX: 140, maxY: expect.closeTo(20, 9) });
   });
 
+  it('applies each element’s transform apart (a malformed one spoils only its own), and keeps a path it cannot read as written', () => {
+    const [shape] = svgShapes(svg('<g transform="translate(10"><path transform="scale(2)" d="M1 1L2 2"/></g>'));
+    expect(bounds(shape.d)).toEqual({ minX: 2, minY: 2, maxX: 4, maxY: 4 });
+    // The path's own error, at its own character, for the import to report.
+    expect(svgShapes(svg('<path transform="scale(2)" d="M1 1L2 X"/>'))[0].d).toBe('M1 1L2 X');
+  });
+
+  it('reads SVG’s own elements only, and refuses a shape of infinite size', () => {
+    const shapes = svgShapes(svg('<metadata><x:path xmlns:x="urn:other" d="M 9 9 L 8 8"/></metadata><path d="M 0 0 L 1 1"/>'));
+    expect(shapes.map((s) => s.d)).toEqual(['M 0 0 L 1 1']);
+    expect(() => svgShapes(svg('<circle cx="0" cy="0" r="1e400"/>'))).toThrow(
+      expect.objectContaining({ code: 'import.farCoordinate' }),
+    );
+  });
+
   it('leaves out what is only referred to, and outlines that are empty', () => {
     const shapes = svgShapes(
       svg(`<defs><path d="M0 0 L 5 5"/></defs><clipPath><circle r="4"/></clipPath><path d=""/><circle r="0"/>
