@@ -30,7 +30,7 @@ export function toSvg(doc, width, height, camera = null) {
   const viewBox = [box.x, box.y, box.width, box.height].map(num).join(' ');
   return (
     `<svg xmlns="http://www.w3.org/2000/svg" width="${num(width)}" height="${num(height)}" viewBox="${viewBox}">` +
-    `<title>Cardinal spline, tension ${num(doc.tension)}${ownTitle(doc)}</title>` +
+    `<title>${svgTitle(doc)}</title>` +
     (d
       ? `<path d="${d}" fill="none" stroke="${THEME.curve}" stroke-width="${THEME.curveWidth}" stroke-linecap="round" stroke-linejoin="round" vector-effect="non-scaling-stroke"/>`
       : '') +
@@ -45,4 +45,14 @@ const num = (v) => String(Math.round(v * 100) / 100);
 function ownTitle(doc) {
   const n = doc.points.filter((p) => p.tension !== undefined).length;
   return n === 0 ? '' : `, ${n} point${n === 1 ? '' : 's'} with ${n === 1 ? 'its' : 'their'} own tension`;
+}
+
+/**
+ * What the file says it is: the family, and for the Cardinal its tension (and the points' own).
+ * @param {import('../state/document.js').Doc} doc
+ */
+function svgTitle(doc) {
+  if (doc.curve === 'b-spline') return 'Uniform cubic B-spline';
+  if (doc.curve === 'natural') return 'Natural cubic spline';
+  return `Cardinal spline, tension ${num(doc.tension)}${ownTitle(doc)}`;
 }

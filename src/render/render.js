@@ -62,7 +62,9 @@ export function render(ctx, state, derived, frame) {
   }
   if (view.showHandles) drawHandles(ctx, derived.bezier, lens);
   if (view.showTangents) drawTangents(ctx, derived, lens);
-  if (view.showPhantoms) drawPhantoms(ctx, derived, lens);
+  // The natural spline has no phantom points (its ends are P″ = 0), and only the Cardinal reads τ.
+  const phantoms = view.showPhantoms && doc.curve !== 'natural';
+  if (phantoms) drawPhantoms(ctx, derived, lens);
   if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples, lens);
   if (state.guides.length > 0) drawSnapGuides(ctx, state.guides, lens);
   drawControlPoints(ctx, doc.points, state.selection, lens);
@@ -72,9 +74,9 @@ export function render(ctx, state, derived, frame) {
     drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size, lens);
   }
   // Words last: nothing drawn may hide a label.
-  if (view.showPhantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
+  if (phantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
   if (view.showNumbers) drawPointNumbers(ctx, doc.points, lens);
-  if (derived.spline.knots.tension) drawOwnTension(ctx, doc.points, lens);
+  if (derived.spline.knots.tension && doc.curve === 'cardinal') drawOwnTension(ctx, doc.points, lens);
   if (doc.timing.kind === 'keys' && state.car?.mode !== 'lab') {
     const label = (/** @type {number} */ speed) => frame.t('canvas.speed', { value: speed });
     drawKnotSpeeds(ctx, doc.points, doc.timing.speed, lens, label);

@@ -55,7 +55,13 @@ export function createDeriver() {
       updateSamples(last.samples, last.spline, local);
       coefficientsToBezier(last.spline, last.bezier, local);
       updatePath(last.path, local);
-      last = { ...last, doc, changed: local, ghosts: view.compare ? ghosts(doc) : null, ...timed(last.path, doc) };
+      last = {
+        ...last,
+        doc,
+        changed: local,
+        ghosts: view.compare && doc.curve === 'cardinal' ? ghosts(doc) : null,
+        ...timed(last.path, doc),
+      };
       return last;
     }
     const spline = buildSpline(doc.points, doc);
@@ -66,7 +72,7 @@ export function createDeriver() {
       samples: sampleBuilt(spline),
       bezier: coefficientsToBezier(spline),
       path,
-      ghosts: view.compare ? ghosts(doc) : null,
+      ghosts: view.compare && doc.curve === 'cardinal' ? ghosts(doc) : null,
       changed: null,
       ...timed(path, doc),
     };
@@ -152,7 +158,8 @@ const field = (o, key) => /** @type {Record<string, unknown>} */ (o)[key];
 
 /**
  * The compare overlay: the curve at each global τ of COMPARE_TENSIONS, which is what the τ
- * slider would give. Points with their own τ keep it, as they would under the slider.
+ * slider would give. Points with their own τ keep it, as they would under the slider. Only for
+ * the Cardinal: τ does not enter the other families, whose five ghosts would be the curve itself.
  * @param {import('./document.js').Doc} doc
  */
 function ghosts(doc) {

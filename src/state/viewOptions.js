@@ -12,6 +12,7 @@
  * @property {string} label i18n key
  * @property {string} [help] i18n key of a "?" explanation
  * @property {{ kind: 'select' | 'checkbox', section: string, order: number }} control
+ * @property {readonly string[]} [families] the curve families it shows anything for (all when absent)
  */
 
 /** @param {ViewOptionRow} row */
@@ -54,6 +55,7 @@ export const VIEW_OPTIONS = Object.freeze([
     key: 'showPhantoms',
     type: 'boolean',
     default: false,
+    families: ['cardinal', 'b-spline'],
     label: 'show.phantoms',
     help: 'explain.phantoms',
     control: { kind: 'checkbox', section: 'show', order: 50 },
@@ -73,6 +75,7 @@ export const VIEW_OPTIONS = Object.freeze([
     key: 'compare',
     type: 'boolean',
     default: false,
+    families: ['cardinal'],
     label: 'show.compare',
     control: { kind: 'checkbox', section: 'show', order: 60 },
   }),

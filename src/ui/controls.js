@@ -84,6 +84,7 @@ export const CONTROLS = Object.freeze([
       label: r.label,
       help: r.help,
       values: r.values,
+      families: r.families,
     }),
   ),
 ]);

@@ -195,7 +195,7 @@ function toggle(t, row, on, updaters) {
   });
   const label = h('label', { for: id, text: t(row.label) });
   const { head, text } = labelled(t, row, h('span', { class: 'toggle' }, [box, label]));
-  return h('div', { class: 'toggle-row' }, [head, text, why]);
+  return h('div', { class: 'toggle-row' }, [head, text, why, familyGate(t, row, [box], updaters)]);
 }
 
 /**

@@ -38,6 +38,9 @@ test('switching the family redraws the curve, explains it in the matrix panel, a
   await expect(page.locator('[data-matrix="s"]')).toContainText('every point moves every segment');
   await expect(page.locator('[data-matrix="mc"]')).toBeHidden();
   await expect(page.locator('#ctl-ends')).toBeDisabled();
+  // τ's ghosts would be the curve itself, and the natural spline has no phantom points.
+  await expect(page.locator('#ctl-compare')).toBeDisabled();
+  await expect(page.locator('#ctl-showPhantoms')).toBeDisabled();
   // The car drives the natural spline: its length is the natural spline's.
   const length = await page.evaluate(() => /** @type {any} */ (window).cardinal.getState().car.length);
   expect(length).toBeCloseTo(createPath(s.points, { ...s, curve: 'natural' }).length, 0);
