@@ -72,9 +72,25 @@ function press(store, aim, p, toggle) {
     return { index: aim.index, grab, group: now.length > 1 && now.includes(aim.index) };
   }
   if (aim.kind === 'insert') {
-    actions.insertPoint(aim.near.segment + 1, aim.near.x, aim.near.y);
-    return { index: aim.near.segment + 1, grab: { dx: aim.near.x - p.x, dy: aim.near.y - p.y }, group: false };
+    const q = insertedAt(store.getState().doc, aim.near);
+    actions.insertPoint(aim.near.segment + 1, q.x, q.y);
+    return { index: aim.near.segment + 1, grab: { dx: q.x - p.x, dy: q.y - p.y }, group: false };
   }
   actions.addPoint(p.x, p.y);
   return { index: store.getState().doc.points.length - 1, grab: { dx: 0, dy: 0 }, group: false };
+}
+
+/**
+ * Where a point inserted at a place on the curve goes: there, for a family through its points;
+ * for the B-spline, which passes near them, where its new joint (p_k + 4q + p_{k+1})/6 lands on
+ * that place, q = (6c − p_k − p_{k+1})/4.
+ * @param {import('../state/document.js').Doc} doc
+ * @param {{ segment: number, x: number, y: number }} near the place, world units
+ * @returns {{ x: number, y: number }}
+ */
+export function insertedAt(doc, near) {
+  if (doc.curve !== 'b-spline') return { x: near.x, y: near.y };
+  const a = doc.points[near.segment];
+  const b = doc.points[(near.segment + 1) % doc.points.length];
+  return { x: (6 * near.x - a.x - b.x) / 4, y: (6 * near.y - a.y - b.y) / 4 };
 }
