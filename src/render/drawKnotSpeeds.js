@@ -1,3 +1,5 @@
+import { curveFamily } from '../spline/curveFamilies.js';
+import { STRIDE } from '../spline/stride.js';
 import { MAX_NUMBERED } from './drawPointNumbers.js';
 import { THEME } from './theme.js';
 
@@ -31,4 +33,23 @@ export function drawKnotSpeeds(ctx, points, speed, lens, label) {
     ctx.fillText(text, x, y);
   }
   ctx.restore();
+}
+
+/**
+ * Where each knot's speed applies on the curve: the point itself for a family through its
+ * points; for the B-spline, the joint that begins its segment (the end of the last one for the
+ * last point of an open curve), which is where the timing gives that speed.
+ * @param {ReadonlyArray<{x: number, y: number, speed?: number}>} points world units
+ * @param {import('../spline/buildSpline.js').Spline} spline
+ * @returns {ReadonlyArray<{x: number, y: number, speed?: number}>}
+ */
+export function knotPlaces(points, spline) {
+  if (curveFamily(spline.options.curve).interpolates || spline.segments === 0) return points;
+  const c = spline.coeffs;
+  return points.map((p, k) => {
+    const o = STRIDE * Math.min(k, spline.segments - 1);
+    const u = k < spline.segments ? 0 : 1;
+    const at = (/** @type {number} */ i) => ((c[o + i] * u + c[o + i + 1]) * u + c[o + i + 2]) * u + c[o + i + 3];
+    return { x: at(0), y: at(4), speed: p.speed };
+  });
 }

@@ -14,7 +14,7 @@ import { drawSelectionBox } from './drawSelectionBox.js';
 import { drawSnapGuides } from './drawSnapGuides.js';
 import { drawTimeTicks } from './drawTimeTicks.js';
 import { drawSpeedColours } from './drawSpeedColours.js';
-import { drawKnotSpeeds } from './drawKnotSpeeds.js';
+import { drawKnotSpeeds, knotPlaces } from './drawKnotSpeeds.js';
 
 /**
  * @typedef {object} Frame
@@ -79,7 +79,7 @@ export function render(ctx, state, derived, frame) {
   if (derived.spline.knots.tension && doc.curve === 'cardinal') drawOwnTension(ctx, doc.points, lens);
   if (doc.timing.kind === 'keys' && state.car?.mode !== 'lab') {
     const label = (/** @type {number} */ speed) => frame.t('canvas.speed', { value: speed });
-    drawKnotSpeeds(ctx, doc.points, doc.timing.speed, lens, label);
+    drawKnotSpeeds(ctx, knotPlaces(doc.points, derived.spline), doc.timing.speed, lens, label);
   }
   if (derived.ghosts) {
     const label = (/** @type {number} */ tension) => frame.t('legend.tension', { tension: tension.toFixed(2) });
