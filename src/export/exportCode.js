@@ -114,6 +114,7 @@ export function codeThree(doc) {
  * @returns {Code}
  */
 export function codeD3(doc) {
+  if (doc.curve !== 'cardinal') return codeD3Family(doc);
   const closed = isClosed(doc);
   const { why, reasons } = differences([
     familyRow(doc),
@@ -135,6 +136,32 @@ export function codeD3(doc) {
       `export const pathData = line().digits(null).curve(${curve}.tension(${num(doc.tension)}))(points);`,
     ].join('\n');
   return codeOf(text, { why, reasons }, `${curve}.tension({s})`, doc.tension);
+}
+
+/**
+ * d3-shape for the other families: `curveNatural` is our open natural spline (uniform, P″ = 0 at
+ * the ends: the same Bézier segments, checked against d3), `curveBasisClosed` our closed
+ * B-spline (the same segments, begun one joint later). d3 has no closed natural spline, and its
+ * open `curveBasis` runs straight from the end points to the first and last joints.
+ * @param {import('../state/document.js').Doc} doc
+ * @returns {Code}
+ */
+function codeD3Family(doc) {
+  const closed = isClosed(doc);
+  const natural = doc.curve === 'natural';
+  const { why, reasons } = differences([
+    [natural && closed, 'libraries.why.d3NoClosedNatural', 'd3 has no closed natural spline; this is its open one'],
+    [!natural && !closed, 'libraries.why.d3BasisEnds', "d3's open curveBasis runs straight from each end point to the curve"],
+  ]);
+  const curve = natural ? 'curveNatural' : closed ? 'curveBasisClosed' : 'curveBasis';
+  const text = () =>
+    [
+      header('d3-shape', why),
+      `import { ${curve}, line } from 'd3-shape';`,
+      `const points = ${pointList(doc)};`,
+      `export const pathData = line().digits(null).curve(${curve})(points);`,
+    ].join('\n');
+  return codeOf(text, { why, reasons }, curve, doc.tension);
 }
 
 /**

@@ -132,3 +132,51 @@ describe('code for d3-shape', () => {
     }
   });
 });
+
+describe('code for d3-shape, the other families', () => {
+  /** The Bézier segments d3 draws with the curve the code names, as [x1, y1, x2, y2, x3, y3] each. */
+  function drawnSegments(code, doc) {
+    const name = /curve(Natural|BasisClosed|Basis)\b/.exec(code.text)?.[0];
+    const recorded = [];
+    const ctx = {
+      moveTo: (x, y) => recorded.push(x, y),
+      lineTo: (x, y) => recorded.push(x, y, x, y, x, y),
+      bezierCurveTo: (...v) => recorded.push(...v),
+      closePath() {},
+    };
+    d3.line().context(ctx).curve(d3[name])(doc.points.map((p) => [p.x, p.y]));
+    expect(Object.keys(run(code.text, d3))).toEqual(['pathData']);
+    const out = [];
+    for (let i = 2; i + 6 <= recorded.length; i += 6) out.push(recorded.slice(i, i + 6));
+    return out;
+  }
+  const ourSegments = (doc) => {
+    const bezier = coefficientsToBezier(buildSpline(doc.points, doc));
+    const out = [];
+    for (let i = 0; i < bezier.length; i += 8) out.push(Array.from(bezier.slice(i + 2, i + 8)));
+    return out;
+  };
+
+  it('the open natural spline is d3’s curveNatural, segment for segment', () => {
+    const doc = makeDoc(points, { curve: 'natural' });
+    const code = codeD3(doc);
+    expect(code.exact).toBe(true);
+    expect(code.text).toContain('curveNatural');
+    const theirs = drawnSegments(code, doc);
+    ourSegments(doc).forEach((seg, k) => expect(maxGap(seg, theirs[k])).toBeLessThan(1e-9));
+  });
+
+  it('the closed B-spline is d3’s curveBasisClosed: the same segments, begun one joint later', () => {
+    const doc = makeDoc(points, { curve: 'b-spline', closed: true });
+    const code = codeD3(doc);
+    expect(code.exact).toBe(true);
+    const theirs = drawnSegments(code, doc);
+    for (const seg of ourSegments(doc)) expect(Math.min(...theirs.map((t) => maxGap(seg, t)))).toBeLessThan(1e-9);
+  });
+
+  it('says what differs where d3 has no such curve: a closed natural spline, an open B-spline', () => {
+    expect(codeD3(makeDoc(points, { curve: 'natural', closed: true })).reasons).toEqual(['libraries.why.d3NoClosedNatural']);
+    expect(codeD3(makeDoc(points, { curve: 'b-spline' })).reasons).toEqual(['libraries.why.d3BasisEnds']);
+    expect(codeThree(makeDoc(points, { curve: 'natural' })).reasons).toContain('libraries.why.family');
+  });
+});
