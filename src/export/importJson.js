@@ -13,17 +13,25 @@ export async function importJson(file) {
 }
 
 /**
+ * Refuses a file larger than any work or drawing the editor takes, before reading it.
+ * @param {Blob} file @throws {UserError} 'file.tooLarge'
+ */
+export function refuseLarge(file) {
+  if (file.size > LIMITS.maxImportBytes) {
+    const size = (file.size / 1048576).toFixed(1);
+    const limit = LIMITS.maxImportBytes / 1048576;
+    throw new UserError('file.tooLarge', { size, limit }, `the file is ${size} MB, the limit is ${limit} MB`);
+  }
+}
+
+/**
  * Reads a user's file as JSON, refusing what cannot be ours before parsing it.
  * @param {Blob} file
  * @returns {Promise<unknown>} the parsed value
  * @throws {Error} with a message for the user: too large, an image, not JSON
  */
 export async function readJsonFile(file) {
-  if (file.size > LIMITS.maxImportBytes) {
-    const size = (file.size / 1048576).toFixed(1);
-    const limit = LIMITS.maxImportBytes / 1048576;
-    throw new UserError('file.tooLarge', { size, limit }, `the file is ${size} MB, the limit is ${limit} MB`);
-  }
+  refuseLarge(file);
   const bytes = new Uint8Array(await file.slice(0, 8).arrayBuffer());
   if (bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47) {
     throw new UserError('file.isPng', {}, 'this is a PNG image, not a JSON file');

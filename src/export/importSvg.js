@@ -1,6 +1,7 @@
 import svgpath from 'svgpath';
 import { LIMITS } from '../state/limits.js';
 import { UserError } from '../state/userError.js';
+import { refuseLarge } from './importJson.js';
 
 /**
  * @typedef {object} SvgShape one shape of an SVG file, as path data
@@ -73,11 +74,7 @@ export function svgShapes(text) {
  * @throws {UserError} 'file.tooLarge', or what svgShapes throws
  */
 export async function readSvgFile(file) {
-  if (file.size > LIMITS.maxImportBytes) {
-    const size = (file.size / 1048576).toFixed(1);
-    const limit = LIMITS.maxImportBytes / 1048576;
-    throw new UserError('file.tooLarge', { size, limit }, `the file is ${size} MB, the limit is ${limit} MB`);
-  }
+  refuseLarge(file);
   return svgShapes(await file.text());
 }
 

@@ -1,5 +1,5 @@
 import { curveFamily } from '../spline/curveFamilies.js';
-import { STRIDE } from '../spline/stride.js';
+import { pointOnSegment } from '../spline/evaluate.js';
 import { MAX_NUMBERED } from './drawPointNumbers.js';
 import { THEME } from './theme.js';
 
@@ -45,11 +45,8 @@ export function drawKnotSpeeds(ctx, points, speed, lens, label) {
  */
 export function knotPlaces(points, spline) {
   if (curveFamily(spline.options.curve).interpolates || spline.segments === 0) return points;
-  const c = spline.coeffs;
   return points.map((p, k) => {
-    const o = STRIDE * Math.min(k, spline.segments - 1);
-    const u = k < spline.segments ? 0 : 1;
-    const at = (/** @type {number} */ i) => ((c[o + i] * u + c[o + i + 1]) * u + c[o + i + 2]) * u + c[o + i + 3];
-    return { x: at(0), y: at(4), speed: p.speed };
+    const { x, y } = pointOnSegment(spline.coeffs, Math.min(k, spline.segments - 1), k < spline.segments ? 0 : 1);
+    return { x, y, speed: p.speed };
   });
 }

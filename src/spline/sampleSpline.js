@@ -1,5 +1,6 @@
 import { computeCoefficients, STRIDE } from './coefficients.js';
 import { curveFamily } from './curveFamilies.js';
+import { xAt, yAt } from './evaluate.js';
 import { readKnots, readPoints } from './readPoints.js';
 import { resolveOptions } from './resolveOptions.js';
 import { isClosed, segmentCount } from './segmentCount.js';
@@ -132,9 +133,9 @@ export function finishSamples(xy, opts, target, coeffs) {
     target[end + 1] = xy[xy.length - 1];
   } else {
     const k = segmentCount(n, opts.closed) - 1;
-    const c = coeffs ? coeffs.subarray(STRIDE * k, STRIDE * (k + 1)) : computeCoefficients(xy, opts, undefined, k, k, k);
-    target[end] = c[0] + c[1] + c[2] + c[3];
-    target[end + 1] = c[4] + c[5] + c[6] + c[7];
+    const [c, o] = coeffs ? [coeffs, STRIDE * k] : [computeCoefficients(xy, opts, undefined, k, k, k), 0];
+    target[end] = xAt(c, o, 1);
+    target[end + 1] = yAt(c, o, 1);
   }
 }
 

@@ -1,6 +1,7 @@
 import { buildSpline } from './buildSpline.js';
 import { STRIDE } from './coefficients.js';
 import { curveFamily } from './curveFamilies.js';
+import { xAt, yAt } from './evaluate.js';
 
 /**
  * The exact cubic Bézier form of every segment: b₀ = P(0), b₁ = b₀ + P′(0)/3,
@@ -56,8 +57,7 @@ export function coefficientsToBezier(spline, out, which) {
  */
 function endOf(coeffs, k, segments, closed, axis) {
   if (k + 1 < segments || closed) return coeffs[STRIDE * ((k + 1) % segments) + 4 * axis + 3];
-  const o = STRIDE * k + 4 * axis;
-  return coeffs[o] + coeffs[o + 1] + coeffs[o + 2] + coeffs[o + 3];
+  return (axis === 0 ? xAt : yAt)(coeffs, STRIDE * k, 1);
 }
 
 /** @param {number} n */

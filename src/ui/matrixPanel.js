@@ -88,8 +88,9 @@ function createBasisPlot(t) {
       element.hidden = m === null;
       if (!m) return;
       const dpr = window.devicePixelRatio || 1;
-      canvas.width = BASIS.width * dpr;
-      canvas.height = BASIS.height * dpr;
+      // Resized only when it must be: it redraws on every move of the pointer along the curve.
+      if (canvas.width !== BASIS.width * dpr) canvas.width = BASIS.width * dpr;
+      if (canvas.height !== BASIS.height * dpr) canvas.height = BASIS.height * dpr;
       const ctx = canvas.getContext('2d');
       if (ctx) {
         ctx.setTransform(dpr, 0, 0, dpr, 0, 0);

@@ -87,17 +87,23 @@ describe('code for three.js', () => {
   });
 });
 
+/** A canvas context that records what d3 draws: every piece as a cubic's three points (a line's repeated). */
+function recording() {
+  const recorded = [];
+  const ctx = {
+    moveTo: (x, y) => recorded.push(x, y),
+    lineTo: (x, y) => recorded.push(x, y, x, y, x, y),
+    bezierCurveTo: (...v) => recorded.push(...v),
+    closePath() {},
+  };
+  return { recorded, ctx };
+}
+
 describe('code for d3-shape', () => {
   /** The Bézier control points d3 draws, through a recording context. */
   function drawn(doc) {
     const code = codeD3(doc);
-    const recorded = [];
-    const ctx = {
-      moveTo: (x, y) => recorded.push(x, y),
-      lineTo: (x, y) => recorded.push(x, y, x, y, x, y),
-      bezierCurveTo: (...v) => recorded.push(...v),
-      closePath() {},
-    };
+    const { recorded, ctx } = recording();
     const curve = /curve(?:Cardinal|CardinalClosed)\.tension\(([^)]+)\)/.exec(code.text);
     const make = code.text.includes('curveCardinalClosed') ? d3.curveCardinalClosed : d3.curveCardinal;
     d3
@@ -137,13 +143,7 @@ describe('code for d3-shape, the other families', () => {
   /** The Bézier segments d3 draws with the curve the code names, as [x1, y1, x2, y2, x3, y3] each. */
   function drawnSegments(code, doc) {
     const name = /curve(Natural|BasisClosed|Basis)\b/.exec(code.text)?.[0];
-    const recorded = [];
-    const ctx = {
-      moveTo: (x, y) => recorded.push(x, y),
-      lineTo: (x, y) => recorded.push(x, y, x, y, x, y),
-      bezierCurveTo: (...v) => recorded.push(...v),
-      closePath() {},
-    };
+    const { recorded, ctx } = recording();
     d3.line().context(ctx).curve(d3[name])(doc.points.map((p) => [p.x, p.y]));
     expect(Object.keys(run(code.text, d3))).toEqual(['pathData']);
     const out = [];
