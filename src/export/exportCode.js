@@ -30,6 +30,19 @@ const familyRow = (doc) => [
   'libraries.why.family',
   `it draws Cardinal splines, and this curve is a ${doc.curve} one`,
 ];
+/**
+ * The work as the libraries can take it: a Kochanek–Bartels curve whose every continuity and
+ * bias is 0 is the Cardinal spline with t = τ (and uniform: α does not enter it), so a library
+ * draws it exactly; any other work as it is.
+ * @param {import('../state/document.js').Doc} doc
+ * @returns {import('../state/document.js').Doc}
+ */
+export function asLibraryDoc(doc) {
+  if (doc.curve !== 'kochanek-bartels' || doc.continuity !== 0 || doc.bias !== 0) return doc;
+  if (doc.points.some((p) => (p.continuity ?? 0) !== 0 || (p.bias ?? 0) !== 0)) return doc;
+  return { ...doc, curve: 'cardinal', alpha: 0 };
+}
+
 /** @param {import('../state/document.js').Doc} doc */
 const pointList = (doc) => `[${doc.points.map((p) => `[${num(p.x)}, ${num(p.y)}]`).join(', ')}]`;
 /** @param {import('../state/document.js').Doc} doc */
@@ -41,10 +54,11 @@ const isClosed = (doc) => doc.closed && doc.points.length >= 3;
  * cardinal-spline-js: `getCurvePoints(points, tension, segments, closed)`; its tension is our
  * s = (1 − τ)/2, it doubles the end points as our 'duplicate' ends do, and samples `segments`
  * points a segment as our grain does.
- * @param {import('../state/document.js').Doc} doc
+ * @param {import('../state/document.js').Doc} work
  * @returns {Code}
  */
-export function codeCardinalSplineJs(doc) {
+export function codeCardinalSplineJs(work) {
+  const doc = asLibraryDoc(work);
   const { why, reasons } = differences([
     familyRow(doc),
     [doc.alpha !== 0, 'libraries.why.uniformOnly', 'it has only the uniform parametrization (α = 0)'],
@@ -71,10 +85,11 @@ export function codeCardinalSplineJs(doc) {
 /**
  * three.js: `new CatmullRomCurve3(points, closed, 'catmullrom', tension)`; its tension is our
  * s = (1 − τ)/2, and an open curve's phantom end points are reflected (2p₀ − p₁), our 'reflect'.
- * @param {import('../state/document.js').Doc} doc
+ * @param {import('../state/document.js').Doc} work
  * @returns {Code}
  */
-export function codeThree(doc) {
+export function codeThree(work) {
+  const doc = asLibraryDoc(work);
   const { why, reasons } = differences([
     familyRow(doc),
     [
@@ -110,11 +125,12 @@ export function codeThree(doc) {
  * d3-shape: `line().curve(curveCardinal.tension(τ))` (or curveCardinalClosed); d3's tension is
  * our τ itself. Its open curve gives the first and last segments a zero end tangent, so only a
  * closed curve is the same throughout.
- * @param {import('../state/document.js').Doc} doc
+ * @param {import('../state/document.js').Doc} work
  * @returns {Code}
  */
-export function codeD3(doc) {
-  if (doc.curve !== 'cardinal') return codeD3Family(doc);
+export function codeD3(work) {
+  const doc = asLibraryDoc(work);
+  if (doc.curve === 'natural' || doc.curve === 'b-spline') return codeD3Family(doc);
   const closed = isClosed(doc);
   const { why, reasons } = differences([
     familyRow(doc),

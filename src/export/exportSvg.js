@@ -54,5 +54,11 @@ function ownTitle(doc) {
 function svgTitle(doc) {
   if (doc.curve === 'b-spline') return 'Uniform cubic B-spline';
   if (doc.curve === 'natural') return 'Natural cubic spline';
+  if (doc.curve === 'kochanek-bartels') {
+    const own = doc.points.some((p) => p.continuity !== undefined || p.bias !== undefined)
+      ? ', points with their own continuity or bias'
+      : '';
+    return `Kochanek–Bartels spline, tension ${num(doc.tension)}, continuity ${num(doc.continuity)}, bias ${num(doc.bias)}${ownTitle(doc)}${own}`;
+  }
   return `Cardinal spline, tension ${num(doc.tension)}${ownTitle(doc)}`;
 }

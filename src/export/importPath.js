@@ -12,7 +12,7 @@ const TOLERANCE = Object.freeze({ min: 0.05, max: 100 });
  * @param {import('../state/document.js').Doc} doc the work whose curve settings the fit uses
  * @param {unknown} d SVG path data
  * @param {{ tolerance?: unknown }} [options] tolerance px, in [0.05, 100], 1 by default
- * @returns {{ points: { x: number, y: number }[], closed: boolean, curve: 'cardinal' | 'b-spline', knots: number,
+ * @returns {{ points: { x: number, y: number }[], closed: boolean, curve: 'cardinal' | 'kochanek-bartels' | 'b-spline', knots: number,
  *   maxDeviation: number, subpaths: number }} subpaths: how many the path has (only the first is
  *   fitted); curve: the family the knots are for (see fittedFamily)
  * @throws {UserError} naming what is wrong: the tolerance, or the path and where
@@ -45,19 +45,28 @@ export function* importPathSteps(doc, d, options = {}) {
   // and a corner has points within it on both sides to hold it.
   const { xy, closed, joints, subpaths } = pathPolyline(d, tolerance);
   const family = fittedFamily(doc.curve);
-  const curve = { curve: family, tension: doc.tension, ends: doc.ends, alpha: doc.alpha, closed };
+  const curve = {
+    curve: family,
+    tension: doc.tension,
+    continuity: doc.continuity,
+    bias: doc.bias,
+    ends: doc.ends,
+    alpha: doc.alpha,
+    closed,
+  };
   const fit = yield* fitKnotsSteps(xy, { ...curve, tolerance, anchors: joints });
   return { points: fit.points, closed, curve: family, knots: fit.points.length, maxDeviation: fit.maxDeviation, subpaths };
 }
 
 /**
- * The family a fit is made in: the work's own when it is local (the Cardinal, the B-spline);
+ * The family a fit is made in: the work's own when it is local (the Cardinal, Kochanek–Bartels
+ * with the work's c and b, the B-spline);
  * the Cardinal for the natural spline, which is global: a fit measures a segment from the knots
  * round it, and the natural spline's segments depend on all of them. The caller makes the
  * work that family and says so.
  * @param {string} curve the work's family
- * @returns {'cardinal' | 'b-spline'}
+ * @returns {'cardinal' | 'kochanek-bartels' | 'b-spline'}
  */
 export function fittedFamily(curve) {
-  return curve === 'b-spline' ? 'b-spline' : 'cardinal';
+  return curve === 'b-spline' || curve === 'kochanek-bartels' ? curve : 'cardinal';
 }

@@ -89,22 +89,33 @@ export function drawGhosts(ctx, ghosts, lens) {
 }
 
 /**
- * The compare overlay's legend, the current curve first: drawn last, on a plate of the
- * background colour, so that neither the curve nor the car can hide it.
- * @param {CanvasRenderingContext2D} ctx
+ * The rows the compare-tensions legend shows, the current curve first, each ghost in its colour.
  * @param {number[]} tensions of the ghosts, in their colour order
  * @param {(tension: number) => string} label legend text for a tension
  * @param {string} current legend text for the current curve
- * @param {number} width canvas width in CSS px, to place the legend
+ * @returns {LegendRow[]}
  */
-export function drawGhostLegend(ctx, tensions, label, current, width) {
-  ctx.font = THEME.font;
-  ctx.textBaseline = 'middle';
-  /** @type {{ text: string, colour: string, line: number }[]} */
+export function tensionRows(tensions, label, current) {
+  /** @type {LegendRow[]} */
   const rows = [{ text: current, colour: THEME.curve, line: THEME.curveWidth }];
   tensions.forEach((t, i) =>
     rows.push({ text: label(t), colour: THEME.ghosts[i % THEME.ghosts.length], line: THEME.ghostWidth }),
   );
+  return rows;
+}
+
+/** @typedef {{ text: string, colour: string, line: number }} LegendRow a swatch line and its words */
+
+/**
+ * The overlays' legend in the top right corner: drawn last, on a plate of the background
+ * colour, so that neither the curve nor the car can hide it.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {readonly LegendRow[]} rows top to bottom
+ * @param {number} width canvas width in CSS px, to place the legend
+ */
+export function drawLegend(ctx, rows, width) {
+  ctx.font = THEME.font;
+  ctx.textBaseline = 'middle';
   const textWidth = Math.max(...rows.map((r) => ctx.measureText(r.text).width));
   const L = THEME.legend;
   const textX = L.swatchLength + L.swatchGap;

@@ -8,8 +8,8 @@ import { THEME } from './theme.js';
  * canvas with a margin. Draws with Path2D, so the input is the SVG path exactly as a browser
  * draws it.
  * @param {CanvasRenderingContext2D} ctx
- * @param {{ d: string, points: { x: number, y: number }[], closed: boolean, curve: 'cardinal' | 'b-spline',
- *   tension: number, ends: 'duplicate' | 'reflect', alpha: number } | null} fit null: an empty preview
+ * @param {{ d: string, points: { x: number, y: number }[], closed: boolean, curve: 'cardinal' | 'kochanek-bartels' | 'b-spline',
+ *   tension: number, continuity: number, bias: number, ends: 'duplicate' | 'reflect', alpha: number } | null} fit null: an empty preview
  * @param {{ width: number, height: number }} size CSS px
  */
 export function drawFitPreview(ctx, fit, { width, height }) {
@@ -17,7 +17,15 @@ export function drawFitPreview(ctx, fit, { width, height }) {
   ctx.fillStyle = THEME.background;
   ctx.fillRect(0, 0, width, height);
   if (fit && fit.points.length > 0) {
-    const options = { curve: fit.curve, tension: fit.tension, ends: fit.ends, alpha: fit.alpha, closed: fit.closed };
+    const options = {
+      curve: fit.curve,
+      tension: fit.tension,
+      continuity: fit.continuity,
+      bias: fit.bias,
+      ends: fit.ends,
+      alpha: fit.alpha,
+      closed: fit.closed,
+    };
     const box = boundsOf(fit.points, splineToBezier(fit.points, options));
     const margin = 12;
     const scale = Math.min((width - 2 * margin) / Math.max(1, box.w), (height - 2 * margin) / Math.max(1, box.h));

@@ -1,7 +1,11 @@
 import { drawControlPoints, drawSamples } from './drawPoints.js';
-import { drawCurve, drawGhostLegend, drawGhosts, drawSegmentHighlight, strokeSamples } from './drawCurve.js';
+import { drawCurve, drawGhosts, drawLegend, drawSegmentHighlight, strokeSamples, tensionRows } from './drawCurve.js';
+import { drawChangedSegments, drawFamilyGhosts } from './drawFamilyGhosts.js';
+import { drawComb, drawJointMarks } from './drawComb.js';
+import { drawParamTicks } from './drawParamTicks.js';
 import { drawPointNumbers } from './drawPointNumbers.js';
-import { drawOwnTension } from './drawOwnTension.js';
+import { drawOwnValues } from './drawOwnValues.js';
+import { KNOT_OPTIONS } from '../spline/index.js';
 import { drawHandles, drawPhantomLabels, drawPhantoms, drawPolygon, drawTangents } from './drawGuides.js';
 import { THEME } from './theme.js';
 import { drawCar } from './drawCar.js';
@@ -26,7 +30,8 @@ import { drawKnotSpeeds, knotPlaces } from './drawKnotSpeeds.js';
  * @property {boolean} [grainPreview] the grain is being changed: show the samples and their
  *   polyline over the exact curve, so that the slider's effect is visible
  * @property {import('../view/camera.js').Camera | null} [camera] what part of the world to show;
- *   without one, world = canvas CSS px
+ *   without one, world = canvas CSS px * @property {readonly number[] | null} [changed] the segments a drag under way has changed
+ *   (compare families), highlighted and counted
  */
 
 /**
@@ -45,6 +50,9 @@ export function render(ctx, state, derived, frame) {
   ctx.fillRect(0, 0, frame.width, frame.height);
   if (view.showGrid) drawGrid(ctx, frame.camera ?? identityCamera(frame), frame.width, frame.height);
   if (derived.ghosts) drawGhosts(ctx, derived.ghosts, lens);
+  if (derived.familyGhosts) drawFamilyGhosts(ctx, derived.familyGhosts, lens);
+  if (frame.changed && frame.changed.length > 0) drawChangedSegments(ctx, derived.bezier, frame.changed, lens);
+  if (view.showComb) drawComb(ctx, derived.comb(), view.combScale, lens);
   if (view.showPolygon) drawPolygon(ctx, doc.points, derived.spline.closed, lens);
   if (hoverSegment >= 0) drawSegmentHighlight(ctx, derived.bezier, hoverSegment, lens);
   drawCurve(ctx, derived, view.drawMode, lens);
@@ -66,6 +74,7 @@ export function render(ctx, state, derived, frame) {
   const phantoms = view.showPhantoms && doc.curve !== 'natural';
   if (phantoms) drawPhantoms(ctx, derived, lens);
   if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples, lens);
+  if (view.showParam) drawParamTicks(ctx, derived.samples, derived.equalLength(), lens);
   if (state.guides.length > 0) drawSnapGuides(ctx, state.guides, lens);
   drawControlPoints(ctx, doc.points, state.selection, lens);
   if (state.box) drawSelectionBox(ctx, state.box, lens);
@@ -73,19 +82,19 @@ export function render(ctx, state, derived, frame) {
   if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
     drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size, lens);
   }
+  // The joints where the heading jumps: over the points and the car, so that none hides one.
+  if (view.showComb) drawJointMarks(ctx, derived.joints(), lens);
   // Words last: nothing drawn may hide a label.
   if (phantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
   if (view.showNumbers) drawPointNumbers(ctx, doc.points, lens);
-  if (derived.spline.knots.tension && doc.curve === 'cardinal') drawOwnTension(ctx, doc.points, lens);
+  const own = ownRows(doc.curve, derived.spline.knots);
+  if (own.length > 0) drawOwnValues(ctx, doc.points, own, lens);
   if (doc.timing.kind === 'keys' && state.car?.mode !== 'lab') {
     const label = (/** @type {number} */ speed) => frame.t('canvas.speed', { value: speed });
     drawKnotSpeeds(ctx, knotPlaces(doc.points, derived.spline), doc.timing.speed, lens, label);
   }
-  if (derived.ghosts) {
-    const label = (/** @type {number} */ tension) => frame.t('legend.tension', { tension: tension.toFixed(2) });
-    const tensions = derived.ghosts.map((g) => g.tension);
-    drawGhostLegend(ctx, tensions, label, frame.t('legend.current', { tension: doc.tension.toFixed(2) }), frame.width);
-  }
+  const legend = legendRows(state, derived, frame);
+  if (legend.length > 0) drawLegend(ctx, legend, frame.width);
   if (doc.points.length === 0) {
     ctx.fillStyle = THEME.label;
     ctx.font = '16px system-ui, "Noto Sans CJK SC", sans-serif';
@@ -93,4 +102,56 @@ export function render(ctx, state, derived, frame) {
     ctx.fillText(frame.t('canvas.empty'), frame.width / 2, frame.height / 2);
     ctx.textAlign = 'start';
   }
+}
+
+/**
+ * The per-knot options the family reads that some point has its own value of.
+ * @param {string} curve @param {import('../spline/readPoints.js').Knots} knots
+ * @returns {{ key: string, symbol: string }[]}
+ */
+function ownRows(curve, knots) {
+  const read = KNOT_OPTIONS.filter(
+    (r) => (!r.families || r.families.includes(curve)) && knots[/** @type {keyof typeof knots} */ (r.key)],
+  );
+  return read.map((r) => ({ key: r.key, symbol: /** @type {string} */ (r.symbol) }));
+}
+
+/**
+ * The legend's rows for the overlays that are on: the compared tensions, the compared families
+ * (and how many segments a drag has changed), the two kinds of ticks.
+ * @param {import('../state/store.js').State} state @param {import('../state/derive.js').Derived} derived
+ * @param {Frame} frame
+ * @returns {import('./drawCurve.js').LegendRow[]}
+ */
+function legendRows(state, derived, frame) {
+  const { doc, view } = state;
+  const { t } = frame;
+  /** @type {import('./drawCurve.js').LegendRow[]} */
+  const rows = [];
+  if (derived.ghosts) {
+    const label = (/** @type {number} */ tension) => t('legend.tension', { tension: tension.toFixed(2) });
+    const tensions = derived.ghosts.map((g) => g.tension);
+    rows.push(...tensionRows(tensions, label, t('legend.current', { tension: doc.tension.toFixed(2) })));
+  }
+  if (derived.familyGhosts) {
+    const name = (/** @type {string} */ curve) => t(`curve.${curve}`);
+    rows.push({ text: t('legend.familyCurrent', { family: name(doc.curve) }), colour: THEME.curve, line: THEME.curveWidth });
+    for (const g of derived.familyGhosts) {
+      const colour = /** @type {Record<string, string>} */ (THEME.families)[g.curve];
+      rows.push({
+        text: t(g.same ? 'legend.sameFamily' : 'legend.family', { family: name(g.curve) }),
+        colour,
+        line: THEME.ghostWidth + 0.5,
+      });
+    }
+    if (frame.changed) {
+      const text = t('legend.changed', { count: frame.changed.length, total: derived.spline.segments });
+      rows.push({ text, colour: THEME.changed, line: THEME.curveWidth + 4 });
+    }
+  }
+  if (view.showParam) {
+    rows.push({ text: t('legend.equalU'), colour: THEME.param.equalU, line: 2 * THEME.param.dot });
+    rows.push({ text: t('legend.equalS'), colour: THEME.param.equalS, line: 2 });
+  }
+  return rows;
 }

@@ -45,6 +45,18 @@ export const THEME = Object.freeze({
    * screen, the car's place now; axes with ticks and a title. `margin` leaves room for the tick
    * labels (left, bottom) and the title (top), CSS px.
    */
+  /** The compare-families ghosts, one colour per family (Okabe–Ito), and the segments a drag changed. */
+  families: Object.freeze({
+    cardinal: '#d55e00',
+    'kochanek-bartels': '#cc79a7',
+    'b-spline': '#009e73',
+    natural: '#e69f00',
+  }),
+  changed: '#f59e0b',
+  /** The curvature comb: its teeth, the line through their tips, and the marks of joints that are not G¹. */
+  comb: Object.freeze({ tooth: 'rgba(124, 58, 237, 0.35)', tips: '#7c3aed', joint: '#b91c1c', jointSize: 9 }),
+  /** Ticks at equal u (dots) and at equal arc length (bars across the path). */
+  param: Object.freeze({ equalU: '#0f766e', equalS: '#b45309', dot: 2.5, bar: 6 }),
   /** The four blending functions, p_{k−1} … p_{k+2} (Okabe–Ito: told apart with any colour vision). */
   basis: Object.freeze(['#0072b2', '#d55e00', '#009e73', '#cc79a7']),
   plot: Object.freeze({

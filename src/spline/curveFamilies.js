@@ -1,5 +1,6 @@
 import { bSplineCoefficients } from './bSplineCoefficients.js';
 import { cardinalCoefficients } from './cardinalCoefficients.js';
+import { kochanekBartelsCoefficients } from './kochanekBartelsCoefficients.js';
 import { naturalCoefficients } from './naturalCoefficients.js';
 import { showValue } from './showValue.js';
 
@@ -30,6 +31,16 @@ export const CURVE_FAMILIES = Object.freeze({
   // its own tangent, so the two segments that meet at it.
   cardinal: Object.freeze({
     coefficients: cardinalCoefficients,
+    reachBefore: 2,
+    reachAfter: 1,
+    knotReachBefore: 1,
+    knotReachAfter: 0,
+    interpolates: true,
+    global: false,
+  }),
+  // The Cardinal's reach: a knot's t, c and b enter its own two tangents only.
+  'kochanek-bartels': Object.freeze({
+    coefficients: kochanekBartelsCoefficients,
     reachBefore: 2,
     reachAfter: 1,
     knotReachBefore: 1,

@@ -20,6 +20,9 @@
  *   choices of a number, such as α's three named parametrizations)
  * @property {Readonly<Record<string, string>>} [valueNotes] English names of values, for messages
  * @property {boolean} [perKnot] a point may carry its own value, which replaces this one there
+ * @property {string} [symbol] its letter on the canvas beside a point's own value ('τ', 'c', 'b')
+ * @property {readonly { value: number, label: string }[]} [presets] one-click values for a point's
+ *   own (c = −1, the corner), each a button beside its slider with its label's i18n key
  * @property {readonly string[]} [families] the curve families it enters (all when absent): under
  *   another, the panel shows it disabled and says so
  * @property {string} label i18n key of the control's label
@@ -41,7 +44,7 @@ export const CURVE_OPTIONS = Object.freeze([
     key: 'curve',
     type: 'enum',
     default: 'cardinal',
-    values: ['cardinal', 'b-spline', 'natural'],
+    values: ['cardinal', 'kochanek-bartels', 'b-spline', 'natural'],
     label: 'curve.label',
     help: 'explain.curve',
     share: 'f',
@@ -50,16 +53,48 @@ export const CURVE_OPTIONS = Object.freeze([
   row({
     // τ: 0 is Catmull-Rom, 1 gives straight chords (see cardinalMatrix).
     key: 'tension',
+    symbol: 'τ',
     type: 'number',
     default: 0.5,
     core: { min: -Infinity, max: Infinity },
     limit: { min: 0, max: 1 },
     perKnot: true,
-    families: ['cardinal'],
+    families: ['cardinal', 'kochanek-bartels'],
     label: 'tension.label',
     hint: 'tension.hint',
     share: 't',
     control: { kind: 'slider', section: 'curve', order: 10, step: 0.01, digits: 2 },
+  }),
+  row({
+    // Kochanek–Bartels' c: 0 smooth, −1 a corner (each tangent along its own chord), 1 bulging.
+    key: 'continuity',
+    symbol: 'c',
+    type: 'number',
+    default: 0,
+    core: { min: -1, max: 1 },
+    limit: { min: -1, max: 1 },
+    perKnot: true,
+    presets: [{ value: -1, label: 'knot.corner' }],
+    families: ['kochanek-bartels'],
+    label: 'continuity.label',
+    hint: 'continuity.hint',
+    share: 'cn',
+    control: { kind: 'slider', section: 'curve', order: 11, step: 0.01, digits: 2 },
+  }),
+  row({
+    // Kochanek–Bartels' b: the tangents lean towards the chord before the knot (b > 0) or after it.
+    key: 'bias',
+    symbol: 'b',
+    type: 'number',
+    default: 0,
+    core: { min: -1, max: 1 },
+    limit: { min: -1, max: 1 },
+    perKnot: true,
+    families: ['kochanek-bartels'],
+    label: 'bias.label',
+    hint: 'bias.hint',
+    share: 'bs',
+    control: { kind: 'slider', section: 'curve', order: 12, step: 0.01, digits: 2 },
   }),
   row({
     // Samples per segment.
@@ -88,7 +123,7 @@ export const CURVE_OPTIONS = Object.freeze([
     type: 'enum',
     default: 'duplicate',
     values: ['duplicate', 'reflect'],
-    families: ['cardinal', 'b-spline'],
+    families: ['cardinal', 'kochanek-bartels', 'b-spline'],
     label: 'ends.label',
     help: 'explain.ends',
     share: 'e',

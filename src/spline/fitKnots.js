@@ -13,7 +13,7 @@ import { dxAt, dyAt, xAt, yAt } from './evaluate.js';
  * @property {number} tolerance px, what was asked
  */
 
-/** @typedef {{ curve?: 'cardinal' | 'b-spline', tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed: boolean }} CurveOptions */
+/** @typedef {{ curve?: 'cardinal' | 'kochanek-bartels' | 'b-spline', tension?: number, continuity?: number, bias?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed: boolean }} CurveOptions */
 
 /**
  * Few knots, taken from the input's own points, whose Cardinal spline (with the curve's τ, ends
@@ -27,7 +27,7 @@ import { dxAt, dyAt, xAt, yAt } from './evaluate.js';
  * least the distance to the whole input, and its samples are close enough that what lies
  * between them is counted: `maxDeviation` is an upper bound.
  * @param {ArrayLike<number>} xy the input polyline [x0, y0, x1, y1, …], px; ≥ 1 point
- * @param {{ curve?: 'cardinal' | 'b-spline', tension?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed?: boolean, tolerance?: number, anchors?: number[] }} [options]
+ * @param {{ curve?: 'cardinal' | 'kochanek-bartels' | 'b-spline', tension?: number, continuity?: number, bias?: number, ends?: 'duplicate' | 'reflect', alpha?: number, closed?: boolean, tolerance?: number, anchors?: number[] }} [options]
  *   curve: the family (a local one; the Cardinal by default);
  *   the curve's options, the tolerance in px (> 0, 1 by default), and anchors: input indices
  *   that are natural knots (where an SVG path's commands meet), tried first: a path the app
@@ -64,7 +64,7 @@ export function* fitKnotsSteps(xy, options = {}) {
   }
   const curve = {
     curve: options.curve ?? 'cardinal',
-    ...{ tension: options.tension, ends: options.ends, alpha: options.alpha },
+    ...{ tension: options.tension, continuity: options.continuity, bias: options.bias, ends: options.ends, alpha: options.alpha },
     closed: options.closed === true && n >= 3,
   };
   const point = (/** @type {number} */ i) => ({ x: input[2 * i], y: input[2 * i + 1] });
@@ -328,7 +328,7 @@ function farthest(from, first, last, line, worst, cap) {
  * only, so a window of knots round it gives it exactly. A natural spline's segments depend on
  * every knot, and a window would measure another curve.
  */
-const LOCAL_FAMILIES = Object.freeze(['cardinal', 'b-spline']);
+const LOCAL_FAMILIES = Object.freeze(['cardinal', 'kochanek-bartels', 'b-spline']);
 
 /** The work between two steps of fitKnotsSteps: segments measured, knots weighed. */
 const STEP_SEGMENTS = 256;

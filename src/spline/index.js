@@ -7,6 +7,8 @@ export { CURVE_FAMILIES, curveFamily } from './curveFamilies.js';
 export { cardinalCoefficients } from './cardinalCoefficients.js';
 export { valueOf, formatValue, showValue } from './showValue.js';
 export { cardinalMatrix } from './cardinalMatrix.js';
+export { kochanekBartelsCoefficients } from './kochanekBartelsCoefficients.js';
+export { kochanekBartelsMatrix } from './kochanekBartelsMatrix.js';
 export { B_SPLINE_MATRIX, bSplineCoefficients } from './bSplineCoefficients.js';
 export { naturalCoefficients, secondDerivatives } from './naturalCoefficients.js';
 export { computeCoefficients, STRIDE } from './coefficients.js';
@@ -31,6 +33,9 @@ export { splineToBezier, coefficientsToBezier } from './splineToBezier.js';
 export { splineToSvgPath } from './splineToSvgPath.js';
 export { createPath, createPathFromSpline, updatePath } from './createPath.js';
 export { headingAt } from './heading.js';
+export { curvatureComb } from './curvatureComb.js';
+export { jointBreaks } from './jointBreaks.js';
+export { parametricSpeed } from './parametricSpeed.js';
 export { affectedSegments, moveSplinePoint, setKnotValue, updateSamples } from './localUpdate.js';
 export { fitKnots, fitKnotsSteps } from './fitKnots.js';
 

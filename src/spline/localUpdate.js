@@ -61,7 +61,7 @@ export function moveSplinePoint(spline, index, x, y) {
  * away, and recomputes only the segments that value enters. Updated in place.
  * @param {import('./buildSpline.js').Spline} spline
  * @param {number} index 0 ≤ index < spline.n
- * @param {'tension'} key a per-knot option (see KNOT_OPTIONS)
+ * @param {'tension' | 'continuity' | 'bias'} key a per-knot option (see KNOT_OPTIONS)
  * @param {number | undefined} value in the option's range; undefined: the knot uses the option again
  * @returns {number[]} the segments that changed
  * @throws {RangeError | TypeError} on a bad index, key or value

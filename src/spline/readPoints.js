@@ -8,7 +8,7 @@ import { showValue } from './showValue.js';
  */
 
 /**
- * @typedef {{ tension: Float64Array | null }} Knots per-knot values, one number per point, NaN
+ * @typedef {{ tension: Float64Array | null, continuity: Float64Array | null, bias: Float64Array | null }} Knots per-knot values, one number per point, NaN
  *   where the point has none (it uses the option); null when no point has one
  */
 
@@ -70,7 +70,7 @@ function badNumber(v) {
 }
 
 /**
- * Validates and copies the points' own per-knot values (KNOT_OPTIONS: today `tension`) into
+ * Validates and copies the points' own per-knot values (KNOT_OPTIONS: tension, continuity, bias) into
  * typed arrays, NaN where a point has none. A key no point uses stays null, so the common case
  * allocates nothing and the coefficient code takes its fast path.
  * @param {ArrayLike<PointLike>} points already checked by readPoints

@@ -4,8 +4,10 @@ import { showValue } from './showValue.js';
 
 /**
  * @typedef {object} SplineOptions
- * @property {'cardinal' | 'b-spline' | 'natural'} [curve] the family (see curveFamilies.js)
+ * @property {'cardinal' | 'kochanek-bartels' | 'b-spline' | 'natural'} [curve] the family (see curveFamilies.js)
  * @property {number} [tension] τ, any finite number; [0, 1] is the meaningful range.
+ * @property {number} [continuity] Kochanek–Bartels' c ∈ [−1, 1] (only that family reads it)
+ * @property {number} [bias] Kochanek–Bartels' b ∈ [−1, 1]
  * @property {number} [grain] samples per segment, an integer ≥ 1.
  * @property {boolean} [closed]
  * @property {'duplicate' | 'reflect'} [ends]
@@ -14,8 +16,10 @@ import { showValue } from './showValue.js';
 
 /**
  * @typedef {object} ResolvedOptions
- * @property {'cardinal' | 'b-spline' | 'natural'} curve
+ * @property {'cardinal' | 'kochanek-bartels' | 'b-spline' | 'natural'} curve
  * @property {number} tension
+ * @property {number} continuity
+ * @property {number} bias
  * @property {number} grain
  * @property {boolean} closed
  * @property {'duplicate' | 'reflect'} ends

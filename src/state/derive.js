@@ -5,16 +5,25 @@ import {
   setKnotValue,
   coefficientsToBezier,
   createPathFromSpline,
+  CURVE_OPTION,
+  curvatureComb,
+  jointBreaks,
   moveSplinePoint,
+  parametricSpeed,
   sampleBuilt,
   sampleSpline,
   updatePath,
   updateSamples,
+  STRIDE,
 } from '../spline/index.js';
 import { createTiming } from '../motion/createTiming.js';
 import { speedPieces } from '../motion/speedPieces.js';
 import { timeTicks } from '../motion/timeTicks.js';
 import { timingProfile } from './timingSettings.js';
+import { VIEW_OPTIONS } from './viewOptions.js';
+
+/** The families whose τ the compare overlay varies: the rows' own list (viewOptions.js). */
+const COMPARED = /** @type {readonly string[]} */ (VIEW_OPTIONS.find((r) => r.key === 'compare')?.families ?? []);
 
 /** The tensions the compare overlay draws. */
 export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
@@ -27,6 +36,15 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
  * @property {Float64Array} bezier 8 numbers per segment
  * @property {import('../spline/createPath.js').Path} path arc length, for the car and hit tests
  * @property {{ tension: number, samples: Float64Array }[] | null} ghosts compare overlay
+ * @property {{ curve: string, samples: Float64Array, same: boolean }[] | null} familyGhosts the
+ *   other families on the same points (same: its samples are this curve's, number for number)
+ * @property {(start: import('./document.js').Doc) => number[]} changedSince the segments whose
+ *   coefficients differ from those `start` has (all of them when the count differs)
+ * @property {() => import('../spline/curvatureComb.js').Comb} comb the curvature comb and κ(s), made on first use
+ * @property {() => import('../spline/jointBreaks.js').JointBreak[]} joints the joints that are not G¹
+ * @property {() => Float64Array} paramSpeed |P′(u)| at the grain samples (grain + 1 per segment)
+ * @property {() => Float64Array} equalLength as many points as there are grain samples, at equal
+ *   steps of arc length [x0, y0, …]
  * @property {number[] | null} changed segments changed by the last update, null after a rebuild
  * @property {() => import('../motion/createTiming.js').Timing} timing the car's timing on this path,
  *   made on first use (the 'limits' profile samples the whole path) and kept for this document
@@ -45,12 +63,14 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
 export function createDeriver() {
   /** @type {Derived | null} */
   let last = null;
-  let lastCompare = false;
+  let lastCompare = '';
+  // The coefficients of a drag's first document, kept while it lasts (changedSince).
+  const starts = { doc: /** @type {import('./document.js').Doc | null} */ (null), coeffs: new Float64Array(0) };
 
   return function derive(state, change) {
     const { doc, view } = state;
-    if (last && last.doc === doc && lastCompare === view.compare) return last;
-    const local = last && lastCompare === view.compare && change ? localChange(last, doc, change) : null;
+    if (last && last.doc === doc && lastCompare === overlays(view)) return last;
+    const local = last && lastCompare === overlays(view) && change ? localChange(last, doc, change) : null;
     if (last && local) {
       updateSamples(last.samples, last.spline, local);
       coefficientsToBezier(last.spline, last.bezier, local);
@@ -59,24 +79,29 @@ export function createDeriver() {
         ...last,
         doc,
         changed: local,
-        ghosts: view.compare && doc.curve === 'cardinal' ? ghosts(doc) : null,
+        ghosts: view.compare && COMPARED.includes(doc.curve) ? ghosts(doc) : null,
+        familyGhosts: view.compareFamilies ? familyGhosts(doc, last.samples) : null,
         ...timed(last.path, doc),
+        ...analysed(last.path, doc, starts),
       };
       return last;
     }
     const spline = buildSpline(doc.points, doc);
     const path = createPathFromSpline(spline);
+    const samples = sampleBuilt(spline);
     last = {
       doc,
       spline,
-      samples: sampleBuilt(spline),
+      samples,
       bezier: coefficientsToBezier(spline),
       path,
-      ghosts: view.compare && doc.curve === 'cardinal' ? ghosts(doc) : null,
+      ghosts: view.compare && COMPARED.includes(doc.curve) ? ghosts(doc) : null,
+      familyGhosts: view.compareFamilies ? familyGhosts(doc, samples) : null,
       changed: null,
       ...timed(path, doc),
+      ...analysed(path, doc, starts),
     };
-    lastCompare = view.compare;
+    lastCompare = overlays(view);
     return last;
   };
 }
@@ -110,7 +135,7 @@ function localChange(last, next, change) {
   return setKnotValue(
     last.spline,
     index,
-    /** @type {'tension'} */ (change.key),
+    /** @type {'tension' | 'continuity' | 'bias'} */ (change.key),
     /** @type {number | undefined} */ (field(q, change.key)),
   );
 }
@@ -151,6 +176,88 @@ function timed(path, doc) {
       return /** @type {ReturnType<typeof timeTicks>} */ (ticks.get(step));
     },
   };
+}
+
+/** Which ghost overlays the derived data was made with. @param {import('./document.js').View} view */
+const overlays = (view) => `${view.compare}|${view.compareFamilies}`;
+
+/** Ticks and comb teeth per segment: enough to draw κ smoothly, few enough for 20 000 points. */
+const COMB_PER_SEGMENT = 16;
+
+/**
+ * What the curvature, joint and parametrization views draw, each made once, when first asked for.
+ * @param {import('../spline/createPath.js').Path} path @param {import('./document.js').Doc} doc
+ * @param {{ doc: import('./document.js').Doc | null, coeffs: Float64Array }} starts
+ */
+function analysed(path, doc, starts) {
+  /** @type {import('../spline/curvatureComb.js').Comb | null} */
+  let comb = null;
+  /** @type {import('../spline/jointBreaks.js').JointBreak[] | null} */
+  let joints = null;
+  /** @type {Float64Array | null} */
+  let speed = null;
+  /** @type {Float64Array | null} */
+  let even = null;
+  const { spline } = path;
+  return {
+    comb: () => (comb ??= curvatureComb(path, COMB_PER_SEGMENT)),
+    joints: () => (joints ??= jointBreaks(spline)),
+    paramSpeed: () => (speed ??= parametricSpeed(spline, doc.grain)),
+    equalLength: () => (even ??= equalLength(path, spline.segments * doc.grain)),
+    /** @param {import('./document.js').Doc} start */
+    changedSince(start) {
+      if (starts.doc !== start) {
+        starts.doc = start;
+        starts.coeffs = buildSpline(start.points, start).coeffs;
+      }
+      return changedSegments(starts.coeffs, spline.coeffs, spline.segments);
+    },
+  };
+}
+
+/**
+ * n + 1 points at equal steps of arc length, both ends included.
+ * @param {import('../spline/createPath.js').Path} path @param {number} n
+ */
+function equalLength(path, n) {
+  const out = new Float64Array(2 * (n + 1));
+  if (!(path.length > 0)) return out.subarray(0, 0);
+  for (let i = 0; i <= n; i++) {
+    const p = path.pointAt((i / n) * path.length);
+    out[2 * i] = p.x;
+    out[2 * i + 1] = p.y;
+  }
+  return out;
+}
+
+/**
+ * The segments whose 8 coefficients differ between two sets; every segment when their counts differ.
+ * @param {Float64Array} before @param {Float64Array} after @param {number} segments
+ */
+function changedSegments(before, after, segments) {
+  /** @type {number[]} */
+  const out = [];
+  const all = before.length < STRIDE * segments || before.length !== after.length;
+  for (let k = 0; k < segments; k++) {
+    const o = STRIDE * k;
+    let differs = all;
+    for (let i = 0; i < STRIDE && !differs; i++) differs = before[o + i] !== after[o + i];
+    if (differs) out.push(k);
+  }
+  return out;
+}
+
+/**
+ * The compare-families overlay: the curve as each other family draws it on the same points.
+ * @param {import('./document.js').Doc} doc @param {Float64Array} samples this curve's
+ */
+function familyGhosts(doc, samples) {
+  const families = /** @type {readonly string[]} */ (CURVE_OPTION.curve.values).filter((f) => f !== doc.curve);
+  return families.map((curve) => {
+    const own = sampleSpline(doc.points, { ...doc, curve: /** @type {any} */ (curve) });
+    const same = own.length === samples.length && own.every((v, i) => v === samples[i]);
+    return { curve, samples: own, same };
+  });
 }
 
 /** @param {object} o @param {string} key */

@@ -16,11 +16,15 @@ import { checkTiming, DEFAULT_TIMING, KNOT_SPEED, sameTiming } from './timingSet
  * was (fitted when it would not show whole), without grid or snapping.
  * 5: the timing (`timing`, see timingSettings.js) and the points' own speeds (`speed`); older
  * files have neither, and open at a constant speed (an autosave's car speed, else 200 px/s).
+ * 6: the Kochanek–Bartels family's continuity and bias (`continuity`, `bias`, also a point's
+ * own); older files have neither, and open with both 0 (a Kochanek–Bartels curve with c = b = 0
+ * is the Cardinal one) The view gained compareFamilies, showComb, combScale and showParam
+ * (older files open with them off, and the comb at ×2000).
  */
 export const FORMAT = 'cardinal-path-studio';
-export const VERSION = 5;
+export const VERSION = 6;
 /** Versions this app reads. */
-export const READS_VERSIONS = Object.freeze([1, 2, 3, 4, 5]);
+export const READS_VERSIONS = Object.freeze([1, 2, 3, 4, 5, 6]);
 
 /**
  * What a point may carry of its own: the per-knot curve options (its τ) and its speed under
@@ -29,14 +33,16 @@ export const READS_VERSIONS = Object.freeze([1, 2, 3, 4, 5]);
 export const POINT_OPTIONS = Object.freeze([...KNOT_OPTIONS, KNOT_SPEED]);
 
 /**
- * @typedef {{x: number, y: number, tension?: number, speed?: number}} DocPoint a control point in
+ * @typedef {{x: number, y: number, tension?: number, continuity?: number, bias?: number, speed?: number}} DocPoint a control point in
  *   world units (CSS px at zoom 1), with its own τ ∈ [0, 1] and its own speed (px/s) when it has
  *   them (see POINT_OPTIONS)
  *
  * @typedef {object} Doc the undoable part of the state: the curve and its settings
  * @property {ReadonlyArray<Readonly<DocPoint>>} points
- * @property {'cardinal' | 'b-spline' | 'natural'} curve the family (since version 3; 'b-spline' and 'natural' are values, not fields: no new version)
+ * @property {'cardinal' | 'kochanek-bartels' | 'b-spline' | 'natural'} curve the family (since version 3; 'kochanek-bartels', 'b-spline' and 'natural' are values, not fields)
  * @property {number} tension τ ∈ [0, 1]
+ * @property {number} continuity Kochanek–Bartels' c ∈ [−1, 1] (since version 6)
+ * @property {number} bias Kochanek–Bartels' b ∈ [−1, 1] (since version 6)
  * @property {number} grain integer ∈ [1, 100]
  * @property {boolean} closed
  * @property {'duplicate' | 'reflect'} ends
@@ -53,6 +59,10 @@ export const POINT_OPTIONS = Object.freeze([...KNOT_OPTIONS, KNOT_SPEED]);
  * @property {boolean} showPhantoms the phantom end points
  * @property {'exact' | 'polyline'} drawMode exact Bézier curve, or the polyline through the samples
  * @property {boolean} compare ghost curves for τ = 0, 0.25, 0.5, 0.75, 1
+ * @property {boolean} compareFamilies ghost curves of the other families, and the segments a drag changed (since version 6)
+ * @property {boolean} showComb the curvature comb, κ(s) and the joints that are not G¹ (since version 6)
+ * @property {number} combScale a comb tooth's length per unit κ, px² (since version 6)
+ * @property {boolean} showParam ticks at equal u and at equal arc length, and |P′(u)| (since version 6)
  * @property {boolean} showCar the car on the path
  * @property {boolean} showNumbers the control points' names p₀ … pₙ₋₁ (since version 2)
  * @property {boolean} showGrid the grid and its rulers (since version 4)

@@ -56,6 +56,8 @@ export function createHistory(now) {
       }
     },
     inGesture: () => gestureStart !== null,
+    /** @returns {D | null} the document a gesture under way began with, null outside one */
+    gestureStart: () => gestureStart,
     /** @param {D} current @returns {D | undefined} the document to go back to */
     undo(current) {
       const prev = past.pop();

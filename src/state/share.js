@@ -11,9 +11,11 @@ export const SHARE_PREFIX = '#path=';
  * The compact form's version. 1: points and the five Cardinal options. 2: the curve family
  * (`f`) and the points' own values (`k` + the option's share key: `kt` = [index, τ, index, τ, …]).
  * 3: the timing (`m`: the settings that differ from the defaults, under their own names) and
- * the points' own speeds (`kv`). All are read; a link from a newer app is refused as such.
+ * the points' own speeds (`kv`). 4: Kochanek–Bartels' continuity and bias (`cn`, `bs`, and
+ * the points' own, `kcn`, `kbs`); older links have neither and open with both 0. All are read;
+ * a link from a newer app is refused as such.
  */
-const LINK_VERSION = 3;
+const LINK_VERSION = 4;
 
 /**
  * The document as a URL hash. Coordinates are rounded to 0.01 px, far below what the eye sees.
@@ -63,7 +65,7 @@ export function decodeShare(hash) {
   if (value && typeof value === 'object' && typeof value.v === 'number' && value.v > LINK_VERSION) {
     throw new UserError('link.newerVersion', {}, 'the link was made by a newer version of the app');
   }
-  if (!value || typeof value !== 'object' || ![1, 2, 3].includes(value.v)) {
+  if (!value || typeof value !== 'object' || ![1, 2, 3, 4].includes(value.v)) {
     throw new UserError('link.otherVersion', {}, 'the link is from another version');
   }
   if (!Array.isArray(value.p) || value.p.length % 2 !== 0)

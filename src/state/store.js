@@ -129,9 +129,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     },
 
     ...createUiActions({ getState: () => state, set }),
-
     ...createSelectionActions({ getState: () => state, edit, set }),
-
     ...createCarActions(() => state, set),
 
     undo() {
@@ -156,6 +154,8 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     actions,
     canUndo: () => history.canUndo(state.doc),
     canRedo: history.canRedo,
+    /** @returns {Doc | null} the first document of a gesture under way (what a drag changed) */
+    gestureStart: history.gestureStart,
     /** @param {(state: State, change: Change) => void} listener @returns {() => void} unsubscribe */
     subscribe(listener) {
       listeners.add(listener);

@@ -55,7 +55,7 @@ export const VIEW_OPTIONS = Object.freeze([
     key: 'showPhantoms',
     type: 'boolean',
     default: false,
-    families: ['cardinal', 'b-spline'],
+    families: ['cardinal', 'kochanek-bartels', 'b-spline'],
     label: 'show.phantoms',
     help: 'explain.phantoms',
     control: { kind: 'checkbox', section: 'show', order: 50 },
@@ -75,9 +75,47 @@ export const VIEW_OPTIONS = Object.freeze([
     key: 'compare',
     type: 'boolean',
     default: false,
-    families: ['cardinal'],
+    families: ['cardinal', 'kochanek-bartels'],
     label: 'show.compare',
     control: { kind: 'checkbox', section: 'show', order: 60 },
+  }),
+  // Ghost curves of the other families on the same points, and while a point is dragged the
+  // segments whose shape changed, counted (since version 6).
+  row({
+    key: 'compareFamilies',
+    type: 'boolean',
+    default: false,
+    label: 'show.compareFamilies',
+    help: 'explain.compareFamilies',
+    control: { kind: 'checkbox', section: 'show', order: 62 },
+  }),
+  // The curvature comb (normals scaled by κ, the tips joined), the κ(s) plot and the joints
+  // where the direction jumps (since version 6).
+  row({
+    key: 'showComb',
+    type: 'boolean',
+    default: false,
+    label: 'show.comb',
+    help: 'explain.comb',
+    control: { kind: 'checkbox', section: 'show', order: 64 },
+  }),
+  // A tooth's length in px per unit of κ (1/px): κ = 0.01 is 20 px at the default 2000.
+  row({
+    key: 'combScale',
+    type: 'enum',
+    default: 2000,
+    values: [500, 1000, 2000, 5000, 10000],
+    label: 'combScale.label',
+    control: { kind: 'select', section: 'show', order: 65 },
+  }),
+  // Ticks at equal steps of u beside ticks at equal arc length, and the |P′(u)| plot (since version 6).
+  row({
+    key: 'showParam',
+    type: 'boolean',
+    default: false,
+    label: 'show.param',
+    help: 'explain.param',
+    control: { kind: 'checkbox', section: 'show', order: 66 },
   }),
   row({
     key: 'showCar',

@@ -169,8 +169,12 @@ const pick = ({ unzoomed, fitIfHidden }) => ({ unzoomed, fitIfHidden });
 function panelHandlers({ actions, guarded, work, grain, files, doc, sketch, switchLanguage }) {
   return {
     setOption: (/** @type {any} */ key, /** @type {unknown} */ value) => guarded(() => actions.setOption(key, value)),
-    setPointOption: (/** @type {number} */ index, /** @type {string} */ key, /** @type {number | undefined} */ value) =>
-      guarded(() => actions.setPointOption(index, key, value)),
+    setPointOption: (
+      /** @type {number} */ index,
+      /** @type {string} */ key,
+      /** @type {number | undefined} */ value,
+      /** @type {string | null | undefined} */ mergeKey,
+    ) => guarded(() => actions.setPointOption(index, key, value, mergeKey)),
     setPosition: (/** @type {number} */ index, /** @type {'x' | 'y'} */ axis, /** @type {number | undefined} */ value) =>
       guarded(() => actions.placePoint(index, axis, value)),
     setView: (/** @type {object} */ patch) => actions.setView(patch),
@@ -193,8 +197,8 @@ function panelHandlers({ actions, guarded, work, grain, files, doc, sketch, swit
     sketchTolerance: sketch.sketchTolerance,
     setSketchTolerance: (/** @type {number} */ v) => guarded(() => sketch.setSketchTolerance(v)),
     curve: () => {
-      const { curve, tension, ends, alpha } = doc();
-      return { curve, tension, ends, alpha };
+      const { curve, tension, continuity, bias, ends, alpha } = doc();
+      return { curve, tension, continuity, bias, ends, alpha };
     },
     switchLanguage,
   };

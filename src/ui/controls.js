@@ -24,6 +24,7 @@ import { VIEW_OPTIONS } from '../state/viewOptions.js';
  * @property {number} [minPoints] below this many points the control does not act, and says why
  * @property {string} [disabledHint] i18n key of that reason
  * @property {readonly string[]} [families] the curve families it enters (all when absent)
+ * @property {readonly { value: number, label: string }[]} [presets] a point's one-click values
  */
 
 /** @type {readonly ControlRow[]} */
@@ -63,6 +64,7 @@ export const CONTROLS = Object.freeze([
       step: r.control.step,
       digits: r.control.digits,
       families: r.families,
+      presets: r.presets,
     }),
   ),
   // The selected point's x and y, just before its own values.

@@ -28,7 +28,10 @@ export function createDrawFrame({ store, derived, canvas, stage, camera, t, grai
     const d = derived();
     canvasView.prepare(ctx);
     const { width, height } = canvasView;
-    render(ctx, state, d, { width, height, camera: camera.current(), t, carImage, grainPreview: grain.active() });
+    // What a drag has changed so far, for the compare-families overlay.
+    const start = state.view.compareFamilies ? store.gestureStart() : null;
+    const changed = start && start !== state.doc ? d.changedSince(start) : null;
+    render(ctx, state, d, { width, height, camera: camera.current(), t, carImage, grainPreview: grain.active(), changed });
     const extra = { canUndo: store.canUndo(), canRedo: store.canRedo(), actualSpeed: motion.actualSpeed(), trace: motion.trace };
     chrome.update(state, d, extra);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).

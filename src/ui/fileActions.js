@@ -107,7 +107,7 @@ export function createFileActions({ win, page, store, canvas, size, work, notify
     /**
      * Makes a fit the work: one undoable replacement, the previous work kept in Recent, the
      * view fitted to it; the page says how many knots and how far they stray.
-     * @param {{ points: { x: number, y: number }[], closed: boolean, curve: 'cardinal' | 'b-spline', knots: number, maxDeviation: number }} fit
+     * @param {{ points: { x: number, y: number }[], closed: boolean, curve: 'cardinal' | 'kochanek-bartels' | 'b-spline', knots: number, maxDeviation: number }} fit
      *   curve: the family it was fitted in, which the work takes (a natural spline's becomes a Cardinal, and the page says so)
      * @param {'path' | 'sketch'} how @param {{ name?: string, tolerance: number }} about
      * @throws {import('../state/userError.js').UserError} too many knots for the editor, changing nothing

@@ -11,7 +11,7 @@ import { errorText } from './errorText.js';
  *   fits in steps (importPathSteps), changing nothing
  * @property {(file: Blob) => Promise<import('../export/importSvg.js').SvgShape[]>} readSvg
  * @property {(fit: PathFit, how: 'path', about: { name?: string, tolerance: number }) => void} applyFit
- * @property {() => { curve: string, tension: number, ends: 'duplicate' | 'reflect', alpha: number }} curve the
+ * @property {() => { curve: string, tension: number, continuity: number, bias: number, ends: 'duplicate' | 'reflect', alpha: number }} curve the
  *   curve's settings the fit uses (for the preview)
  */
 

@@ -1,4 +1,4 @@
-import { B_SPLINE_MATRIX, cardinalMatrix, segmentGeometry, STRIDE } from '../spline/index.js';
+import { B_SPLINE_MATRIX, cardinalMatrix, kochanekBartelsMatrix, segmentGeometry, STRIDE } from '../spline/index.js';
 import { subscript } from '../render/drawGuides.js';
 import { blendingWeights, drawBasis } from '../render/drawBasis.js';
 import { h } from './dom.js';
@@ -7,6 +7,8 @@ import { h } from './dom.js';
 const FORMULA = 'P(u) = [u³ u² u 1] · M_C · [p_{k−1} p_k p_{k+1} p_{k+2}]ᵀ';
 /** The B-spline's: the same product with its own matrix. */
 const FORMULA_B = 'P(u) = [u³ u² u 1] · M_B · [p_{k−1} p_k p_{k+1} p_{k+2}]ᵀ';
+/** Kochanek–Bartels': a matrix per segment, from the t, c, b at its two ends. */
+const FORMULA_KB = 'P(u) = [u³ u² u 1] · M_{KB} · [p_{k−1} p_k p_{k+1} p_{k+2}]ᵀ';
 /** U+2212: a hyphen-minus is a dash in running text and sets too short and too high in formulas. */
 const MINUS = '\u2212';
 
@@ -48,10 +50,13 @@ export function createMatrixPanel(t) {
       const { curve } = state.doc;
       // Where the pointer is on the segment shown: the blending functions mark it.
       const u = k >= 0 && state.hoverSegment === k ? state.hoverU : NaN;
-      const key = `${curve}|${t0}|${t1}|${state.doc.alpha}|${k}|${coeffKey}|${u}`;
+      const kb = curve === 'kochanek-bartels' ? segmentKnots(state.doc, spline, k) : null;
+      const key = `${curve}|${t0}|${t1}|${JSON.stringify(kb)}|${state.doc.alpha}|${k}|${coeffKey}|${u}`;
       if (key === lastKey) return;
       lastKey = key;
-      basis.show(curve === 'natural' ? null : curve === 'b-spline' ? B_SPLINE_MATRIX : cardinalMatrix(t0, t1), u);
+      const m = kb ? kochanekBartelsMatrix(kb[0], kb[1]) : curve === 'b-spline' ? B_SPLINE_MATRIX : cardinalMatrix(t0, t1);
+      basis.show(curve === 'natural' ? null : m, u);
+      if (kb) return showKochanekBartels(t, kb, m, { formula, sLine, matrix, segment }, state, spline, k);
       if (curve !== 'cardinal') return showFamily(t, curve, { formula, sLine, matrix, segment }, state, spline, k);
       formula.replaceChildren(...richText(FORMULA));
       matrix.hidden = false;
@@ -134,6 +139,43 @@ function showFamily(t, curve, { formula, sLine, matrix, segment }, state, spline
 }
 
 /**
+ * The Kochanek–Bartels panel: M_{KB} of the segment shown (of the global t, c, b when none is),
+ * the values at its two ends, then the segment's coefficients and Horner lines.
+ * @param {(key: string, vars?: Record<string, string | number>) => string} t
+ * @param {[import('../spline/kochanekBartelsMatrix.js').KnotTcb, import('../spline/kochanekBartelsMatrix.js').KnotTcb]} ends
+ * @param {ArrayLike<number>} m the matrix
+ * @param {{ formula: HTMLElement, sLine: HTMLElement, matrix: HTMLElement, segment: HTMLElement }} ui
+ * @param {import('../state/store.js').State} state @param {import('../spline/buildSpline.js').Spline} spline
+ * @param {number} k the segment shown, −1 for none
+ */
+function showKochanekBartels(t, ends, m, { formula, sLine, matrix, segment }, state, spline, k) {
+  formula.replaceChildren(...richText(FORMULA_KB));
+  const [e0, e1] = ends;
+  const values = { t0: fmt(e0.t), c0: fmt(e0.c), b0: fmt(e0.b), t1: fmt(e1.t), c1: fmt(e1.c), b1: fmt(e1.b) };
+  sLine.replaceChildren(...richText(`${t('matrix.kb')} ${t('matrix.kbEnds', values)}`));
+  matrix.hidden = false;
+  matrix.replaceChildren(...matrixRows(m));
+  if (k < 0) segment.replaceChildren(h('p', { class: 'hint', text: t('matrix.pick') }));
+  else segment.replaceChildren(...segmentDetails(t, state, spline, k));
+}
+
+/**
+ * t, c and b at the two ends of segment k (each point's own, or the curve's), or the curve's
+ * at both when no segment is shown.
+ * @param {import('../state/document.js').Doc} doc @param {import('../spline/buildSpline.js').Spline} spline
+ * @param {number} k a valid segment index, or −1
+ * @returns {[import('../spline/kochanekBartelsMatrix.js').KnotTcb, import('../spline/kochanekBartelsMatrix.js').KnotTcb]}
+ */
+function segmentKnots(doc, spline, k) {
+  /** @param {number} i */
+  const at = (i) => {
+    const p = i >= 0 ? doc.points[i] : undefined;
+    return { t: p?.tension ?? doc.tension, c: p?.continuity ?? doc.continuity, b: p?.bias ?? doc.bias };
+  };
+  return k < 0 ? [at(-1), at(-1)] : [at(k), at(spline.closed ? (k + 1) % spline.n : k + 1)];
+}
+
+/**
  * The τ the segment's matrix uses at its two ends: each point's own, or the global one.
  * @param {import('../state/document.js').Doc} doc
  * @param {import('../spline/buildSpline.js').Spline} spline
@@ -175,7 +217,8 @@ function segmentDetails(t, state, spline, k) {
     h('h3', {
       text: t('matrix.segment', { k, from: `p${subscript(k)}`, to: `p${subscript(spline.closed ? (k + 1) % n : k + 1)}` }),
     }),
-    // τ enters only the Cardinal; G only the families with a matrix (the natural spline's is a solve).
+    // τ enters only the Cardinal (t, c, b: Kochanek–Bartels, in the line above the matrix); G only
+    // the families with a matrix (the natural spline's is a solve).
     curve === 'cardinal' ? knotLine(t, state.doc, spline, k) : null,
     curve !== 'natural' ? h('p', { class: 'mono' }, richText(t('matrix.geometry'))) : null,
     curve !== 'natural' ? h('table', { class: 'geometry' }, geometryRows(t, spline, k)) : null,

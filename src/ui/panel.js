@@ -9,7 +9,7 @@ import { positionField } from './positionField.js';
 /**
  * @typedef {object} PanelHandlers
  * @property {(key: string, value: unknown) => void} setOption a curve setting (undoable)
- * @property {(index: number, key: string, value: number | undefined) => void} setPointOption
+ * @property {(index: number, key: string, value: number | undefined, mergeKey?: string | null) => void} setPointOption
  *   a point's own value (undoable); undefined: the point uses the curve's again
  * @property {(index: number, axis: 'x' | 'y', value: number | undefined) => void} setPosition a
  *   point's typed x or y, world units (one undoable edit); undefined: the field held no number
@@ -223,12 +223,18 @@ function knotField(t, row, on, updaters) {
     if (exact.value !== '' && !exact.validity.badInput) on.setPointOption(index, row.key, Number(exact.value));
   });
   reset.addEventListener('click', () => on.setPointOption(index, row.key, undefined));
+  // One-click values (c = −1, the corner): each its own undo step.
+  const presets = (row.presets ?? []).map((p) => {
+    const b = h('button', { type: 'button', 'data-action': `knot.${row.key}.preset`, 'data-value': p.value, text: t(p.label) });
+    b.addEventListener('click', () => on.setPointOption(index, row.key, p.value, null));
+    return b;
+  });
   const field = h('div', { class: 'field knot-field', 'data-knot-field': row.key, hidden: true }, [
     h('label', { for: id }, [name, ' ', readout]),
     h('div', { class: 'row' }, [input, exact]),
-    reset,
+    presets.length > 0 ? h('div', { class: 'row' }, [reset, ...presets]) : reset,
     h('div', { class: 'hint', text: t(/** @type {string} */ (row.hint)) }),
-    familyGate(t, row, [input, exact], updaters),
+    familyGate(t, row, [input, exact, ...presets], updaters),
   ]);
   updaters.push((state) => {
     index = state.selected;

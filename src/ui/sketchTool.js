@@ -10,7 +10,7 @@ const CLOSES_WITHIN = 12;
  * @typedef {object} SketchFit what a stroke became
  * @property {{ x: number, y: number }[]} points the knots, world units
  * @property {boolean} closed the stroke ended where it began
- * @property {'cardinal' | 'b-spline'} curve the family the knots are for (fittedFamily)
+ * @property {'cardinal' | 'kochanek-bartels' | 'b-spline'} curve the family the knots are for (fittedFamily)
  * @property {number} knots
  * @property {number} maxDeviation px on screen: an upper bound of how far the curve strays from the stroke
  */
@@ -93,10 +93,10 @@ export function attachSketchTool(canvas, { store, camera, toCanvas, gestures, to
     for (let i = 2; i < xy.length; i += 2) length += screen(i, i - 2);
     if (length < shortest) return;
     const closed = length > 4 * CLOSES_WITHIN && screen(0, xy.length - 2) <= CLOSES_WITHIN;
-    const { tension, ends, alpha, curve: family } = store.getState().doc;
+    const { tension, continuity, bias, ends, alpha, curve: family } = store.getState().doc;
     const curve = fittedFamily(family);
     const px = tolerance();
-    const fit = fitKnots(xy, { curve, tension, ends, alpha, closed, tolerance: px / zoom });
+    const fit = fitKnots(xy, { curve, tension, continuity, bias, ends, alpha, closed, tolerance: px / zoom });
     sketched({ points: fit.points, closed, curve, knots: fit.points.length, maxDeviation: fit.maxDeviation * zoom }, px);
   }
 

@@ -180,3 +180,29 @@ describe('code for d3-shape, the other families', () => {
     expect(codeThree(makeDoc(points, { curve: 'natural' })).reasons).toContain('libraries.why.family');
   });
 });
+
+describe('code for a Kochanek–Bartels curve', () => {
+  it('with c = b = 0 everywhere it is the Cardinal: each library draws it exactly (α ignored as the family ignores it)', () => {
+    const doc = makeDoc(points, { curve: 'kochanek-bartels', tension: 0.3, closed: true, alpha: 0.5 });
+    const code = codeCardinalSplineJs({ ...doc, grain: 12 });
+    expect(code.exact).toBe(true);
+    const { samples } = run(code.text, { getCurvePoints });
+    const ours = sampleSpline(doc.points, { ...doc, grain: 12 });
+    for (let i = 0; i < ours.length; i++) expect(Math.abs(samples[i] - ours[i])).toBeLessThan(1e-3);
+    expect(codeD3(doc).exact).toBe(true);
+    expect(codeD3(doc).text).toContain('curveCardinalClosed');
+  });
+
+  it('with any continuity or bias, no library has it: each says so, and d3 does not offer another family', () => {
+    const corner = makeDoc(
+      points.map((p, i) => (i === 2 ? { ...p, continuity: -1 } : p)),
+      { curve: 'kochanek-bartels' },
+    );
+    for (const make of [codeD3, codeThree, codeCardinalSplineJs]) {
+      expect(make(corner).exact).toBe(false);
+      expect(make(corner).reasons).toContain('libraries.why.family');
+      expect(make(makeDoc(points, { curve: 'kochanek-bartels', bias: 0.2 })).reasons).toContain('libraries.why.family');
+    }
+    expect(codeD3(corner).text).not.toContain('curveBasis');
+  });
+});

@@ -2,13 +2,16 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   buildSpline,
+  cardinalMatrix,
   createPath,
   curvatureOnSegment,
+  kochanekBartelsMatrix,
   moveSplinePoint,
   sampleSpline,
   secondDerivatives,
   splineToBezier,
   splineToSvgPath,
+  setKnotValue,
   STRIDE,
   tangentVanishes,
 } from '../../src/spline/index.js';
@@ -42,6 +45,131 @@ function jointGap(spline, f) {
   }
   return worst;
 }
+
+describe('the Kochanek–Bartels spline', () => {
+  /**
+   * P(u) on segment k, straight from the stated tangents and the Hermite basis, with the points'
+   * own t, c, b or the given globals (an independent evaluation: no code of the core).
+   */
+  function kbPoint(points, k, u, { tension = 0.5, continuity = 0, bias = 0, closed = false }) {
+    const n = points.length;
+    const p = (i) => (closed ? points[(i + n) % n] : points[Math.min(n - 1, Math.max(0, i))]);
+    const knot = (i) => {
+      const q = p(i);
+      return { t: q.tension ?? tension, c: q.continuity ?? continuity, b: q.bias ?? bias };
+    };
+    const d = (a, b) => ({ x: b.x - a.x, y: b.y - a.y });
+    const combine = (w1, v1, w2, v2) => ({ x: w1 * v1.x + w2 * v2.x, y: w1 * v1.y + w2 * v2.y });
+    const [p0, p1, p2, p3] = [p(k - 1), p(k), p(k + 1), p(k + 2)];
+    const s = knot(k);
+    const e = knot(closed ? (k + 1) % n : k + 1);
+    const m1 = combine(((1 - s.t) * (1 + s.b) * (1 + s.c)) / 2, d(p0, p1), ((1 - s.t) * (1 - s.b) * (1 - s.c)) / 2, d(p1, p2));
+    const m2 = combine(((1 - e.t) * (1 + e.b) * (1 - e.c)) / 2, d(p1, p2), ((1 - e.t) * (1 - e.b) * (1 + e.c)) / 2, d(p2, p3));
+    const h = [2 * u ** 3 - 3 * u ** 2 + 1, u ** 3 - 2 * u ** 2 + u, -2 * u ** 3 + 3 * u ** 2, u ** 3 - u ** 2];
+    return ['x', 'y'].map((axis) => h[0] * p1[axis] + h[1] * m1[axis] + h[2] * p2[axis] + h[3] * m2[axis]);
+  }
+
+  it('follows the stated tangents for random points and random t, c, b per knot, open and closed (property)', () => {
+    const unit = fc.double({ min: -1, max: 1, noNaN: true });
+    const knot = fc.record(
+      {
+        x: fc.integer({ min: -400, max: 400 }),
+        y: fc.integer({ min: -400, max: 400 }),
+        tension: fc.double({ min: 0, max: 1, noNaN: true }),
+        continuity: unit,
+        bias: unit,
+      },
+      { requiredKeys: ['x', 'y'] },
+    );
+    fc.assert(
+      fc.property(
+        fc.array(knot, { minLength: 3, maxLength: 8 }),
+        unit,
+        unit,
+        fc.boolean(),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (points, continuity, bias, closed, u) => {
+          const options = { curve: 'kochanek-bartels', tension: 0.3, continuity, bias, closed };
+          const spline = buildSpline(points, options);
+          for (let k = 0; k < spline.segments; k++) {
+            const [x, y] = at(spline.coeffs, k, u).p;
+            const [ex, ey] = kbPoint(points, k, u, options);
+            expect(Math.abs(x - ex) + Math.abs(y - ey)).toBeLessThan(1e-9);
+          }
+        },
+      ),
+      { numRuns: 200, seed: 84 },
+    );
+  });
+
+  it('is the Cardinal spline, sample for sample, with c = b = 0 and t = τ (its own τ and ends included; α does not enter it)', () => {
+    const own = POINTS.map((p, i) => (i === 2 ? { ...p, tension: 0.8 } : p));
+    for (const [points, options] of [
+      [POINTS, { tension: 0.3 }],
+      [own, { tension: 0.6, ends: 'reflect' }],
+      [own, { tension: 0, closed: true }],
+    ]) {
+      expect(sampleSpline(points, { ...options, curve: 'kochanek-bartels' })).toEqual(sampleSpline(points, options));
+    }
+    expect(sampleSpline(POINTS, { curve: 'kochanek-bartels', alpha: 0.5 })).toEqual(sampleSpline(POINTS, {}));
+    // The general code too, not only its Cardinal shortcut: a continuity of 1e-12 is the Cardinal within rounding.
+    const near = buildSpline(POINTS, { curve: 'kochanek-bartels', continuity: 1e-12 }).coeffs;
+    const cardinal = buildSpline(POINTS, {}).coeffs;
+    for (let i = 0; i < near.length; i++) expect(near[i]).toBeCloseTo(cardinal[i], 6);
+  });
+
+  it('turns a corner at a knot with c = −1: the tangents jump by (1 − t)((1 + b)Δ₋ − (1 − b)Δ₊)', () => {
+    const [t, b] = [0.2, 0.4];
+    const points = POINTS.map((p, i) => (i === 3 ? { ...p, continuity: -1, bias: b, tension: t } : p));
+    const spline = buildSpline(points, { curve: 'kochanek-bartels' });
+    const arriving = at(spline.coeffs, 2, 1).d1;
+    const leaving = at(spline.coeffs, 3, 0).d1;
+    const before = [POINTS[3].x - POINTS[2].x, POINTS[3].y - POINTS[2].y];
+    const after = [POINTS[4].x - POINTS[3].x, POINTS[4].y - POINTS[3].y];
+    for (const axis of [0, 1]) {
+      expect(arriving[axis]).toBeCloseTo((1 - t) * (1 + b) * before[axis], 9);
+      expect(leaving[axis]).toBeCloseTo((1 - t) * (1 - b) * after[axis], 9);
+      expect(arriving[axis] - leaving[axis]).toBeCloseTo((1 - t) * ((1 + b) * before[axis] - (1 - b) * after[axis]), 9);
+    }
+    // Everywhere else the curve stays C¹.
+    const smooth = buildSpline(POINTS, { curve: 'kochanek-bartels', continuity: 0, bias: b });
+    expect(jointGap(smooth, (v) => v.d1)).toBeLessThan(1e-9);
+  });
+
+  it('has a matrix per segment, M_KB = M_H · T: its product with G is the coefficients, and with c = b = 0 it is M_C', () => {
+    const points = POINTS.map((p, i) => (i === 2 ? { ...p, continuity: -0.7, bias: 0.3, tension: 0.1 } : p));
+    const options = { curve: 'kochanek-bartels', tension: 0.4, continuity: 0.2, bias: -0.1 };
+    const spline = buildSpline(points, options);
+    const tcb = (p) => ({ t: p.tension ?? 0.4, c: p.continuity ?? 0.2, b: p.bias ?? -0.1 });
+    for (const k of [1, 2]) {
+      const m = kochanekBartelsMatrix(tcb(points[k]), tcb(points[k + 1]));
+      const g = points.slice(k - 1, k + 3);
+      for (let r = 0; r < 4; r++) {
+        for (const [axis, o] of [
+          ['x', 0],
+          ['y', 4],
+        ]) {
+          const v = g.reduce((sum, p, j) => sum + m[4 * r + j] * p[axis], 0);
+          expect(v).toBeCloseTo(spline.coeffs[STRIDE * k + o + r], 9);
+        }
+      }
+    }
+    const mc = cardinalMatrix(0.3, 0.8);
+    kochanekBartelsMatrix({ t: 0.3, c: 0, b: 0 }, { t: 0.8, c: 0, b: 0 }).forEach((v, i) => expect(v).toBeCloseTo(mc[i], 12));
+  });
+
+  it('updates locally: a move reaches four segments, a knot’s own c the two that meet there, equal to a rebuild', () => {
+    const options = { curve: 'kochanek-bartels', continuity: 0.3, bias: -0.2 };
+    const spline = buildSpline(POINTS, options);
+    expect(moveSplinePoint(spline, 2, 330, 200)).toEqual([0, 1, 2, 3]);
+    const moved = POINTS.map((p, i) => (i === 2 ? { x: 330, y: 200 } : p));
+    expect(Array.from(spline.coeffs)).toEqual(Array.from(buildSpline(moved, options).coeffs));
+    expect(setKnotValue(spline, 3, 'continuity', -1)).toEqual([2, 3]);
+    expect(setKnotValue(spline, 1, 'bias', 0.5)).toEqual([0, 1]);
+    const own = moved.map((p, i) => (i === 3 ? { ...p, continuity: -1 } : i === 1 ? { ...p, bias: 0.5 } : p));
+    expect(Array.from(spline.coeffs)).toEqual(Array.from(buildSpline(own, options).coeffs));
+  });
+});
 
 describe('the uniform B-spline', () => {
   it('puts each joint at (p_{k−1} + 4p_k + p_{k+1})/6: the 1/6, 4/6, 1/6 weights', () => {
@@ -194,11 +322,11 @@ describe('every family', () => {
     fc.assert(
       fc.property(
         fc.array(point, { minLength: 1, maxLength: 9 }).chain((pts) => fc.constant([...pts, ...pts.slice(0, 2)])),
-        fc.constantFrom('cardinal', 'b-spline', 'natural'),
+        fc.constantFrom('cardinal', 'kochanek-bartels', 'b-spline', 'natural'),
         fc.boolean(),
         fc.constantFrom('duplicate', 'reflect'),
         (points, curve, closed, ends) => {
-          const options = { curve, closed, ends, grain: 5 };
+          const options = { curve, closed, ends, grain: 5, continuity: -1, bias: 0.5 };
           expect(sampleSpline(points, options).every(Number.isFinite)).toBe(true);
           expect(splineToBezier(points, options).every(Number.isFinite)).toBe(true);
           expect(Number.isFinite(createPath(points, options).length)).toBe(true);
@@ -224,7 +352,7 @@ describe('curvature where the tangent vanishes', () => {
   });
 
   it('agrees with finite differences of the heading along the curve, for every family', () => {
-    for (const curve of ['cardinal', 'b-spline', 'natural']) {
+    for (const curve of ['cardinal', 'kochanek-bartels', 'b-spline', 'natural']) {
       const spline = buildSpline(POINTS, { curve });
       for (const [k, u] of [
         [1, 0.3],
@@ -246,11 +374,11 @@ describe('curvature where the tangent vanishes', () => {
     fc.assert(
       fc.property(
         fc.array(point, { minLength: 2, maxLength: 7 }).chain((pts) => fc.constant([pts[0], ...pts, pts.at(-1)])),
-        fc.constantFrom('cardinal', 'b-spline', 'natural'),
+        fc.constantFrom('cardinal', 'kochanek-bartels', 'b-spline', 'natural'),
         fc.constantFrom(0, 0.5, 1),
         fc.double({ min: 0, max: 1, noNaN: true }),
         (points, curve, tension, u) => {
-          const spline = buildSpline(points, { curve, tension });
+          const spline = buildSpline(points, { curve, tension, continuity: -1, bias: 0.5 });
           for (let k = 0; k < spline.segments; k++) {
             for (const v of [0, u, 1]) expect(Number.isFinite(curvatureOnSegment(spline.coeffs, k, v))).toBe(true);
           }

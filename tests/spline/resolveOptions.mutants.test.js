@@ -47,7 +47,7 @@ describe('resolveOptions, the ends of the ranges', () => {
   it('refuses a tension that is not a number, and a curve family that does not exist', () => {
     expect(() => resolveOptions({ tension: /** @type {any} */ ('0.5') })).toThrow('tension must be a finite number, got "0.5"');
     expect(() => resolveOptions({ curve: /** @type {any} */ ('bezier') })).toThrow(
-      'curve must be "cardinal", "b-spline" or "natural", got "bezier"',
+      'curve must be "cardinal", "kochanek-bartels", "b-spline" or "natural", got "bezier"',
     );
   });
 });

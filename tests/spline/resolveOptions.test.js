@@ -3,7 +3,16 @@ import { DEFAULTS, resolveOptions } from '../../src/spline/index.js';
 
 describe('resolveOptions', () => {
   it('has its defaults in one frozen object', () => {
-    expect(DEFAULTS).toEqual({ curve: 'cardinal', tension: 0.5, grain: 20, closed: false, ends: 'duplicate', alpha: 0 });
+    expect(DEFAULTS).toEqual({
+      curve: 'cardinal',
+      tension: 0.5,
+      continuity: 0,
+      bias: 0,
+      grain: 20,
+      closed: false,
+      ends: 'duplicate',
+      alpha: 0,
+    });
     expect(Object.isFrozen(DEFAULTS)).toBe(true);
     expect(resolveOptions(undefined)).toBe(DEFAULTS);
     expect(resolveOptions({})).toEqual(DEFAULTS);

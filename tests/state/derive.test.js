@@ -103,3 +103,43 @@ describe('derive', () => {
     expect(b.ghosts?.[4].samples).toEqual(sampleSpline(points, { tension: 1 }));
   });
 });
+
+describe('derive, the curve-family views', () => {
+  it('draws the other families on the same points, says which are this very curve, and counts what a drag changed', () => {
+    const store = createStore({ doc: makeDoc(points, { curve: 'kochanek-bartels' }) });
+    const derive = createDeriver();
+    store.actions.setView({ compareFamilies: true });
+    let change;
+    store.subscribe((_, c) => (change = c));
+    const a = derive(store.getState());
+    expect(a.familyGhosts?.map((g) => [g.curve, g.same])).toEqual([
+      ['cardinal', true],
+      ['b-spline', false],
+      ['natural', false],
+    ]);
+    expect(a.familyGhosts?.[1].samples).toEqual(sampleSpline(points, { curve: 'b-spline' }));
+    const start = store.getState().doc;
+    store.actions.beginGesture();
+    store.actions.movePoint(4, 250, 90, 'drag');
+    const b = derive(store.getState(), change);
+    expect(b.changedSince(start)).toEqual([2, 3, 4, 5]);
+    store.actions.setOption('curve', 'natural');
+    const c = derive(store.getState(), change);
+    expect(c.changedSince(start)).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
+    expect(c.familyGhosts?.map((g) => g.curve)).toEqual(['cardinal', 'kochanek-bartels', 'b-spline']);
+  });
+
+  it('makes the comb, the joints, |P′(u)| and the equal-length ticks on first use, from this document', () => {
+    const store = createStore({ doc: makeDoc(points, { tension: 1, grain: 6 }) });
+    const d = createDeriver()(store.getState());
+    expect(d.comb()).toBe(d.comb());
+    // τ = 1: straight chords; the points climb in threes, so p₁, p₄, p₇ lie on a line and only the others turn.
+    expect(d.joints().map((j) => j.joint)).toEqual([2, 3, 5, 6]);
+    expect(d.paramSpeed().length).toBe(8 * 7);
+    const even = d.equalLength();
+    expect(even.length).toBe(2 * (8 * 6 + 1));
+    // Equal steps of arc length: every chord between neighbours the same (the path is straight pieces, τ = 1).
+    const step = d.path.length / 48;
+    expect(Math.hypot(even[2] - even[0], even[3] - even[1])).toBeCloseTo(step, 6);
+  });
+});

@@ -15,7 +15,7 @@ describe('document', () => {
   it('round-trips through the saved form', () => {
     const saved = JSON.parse(JSON.stringify(serialize(doc, DEFAULT_VIEW)));
     expect(saved.format).toBe('cardinal-path-studio');
-    expect(saved.version).toBe(5);
+    expect(saved.version).toBe(6);
     const back = deserialize(saved);
     expect(back.doc).toEqual(doc);
     expect(back.view).toEqual(DEFAULT_VIEW);
@@ -74,8 +74,8 @@ describe('document', () => {
     [[1, 2], 'expected a JSON object'],
     [{ format: 'other', version: 1 }, '"format" is "other"'],
     [
-      { format: 'cardinal-path-studio', version: 6, points: [] },
-      'unsupported version 6: this app reads versions 1, 2, 3, 4 and 5',
+      { format: 'cardinal-path-studio', version: 7, points: [] },
+      'unsupported version 7: this app reads versions 1, 2, 3, 4, 5 and 6',
     ],
     [{ format: 'cardinal-path-studio', version: 1 }, 'points must be an array, got nothing'],
     [

@@ -9,25 +9,30 @@ import { DEFAULT_TIMING } from '../../src/state/timingSettings.js';
 // Work made by older apps (see each folder's README): a JSON export, an autosave and a share
 // link of the same work, and what getState() said of it then. Each opens as it was, as the
 // Cardinal curve (the only family before version 3; version 3's points keep their own τ), with
-// no camera before version 4 (version 4's is kept), and at a constant speed (version 5): the
-// default one, or the autosave's car speed.
+// no camera before version 4 (version 4's is kept), at a constant speed before version 5 (the
+// default one, or the autosave's car speed; version 5's timing is kept), and with Kochanek–
+// Bartels' continuity and bias 0 before version 6.
 describe.each([
   ['v1', { speed: 350, loop: 'pingpong', mode: 'arc', size: 60 }],
   ['v2', { speed: 420, loop: 'once', mode: 'arc', size: 52 }],
   ['v3', { speed: 300, loop: 'pingpong', mode: 'arc', size: 48 }],
   ['v4', { speed: 330, loop: 'pingpong', mode: 'arc', size: 56 }],
+  ['v5', { loop: 'pingpong', mode: 'arc', size: 52 }],
 ])('version %s work opens unchanged', (version, car) => {
   const fixture = (name) => readFileSync(new URL(`../fixtures/${version}/${name}`, import.meta.url), 'utf8').trim();
   const then = JSON.parse(fixture('state.json'));
+  const timed = version === 'v5';
   const docThen = {
     points: then.points,
-    curve: 'cardinal',
+    curve: then.curve ?? 'cardinal',
     tension: then.tension,
+    continuity: 0,
+    bias: 0,
     grain: then.grain,
     closed: then.closed,
     ends: then.ends,
     alpha: then.alpha,
-    timing: DEFAULT_TIMING,
+    timing: timed ? then.timing : DEFAULT_TIMING,
   };
 
   it('a JSON export', () => {
@@ -38,9 +43,12 @@ describe.each([
     expect(view.showNumbers).toBe(version !== 'v1');
     // No camera before version 4: the editor shows the world as the canvas was, or fits it.
     if (version === 'v4') expect(view.camera).toEqual({ x: 520, y: 300, zoom: 1.25 });
+    else if (version === 'v5') expect(view.camera).toEqual({ x: 600, y: 290, zoom: 0.8 });
     else expect(view.camera).toBeNull();
     // No timing before version 5: the very default object, so the opening can tell.
-    expect(doc.timing).toBe(DEFAULT_TIMING);
+    if (timed)
+      expect(doc.timing).toEqual({ ...DEFAULT_TIMING, kind: 'keys', speed: 260, easing: 'cubic-bezier(0.3, 0, 0.2, 1)' });
+    else expect(doc.timing).toBe(DEFAULT_TIMING);
   });
 
   it('an autosave, with its car settings', () => {
@@ -52,9 +60,9 @@ describe.each([
     expect(loaded.doc).toEqual(docThen);
     expect(loaded.view).toEqual({ ...DEFAULT_VIEW, ...then.view, camera: then.camera ? { ...then.camera } : null });
     expect(loaded.extra.car).toEqual(car);
-    // The speed was the car's then; opening the autosave makes it the timing's.
+    // The speed was the car's before version 5; opening the autosave makes it the timing's.
     const opened = startState({ hash: '', saved: loaded, example: () => loaded.doc, t: (k) => k });
-    expect(opened.doc.timing).toEqual({ ...DEFAULT_TIMING, speed: car.speed });
+    expect(opened.doc.timing).toEqual(timed ? then.timing : { ...DEFAULT_TIMING, speed: car.speed });
     expect(opened.doc.points).toEqual(docThen.points);
   });
 

@@ -31,7 +31,7 @@ describe('decodeShare', () => {
   });
 
   it('refuses a newer link as newer, and any other version as another one', () => {
-    expect(codeOf(() => decodeShare(link({ ...v1, v: 4 })))).toBe('link.newerVersion');
+    expect(codeOf(() => decodeShare(link({ ...v1, v: 5 })))).toBe('link.newerVersion');
     for (const v of [0, '1', null, undefined]) expect(codeOf(() => decodeShare(link({ ...v1, v })))).toBe('link.otherVersion');
     expect(codeOf(() => decodeShare(link(null)))).toBe('link.otherVersion');
     expect(codeOf(() => decodeShare(link([1, 2])))).toBe('link.otherVersion');

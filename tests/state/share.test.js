@@ -33,7 +33,7 @@ describe('share links', () => {
     }
     expect(() => decodeShare(link({ kt: [1, 2] }))).toThrow('points[1].tension must be in [0, 1], got 2');
     expect(() => decodeShare(link({ kt: [1, null] }))).toThrow('points[1].tension must be a number');
-    expect(() => decodeShare('#path=' + btoa(JSON.stringify({ v: 4, p: [] })))).toThrow('made by a newer version');
+    expect(() => decodeShare('#path=' + btoa(JSON.stringify({ v: 5, p: [] })))).toThrow('made by a newer version');
     expect(decodeShare(link({}))?.points).toEqual([
       { x: 0, y: 0 },
       { x: 10, y: 10 },
@@ -51,7 +51,7 @@ describe('share links', () => {
     );
     const hash = encodeShare(doc);
     const compact = JSON.parse(atob(hash.slice(6).replace(/-/g, '+').replace(/_/g, '/')));
-    expect(compact.v).toBe(3);
+    expect(compact.v).toBe(4);
     expect(compact.m).toEqual({ kind: 'eased', easing: 'cubic-bezier(0.3, -0.4, 0.6, 1.5)' });
     expect(compact.kv).toEqual([0, 80, 2, 900]);
     expect(decodeShare(hash)).toEqual(doc);
@@ -61,6 +61,32 @@ describe('share links', () => {
     expect(decodeShare(link({}))?.timing).toBe(DEFAULT_TIMING);
     expect(() => decodeShare(link({ m: { duration: -1 } }))).toThrow('timing.duration must be in [0.1, 600], got -1');
     expect(() => decodeShare(link({ kv: [1, 0] }))).toThrow('points[1].speed must be in [10, 1000], got 0');
+  });
+
+  it('carries Kochanek–Bartels’ continuity and bias, the curve’s and the points’ own (version 4)', () => {
+    const doc = makeDoc(
+      [
+        { x: 1, y: 2, continuity: -1 },
+        { x: 3, y: 4, bias: 0.25, tension: 0.1 },
+        { x: 5, y: 6 },
+      ],
+      { curve: 'kochanek-bartels', continuity: 0.3, bias: -0.5 },
+    );
+    const hash = encodeShare(doc);
+    const compact = JSON.parse(atob(hash.slice(6).replace(/-/g, '+').replace(/_/g, '/')));
+    expect([compact.f, compact.cn, compact.bs, compact.kcn, compact.kbs]).toEqual([
+      'kochanek-bartels',
+      0.3,
+      -0.5,
+      [0, -1],
+      [1, 0.25],
+    ]);
+    expect(decodeShare(hash)).toEqual(doc);
+    // A version 3 link has neither: both 0.
+    const old = decodeShare('#path=' + btoa(JSON.stringify({ v: 3, p: [0, 0, 10, 10], f: 'cardinal', t: 0.2 })));
+    expect([old?.continuity, old?.bias]).toEqual([0, 0]);
+    const bad = '#path=' + btoa(JSON.stringify({ v: 4, p: [0, 0, 10, 10], kcn: [1, -1.5] }));
+    expect(() => decodeShare(bad)).toThrow('points[1].continuity must be in [-1, 1], got -1.5');
   });
 
   it('ignores other hashes and explains a damaged link', () => {

@@ -42,7 +42,7 @@ function other(row) {
   if (row.type === 'boolean') return !row.default;
   if (row.values) return row.values.find((v) => v !== row.default) ?? row.default;
   const { min, max } = row.limit;
-  return row.type === 'integer' ? Math.round((min + max) / 3) : (min + max) / 4;
+  return row.type === 'integer' ? Math.round((min + max) / 3) : min + (max - min) / 4;
 }
 
 /** Values the row refuses, each in a different way. */
@@ -111,7 +111,10 @@ describe('the curve option table', () => {
     );
     const byOrder = [...CURVE_OPTIONS].sort((a, b) => a.control.order - b.control.order).map((r) => r.key);
     expect(curve.filter((k) => !k.startsWith('own'))).toEqual(byOrder);
-    expect(curve.indexOf('own tension')).toBe(curve.indexOf('tension') + 1);
+    // The selected point's own values together, in the table's order, after the options they override.
+    const own = KNOT_OPTIONS.map((r) => curve.indexOf(`own ${r.key}`));
+    expect(own).toEqual(own.map((_, i) => own[0] + i));
+    for (const r of KNOT_OPTIONS) expect(curve.indexOf(`own ${r.key}`)).toBeGreaterThan(curve.indexOf(r.key));
   });
 });
 

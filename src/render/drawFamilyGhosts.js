@@ -1,0 +1,46 @@
+import { strokeSamples } from './drawCurve.js';
+import { THEME } from './theme.js';
+
+/**
+ * The compare-families overlay: each other family's curve on the same points, thin, in its own
+ * colour, under the current curve. A family that draws this very curve (Kochanek–Bartels with
+ * c = b = 0 beside the Cardinal) is left out here and named as such in the legend.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {{ curve: string, samples: Float64Array, same: boolean }[]} ghosts
+ * @param {import('./lens.js').Lens} lens
+ */
+export function drawFamilyGhosts(ctx, ghosts, lens) {
+  ctx.lineWidth = THEME.ghostWidth + 0.5;
+  for (const g of ghosts) {
+    if (g.same) continue;
+    ctx.strokeStyle = /** @type {Record<string, string>} */ (THEME.families)[g.curve] ?? THEME.polygon;
+    strokeSamples(ctx, g.samples, lens);
+  }
+}
+
+/**
+ * The segments a drag has changed so far, wide and pale under the curve: with a local family a
+ * handful round the point, with the natural spline every one.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {Float64Array} b the Bézier form, 8 numbers a segment, world units
+ * @param {readonly number[]} changed segment indices
+ * @param {import('./lens.js').Lens} lens
+ */
+export function drawChangedSegments(ctx, b, changed, lens) {
+  ctx.strokeStyle = THEME.changed;
+  ctx.lineWidth = THEME.curveWidth + 7;
+  ctx.globalAlpha = 0.4;
+  ctx.lineCap = 'round';
+  ctx.beginPath();
+  const { zoom: z, ox, oy } = lens;
+  for (const k of changed) {
+    const i = 8 * k;
+    const X = (/** @type {number} */ j) => b[i + j] * z + ox;
+    const Y = (/** @type {number} */ j) => b[i + j + 1] * z + oy;
+    ctx.moveTo(X(0), Y(0));
+    ctx.bezierCurveTo(X(2), Y(2), X(4), Y(4), X(6), Y(6));
+  }
+  ctx.stroke();
+  ctx.globalAlpha = 1;
+  ctx.lineCap = 'butt';
+}
