@@ -111,10 +111,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       history.begin(state.doc);
     },
 
-    /**
-     * Abandons a gesture: the document goes back to what it was when the gesture began, and no
-     * step is left (a second finger turning a touch into a pinch).
-     */
+    /** Abandons a gesture: back to its first document, no step left (a second finger: a pinch). */
     cancelGesture() {
       const start = history.cancel();
       if (start !== null && start !== state.doc) set({ doc: start, ...keptSelection(start) }, { kind: 'doc' });
