@@ -95,13 +95,6 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     set({ doc: next, ...keep, ...extra, selected: clampSelection(extra.selected ?? state.selected, next.points.length) }, change);
   }
 
-  /** The selection as far as it still exists in another document (after an undo). @param {Doc} doc */
-  const keptSelection = (doc) => {
-    const selection = state.selection.filter((i) => i < doc.points.length);
-    const selected = clampSelection(state.selected, doc.points.length);
-    return { selection, selected: selected >= 0 ? selected : (selection.at(-1) ?? -1) };
-  };
-
   const actions = {
     ...createPointActions({ getState: () => state, edit }),
     ...createDocActions({ getState: () => state, edit }),
@@ -114,7 +107,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
     /** Abandons a gesture: back to its first document, no step left (a second finger: a pinch). */
     cancelGesture() {
       const start = history.cancel();
-      if (start !== null && start !== state.doc) set({ doc: start, ...keptSelection(start) }, { kind: 'doc' });
+      if (start !== null && start !== state.doc) set({ doc: start, ...keptSelection(state, start) }, { kind: 'doc' });
     },
 
     /** @returns {boolean} whether a gesture (a drag) is under way */
@@ -133,7 +126,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       actions.endGesture();
       const prev = history.undo(state.doc);
       if (!prev) return false;
-      set({ doc: prev, ...keptSelection(prev) }, { kind: 'doc', via: 'undo' });
+      set({ doc: prev, ...keptSelection(state, prev) }, { kind: 'doc', via: 'undo' });
       return true;
     },
 
@@ -141,7 +134,7 @@ export function createStore({ doc, view = DEFAULT_VIEW, car = createCar(), now =
       actions.endGesture();
       const next = history.redo(state.doc);
       if (!next) return false;
-      set({ doc: next, ...keptSelection(next) }, { kind: 'doc', via: 'redo' });
+      set({ doc: next, ...keptSelection(state, next) }, { kind: 'doc', via: 'redo' });
       return true;
     },
   };
@@ -171,3 +164,13 @@ const NO_SELECTION = Object.freeze([]);
 const only = (index) => (index >= 0 ? Object.freeze([index]) : NO_SELECTION);
 
 /** @typedef {ReturnType<typeof createStore>} Store */
+
+/**
+ * The selection as far as it still exists in another document (after an undo).
+ * @param {State} state @param {Doc} doc
+ */
+function keptSelection(state, doc) {
+  const selection = state.selection.filter((i) => i < doc.points.length);
+  const selected = clampSelection(state.selected, doc.points.length);
+  return { selection, selected: selected >= 0 ? selected : (selection.at(-1) ?? -1) };
+}
