@@ -37,5 +37,9 @@ export function drawParamTicks(ctx, samples, even, lens) {
     ctx.moveTo(x + dot, y);
     ctx.arc(x, y, dot, 0, 2 * Math.PI);
   }
+  // Ringed in the background colour: told apart from the curve they sit on.
+  ctx.lineWidth = 1.5;
+  ctx.strokeStyle = THEME.background;
+  ctx.stroke();
   ctx.fill();
 }

@@ -56,7 +56,7 @@ export const THEME = Object.freeze({
   /** The curvature comb: its teeth, the line through their tips, and the marks of joints that are not G¹. */
   comb: Object.freeze({ tooth: 'rgba(124, 58, 237, 0.35)', tips: '#7c3aed', joint: '#b91c1c', jointSize: 9 }),
   /** Ticks at equal u (dots) and at equal arc length (bars across the path). */
-  param: Object.freeze({ equalU: '#0f766e', equalS: '#b45309', dot: 2.5, bar: 6 }),
+  param: Object.freeze({ equalU: '#0f766e', equalS: '#b45309', dot: 3.5, bar: 7 }),
   /** The four blending functions, p_{k−1} … p_{k+2} (Okabe–Ito: told apart with any colour vision). */
   basis: Object.freeze(['#0072b2', '#d55e00', '#009e73', '#cc79a7']),
   plot: Object.freeze({

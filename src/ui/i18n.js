@@ -102,7 +102,7 @@ export const MESSAGES = Object.freeze({
       'Draws the other curve families on the same points, thin, under this curve. Drag a point and the segments whose shape changed light up and are counted: four for the local families (a point enters four segments), every one for the natural spline, which is global.',
     'show.comb': 'Curvature comb and κ(s)',
     'explain.comb':
-      'Each tooth is the normal scaled by the curvature κ = (x′y″ − y′x″)/|P′|³ (on the side the curve turns to), the tips joined; the plot below shows κ against arc length s with the joints marked. A Cardinal or Kochanek–Bartels curve is C¹ but not C²: κ jumps at the joints. The B-spline and the natural spline are C²: κ is continuous. A triangle marks a joint where the tangent vanishes or turns back: the curve has a corner there and the car’s heading jumps.',
+      'Each tooth is the normal scaled by the curvature κ = (x′y″ − y′x″)/|P′|³, pointing away from the side the curve turns to, the tips joined; the plot in “The matrix at work” shows κ against arc length s with the joints marked. A Cardinal or Kochanek–Bartels curve is C¹ but not C²: κ jumps at the joints. The B-spline and the natural spline are C²: κ is continuous. A triangle marks a joint where the tangent vanishes or turns back: the curve has a corner there and the car’s heading jumps.',
     'combScale.label': 'Comb length per κ',
     'combScale.500': '×500 (κ 0.01 → 5 px)',
     'combScale.1000': '×1000 (κ 0.01 → 10 px)',
@@ -111,7 +111,7 @@ export const MESSAGES = Object.freeze({
     'combScale.10000': '×10000 (κ 0.01 → 100 px)',
     'show.param': 'Equal u against equal length',
     'explain.param':
-      'Round ticks sit at equal steps of u (the grain samples, where the lab’s car stood each frame); bars at equal steps of arc length (where a car at a constant speed is). Where the round ticks spread, |P′(u)| is large and a car stepping in u runs fast; where they bunch, it crawls — even at τ = 1, where every segment is straight. The plot below shows |P′(u)| along the path.',
+      'Round ticks sit at equal steps of u (the grain samples, where the lab’s car stood each frame); bars at equal steps of arc length (where a car at a constant speed is). Where the round ticks spread, |P′(u)| is large and a car stepping in u runs fast; where they bunch, it crawls — even at τ = 1, where every segment is straight. The plot in “The matrix at work” shows |P′(u)| along the path.',
     'legend.familyCurrent': '{family} (this curve)',
     'legend.family': '{family}',
     'legend.sameFamily': '{family}: the same curve here',
@@ -561,7 +561,7 @@ export const MESSAGES = Object.freeze({
       '在同样的控制点上用细线画出其他曲线族，位于当前曲线之下。拖动一个控制点时，形状改变的段会高亮并计数：局部曲线族为四段（一个点进入四段），自然样条为全部段，因为它是全局的。',
     'show.comb': '曲率梳与 κ(s)',
     'explain.comb':
-      '每根梳齿是按曲率 κ = (x′y″ − y′x″)/|P′|³ 缩放的法向量（朝曲线弯曲的一侧），齿尖相连；下方的图给出 κ 随弧长 s 的变化，并标出各连接点。Cardinal 与 Kochanek–Bartels 曲线是 C¹ 而非 C² 连续：κ 在连接点处跳变。B 样条和自然样条是 C² 连续：κ 连续。三角形标出切向量为零或反向的连接点：曲线在那里有折角，小车的朝向会跳变。',
+      '每根梳齿是按曲率 κ = (x′y″ − y′x″)/|P′|³ 缩放的法向量（背离曲线弯曲的一侧），齿尖相连；“矩阵与程序的对应”一节中的图给出 κ 随弧长 s 的变化，并标出各连接点。Cardinal 与 Kochanek–Bartels 曲线是 C¹ 而非 C² 连续：κ 在连接点处跳变。B 样条和自然样条是 C² 连续：κ 连续。三角形标出切向量为零或反向的连接点：曲线在那里有折角，小车的朝向会跳变。',
     'combScale.label': '梳齿长度与 κ 之比',
     'combScale.500': '×500（κ 0.01 → 5 像素）',
     'combScale.1000': '×1000（κ 0.01 → 10 像素）',
@@ -570,7 +570,7 @@ export const MESSAGES = Object.freeze({
     'combScale.10000': '×10000（κ 0.01 → 100 像素）',
     'show.param': '等 u 间隔与等弧长',
     'explain.param':
-      '圆点位于 u 的等间隔处（grain 采样点，即实验中小车每帧所在的位置）；短线位于弧长的等间隔处（匀速小车所在的位置）。圆点稀疏处 |P′(u)| 大，按 u 步进的小车跑得快；圆点密集处它就慢——即使在 τ = 1、每段都是直线时也是如此。下方的图给出沿路径的 |P′(u)|。',
+      '圆点位于 u 的等间隔处（grain 采样点，即实验中小车每帧所在的位置）；短线位于弧长的等间隔处（匀速小车所在的位置）。圆点稀疏处 |P′(u)| 大，按 u 步进的小车跑得快；圆点密集处它就慢——即使在 τ = 1、每段都是直线时也是如此。“矩阵与程序的对应”一节中的图给出沿路径的 |P′(u)|。',
     'legend.familyCurrent': '{family}（当前曲线）',
     'legend.family': '{family}',
     'legend.sameFamily': '{family}：此处与当前曲线相同',

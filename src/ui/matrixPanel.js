@@ -1,6 +1,7 @@
 import { B_SPLINE_MATRIX, cardinalMatrix, kochanekBartelsMatrix, segmentGeometry, STRIDE } from '../spline/index.js';
 import { subscript } from '../render/drawGuides.js';
 import { blendingWeights, drawBasis } from '../render/drawBasis.js';
+import { createCurvePlots } from './curvePlots.js';
 import { h } from './dom.js';
 
 /** The lab's formula, in the same TeX-like notation as the translated strings: richText sets it. */
@@ -25,6 +26,7 @@ export function createMatrixPanel(t) {
   const matrix = h('table', { class: 'matrix', 'data-matrix': 'mc' });
   const segment = h('div', { 'data-matrix': 'segment' });
   const basis = createBasisPlot(t);
+  const plots = createCurvePlots(t);
   const element = h('section', { class: 'matrix-panel' }, [
     h('h2', { text: t('section.matrix') }),
     formula,
@@ -32,6 +34,7 @@ export function createMatrixPanel(t) {
     matrix,
     basis.element,
     segment,
+    plots.element,
   ]);
   let lastKey = '';
 
@@ -42,6 +45,7 @@ export function createMatrixPanel(t) {
      * @param {import('../state/derive.js').Derived} derived
      */
     update(state, derived) {
+      plots.update(state, derived);
       const { tension } = state.doc;
       const { spline } = derived;
       const k = segmentShown(state, spline.segments);

@@ -69,3 +69,67 @@ test('the matrix panel plots the blending functions and reads their weights at t
   await nextFrame(page);
   await expect(page.locator('[data-matrix="basis"]')).toBeHidden();
 });
+
+test('Kochanek–Bartels: the global c and b, a point’s own t, c, b and its corner are one undo step each', async ({ page }) => {
+  await openApp(page);
+  await page.selectOption('#ctl-curve', 'kochanek-bartels');
+  await nextFrame(page);
+  await expect(page.locator('#ctl-continuity')).toBeEnabled();
+  await expect(page.locator('#ctl-alpha-doc-family')).toHaveText('The Kochanek–Bartels spline does not use this setting.');
+  await page.locator('#ctl-bias').fill('0.4');
+  await nextFrame(page);
+  expect((await state(page)).bias).toBe(0.4);
+  const p2 = (await state(page)).points[2];
+  const at = await toPage(page, p2);
+  await page.mouse.click(at.x, at.y);
+  await nextFrame(page);
+  await expect(page.locator('[data-knot-field="continuity"]')).toBeVisible();
+  await page.locator('[data-action="knot.continuity.preset"]').click();
+  await nextFrame(page);
+  expect((await state(page)).points[2].continuity).toBe(-1);
+  await expect(page.locator('[data-matrix="s"]')).toContainText('c = −1');
+  await page.locator('#ctl-knot-bias-number').fill('-0.5');
+  await page.locator('#ctl-knot-bias-number').press('Enter');
+  await nextFrame(page);
+  expect((await state(page)).points[2]).toMatchObject({ continuity: -1, bias: -0.5 });
+  // The corner: the heading jumps at p₂, where the comb's list says so.
+  await page.locator('#ctl-showComb').check();
+  await nextFrame(page);
+  await expect(page.locator('[data-plot="joints"] li')).toContainText(['At p₂ the curve arrives and leaves in directions']);
+  await page.locator('#ctl-showComb').uncheck();
+  // Each was its own step: the own b, the corner, the global b, the family.
+  for (const expected of [
+    { bias: undefined, continuity: -1 },
+    { bias: undefined, continuity: undefined },
+  ]) {
+    await page.keyboard.press('Control+z');
+    await nextFrame(page);
+    const p = (await state(page)).points[2];
+    expect([p.bias, p.continuity]).toEqual([expected.bias, expected.continuity]);
+  }
+  await page.keyboard.press('Control+z');
+  expect((await state(page)).bias).toBe(0);
+  await page.keyboard.press('Control+z');
+  expect((await state(page)).curve).toBe('cardinal');
+  await nextFrame(page);
+  await expect(page.locator('#ctl-knot-continuity')).toBeDisabled();
+});
+
+test('the curvature comb lists the joints where the heading jumps, and the plots follow the toggles', async ({ page }) => {
+  await openApp(page);
+  await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 1 }));
+  await page.locator('#ctl-showComb').check();
+  await nextFrame(page);
+  await expect(page.locator('[data-plot="curvature"]')).toBeVisible();
+  await expect(page.locator('[data-plot="param-speed"]')).toBeHidden();
+  const joints = page.locator('[data-plot="joints"] li');
+  expect(await joints.count()).toBe((await state(page)).points.length - 2);
+  await expect(joints.first()).toContainText('the tangent vanishes');
+  await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.5 }));
+  await nextFrame(page);
+  await expect(joints).toHaveText(['Every joint is G¹: the direction never jumps.']);
+  await page.locator('#ctl-showParam').check();
+  await nextFrame(page);
+  await expect(page.locator('[data-plot="param-speed"]')).toBeVisible();
+  expect((await state(page)).view).toMatchObject({ showComb: true, showParam: true, combScale: 2000 });
+});
