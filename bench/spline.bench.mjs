@@ -5,7 +5,7 @@
 // (bench/compare.mjs), as ratios.
 import os from 'node:os';
 
-import { buildSpline, createPath, sampleSpline } from '../src/spline/index.js';
+import { buildSpline, createPath, naturalCoefficients, resolveOptions, sampleSpline } from '../src/spline/index.js';
 import { time } from './time.mjs';
 import { benchTiming } from './timing.bench.mjs';
 import { cardinalSplineJs, d3Flattened, hornerCeiling, labPort, threeGetPoints, toVectors } from './competitors.mjs';
@@ -63,6 +63,39 @@ for (const { n, grain, entries } of rows) {
   const ours = entries[0][1];
   const vs = entries.slice(2).map(([name, r]) => `${(ours / r).toFixed(1)}× ${name}`);
   console.log(`N=${n} grain=${grain}: ${vs.join(', ')}`);
+}
+
+// The curve families at grain 20, as ratios to the same run's Horner ceiling: Kochanek–Bartels
+// with c and b set (its general code; with c = b = 0 it is the Cardinal's), the B-spline, and
+// the natural spline, whose sampling includes its O(n) solve; then that solve alone.
+console.log('\nThe families, grain 20 (M samples/s, × the ceiling):');
+const FAMILIES = [
+  ['cardinal', { tension: TENSION }],
+  ['kochanek-bartels', { curve: 'kochanek-bartels', tension: TENSION, continuity: 0.3, bias: -0.2 }],
+  ['b-spline', { curve: 'b-spline' }],
+  ['natural', { curve: 'natural' }],
+];
+for (const n of SIZES.filter((size) => size >= 1000)) {
+  const pts = makePoints(n);
+  const samples = (n - 1) * 20 + 1;
+  const out = new Float64Array(2 * samples);
+  const { coeffs, segments } = buildSpline(pts, { tension: TENSION });
+  const rate = (sec) => samples / sec / 1e6;
+  const ceiling = rate(time(() => hornerCeiling(coeffs, segments, 20, out)));
+  const cells = FAMILIES.map(([name, options]) => {
+    const r = rate(time(() => sampleSpline(pts, { ...options, grain: 20 }, out)));
+    return `${name} ${r.toFixed(1)} (${(r / ceiling).toFixed(2)}×)`;
+  });
+  console.log(`N=${n}: ceiling ${ceiling.toFixed(1)} | ${cells.join(' | ')}`);
+}
+{
+  const n = Math.max(...SIZES);
+  const xy = Float64Array.from(makePoints(n).flatMap((p) => [p.x, p.y]));
+  const options = resolveOptions({ curve: 'natural' });
+  const coeffs = new Float64Array(8 * n);
+  const open = time(() => naturalCoefficients(xy, options, coeffs)) * 1e3;
+  const closed = time(() => naturalCoefficients(xy, resolveOptions({ curve: 'natural', closed: true }), coeffs)) * 1e3;
+  console.log(`natural spline, the whole solve and its coefficients at N=${n}: ${open.toFixed(1)} ms open, ${closed.toFixed(1)} ms closed (median)`);
 }
 
 // createPath build time and pointAt throughput at the largest size, on two kinds of path:
