@@ -15,13 +15,15 @@ export function createCanvasDescription(element, t) {
 }
 
 /**
- * The canvas's text for screen readers: how many points, and the settings that shape the curve.
+ * The canvas's text for screen readers: the family, how many points, and the settings that shape the curve.
  * @param {(key: string, vars?: Record<string, string | number>) => string} t
  * @param {import('../state/document.js').Doc} doc
  * @returns {string}
  */
 export function canvasDescriptionText(t, doc) {
+  const family = t(`curve.${doc.curve}`);
   return t(doc.points.length === 1 ? 'canvas.alt.one' : 'canvas.alt', {
+    family: family.charAt(0).toUpperCase() + family.slice(1),
     points: doc.points.length,
     tension: doc.tension.toFixed(2),
     grain: doc.grain,

@@ -72,7 +72,7 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       'An open curve has no p₋₁ before p₀ (nor one after the last point), so a phantom point stands in: duplicate repeats the end point (p₋₁ = p₀, as the lab did); reflect mirrors the neighbour (p₋₁ = 2p₀ − p₁). Both start along the first chord; reflect gives a tangent twice as long.',
     'explain.curve':
-      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents mₖ = s·(pₖ₊₁ − pₖ₋₁): moving a point changes four segments. The uniform B-spline uses the same four points per segment with another matrix, M_B: it only passes near the points, but it is C² (its curvature never jumps); τ and α do not enter it. The natural spline passes through every point and is C² too, with zero curvature at its ends, but it is global: its second derivatives solve one system over all the points, so moving one point changes every segment; τ, α and the end condition do not enter it.',
+      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents mₖ = s·(pₖ₊₁ − pₖ₋₁): moving a point changes four segments. Kochanek–Bartels is the Cardinal with a tension t, a continuity c and a bias b at every point: c ≠ 0 makes the tangent arriving differ from the one leaving (c = −1 a corner), b leans both towards one chord; with c = b = 0 it is the Cardinal. The uniform B-spline uses the same four points per segment with another matrix, M_B: it only passes near the points, but it is C² (its curvature never jumps); τ and α do not enter it. The natural spline passes through every point and is C² too, with zero curvature at its ends, but it is global: its second derivatives solve one system over all the points, so moving one point changes every segment; τ, α and the end condition do not enter it.',
     'explain.alpha':
       'How the knots are spaced. Uniform: every segment takes the same parameter time (the lab’s matrix M_C). Centripetal (α = 0.5): spacing by the square root of the chord length, which never makes cusps or loops inside a segment. Chordal (α = 1): spacing by the chord length.',
     'explain.bezier':
@@ -196,10 +196,10 @@ export const MESSAGES = Object.freeze({
     'canvas.firstHint': 'Click to add points · drag to move · Space to play',
     'canvas.firstHint.touch': 'Tap to add points · drag to move · Play is in Controls',
     'canvas.alt.one':
-      'Cardinal spline with 1 control point, τ = {tension}, grain {grain}, {closed}, ends {ends}, {alpha} parametrization.',
+      '{family} with 1 control point, τ = {tension}, grain {grain}, {closed}, ends {ends}, {alpha} parametrization.',
     'canvas.phantom': '(phantom)',
     'canvas.alt':
-      'Cardinal spline with {points} control points, τ = {tension}, grain {grain}, {closed}, ends {ends}, {alpha} parametrization.',
+      '{family} with {points} control points, τ = {tension}, grain {grain}, {closed}, ends {ends}, {alpha} parametrization.',
     'canvas.open': 'open',
     'canvas.closedWord': 'closed',
     'matrix.s': 's = (1 − τ) / 2 = {s}',
@@ -532,7 +532,7 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       '开放曲线在 p₀ 之前没有 p₋₁（最后一点之后也没有），所以用隐含点代替：复制端点即 p₋₁ = p₀（实验的做法）；反射端点即 p₋₁ = 2p₀ − p₁。两者都沿第一条弦出发，反射端点的切向量长一倍。',
     'explain.curve':
-      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 mₖ = s·(pₖ₊₁ − pₖ₋₁)：移动一个点只改变四段。均匀 B 样条每段用同样的四个点，但换成矩阵 M_B：它只从控制点附近经过，却是 C² 连续的（曲率不会跳变）；τ 和 α 对它不起作用。自然样条经过每个控制点，也是 C² 连续的，两端曲率为零，但它是全局的：二阶导数由所有点组成的一个方程组解出，移动一个点会改变每一段；τ、α 和端点条件对它不起作用。',
+      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 mₖ = s·(pₖ₊₁ − pₖ₋₁)：移动一个点只改变四段。Kochanek–Bartels 样条是在每个控制点带有张力 t、连续性 c 与偏置 b 的 Cardinal 样条：c ≠ 0 时到达与离开的切向量不同（c = −1 为折角），b 使两者偏向一侧的弦；c = b = 0 时它就是 Cardinal 样条。均匀 B 样条每段用同样的四个点，但换成矩阵 M_B：它只从控制点附近经过，却是 C² 连续的（曲率不会跳变）；τ 和 α 对它不起作用。自然样条经过每个控制点，也是 C² 连续的，两端曲率为零，但它是全局的：二阶导数由所有点组成的一个方程组解出，移动一个点会改变每一段；τ、α 和端点条件对它不起作用。',
     'explain.alpha':
       '节点的间距。均匀：每段占相同的参数区间（实验的矩阵 M_C）。向心（α = 0.5）：按弦长的平方根，段内不会出现尖点或自交。弦长（α = 1）：按弦长。',
     'explain.bezier':
@@ -653,9 +653,9 @@ export const MESSAGES = Object.freeze({
     'canvas.empty': '单击画布放置控制点',
     'canvas.firstHint': '单击添加控制点 · 拖动移动 · 空格键播放',
     'canvas.firstHint.touch': '轻点添加控制点 · 拖动移动 · 播放按钮在控制面板中',
-    'canvas.alt.one': 'Cardinal 样条：1 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
+    'canvas.alt.one': '{family}：1 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
     'canvas.phantom': '（隐含）',
-    'canvas.alt': 'Cardinal 样条：{points} 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
+    'canvas.alt': '{family}：{points} 个控制点，τ = {tension}，grain {grain}，{closed}，端点 {ends}，{alpha}参数化。',
     'canvas.open': '开放',
     'canvas.closedWord': '闭合',
     'matrix.s': 's = (1 − τ) / 2 = {s}',

@@ -57,6 +57,17 @@ describe('fitKnots', () => {
     expect(fitKnots(xy, { ...options, tolerance: 5 }).points.length).toBeLessThan(fit.points.length);
   });
 
+  it('fits in the Kochanek–Bartels family with the curve’s c and b, measured on that curve', () => {
+    const xy = circle(100, 721);
+    const options = { closed: true, curve: 'kochanek-bartels', tension: 0, continuity: 0.4, bias: -0.3 };
+    const fit = fitKnots(xy, { ...options, tolerance: 1 });
+    expect(fit.maxDeviation).toBeLessThanOrEqual(1);
+    expect(hausdorff(xy, fit, options)).toBeLessThanOrEqual(fit.maxDeviation);
+    // c and b enter the fit: bending away from a circle, they need more knots than the Cardinal's 8.
+    expect(fitKnots(xy, { closed: true, tension: 0, tolerance: 1 }).points.length).toBe(8);
+    expect(fit.points.length).toBeGreaterThan(12);
+  });
+
   it('follows a noisy freehand stroke within the tolerance with far fewer knots than samples', () => {
     let seed = 7;
     const noise = () => ((seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5) * 0.8;
