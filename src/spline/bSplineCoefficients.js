@@ -34,15 +34,28 @@ export function bSplineCoefficients(xy, opts, out, first = 0, last = Infinity, b
   const end = Math.min(last, segmentCount(n, opts.closed) - 1);
   const size = STRIDE * (end - base + 1);
   const c = out && out.length >= size ? out : new Float64Array(size);
-  const m = B_SPLINE_MATRIX;
+  // The matrix in locals, and interior segments read straight from xy (as the Cardinal's
+  // uniform loop does): sampling runs through here for every segment of every frame.
+  const [m0, m1, m2, m3, m4, m5, m6, , m8, , m10, , m12, m13, m14] = B_SPLINE_MATRIX;
   for (let k = Math.max(0, first); k <= end; k++) {
-    segmentGeometry(xy, k, opts.closed, opts.ends, g);
+    let q = xy;
+    let i = 2 * (k - 1);
+    if (!(k >= 1 && k + 2 < n)) {
+      segmentGeometry(xy, k, opts.closed, opts.ends, g);
+      q = g;
+      i = 0;
+    }
     const o = STRIDE * (k - base);
     for (let axis = 0; axis < 2; axis++) {
-      const [p0, p1, p2, p3] = [g[axis], g[2 + axis], g[4 + axis], g[6 + axis]];
-      for (let r = 0; r < 4; r++) {
-        c[o + 4 * axis + r] = m[4 * r] * p0 + m[4 * r + 1] * p1 + m[4 * r + 2] * p2 + m[4 * r + 3] * p3;
-      }
+      const p0 = q[i + axis],
+        p1 = q[i + 2 + axis],
+        p2 = q[i + 4 + axis],
+        p3 = q[i + 6 + axis];
+      const at = o + 4 * axis;
+      c[at] = m0 * p0 + m1 * p1 + m2 * p2 + m3 * p3;
+      c[at + 1] = m4 * p0 + m5 * p1 + m6 * p2;
+      c[at + 2] = m8 * p0 + m10 * p2;
+      c[at + 3] = m12 * p0 + m13 * p1 + m14 * p2;
     }
   }
   return c;
