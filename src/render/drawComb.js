@@ -2,7 +2,8 @@ import { THEME } from './theme.js';
 
 /**
  * The curvature comb: at each sample a tooth along the normal, away from the side the curve
- * turns to, κ·scale px long (so its length is proportional to the curvature), and the line
+ * turns to, κ·scale px long (so its length is proportional to the curvature, up to
+ * THEME.comb.maxTooth on screen), and the line
  * through the tips, segment by segment: where κ jumps at a joint the tips' line steps.
  * @param {CanvasRenderingContext2D} ctx
  * @param {import('../spline/curvatureComb.js').Comb} comb world units, κ in 1/px
@@ -13,10 +14,12 @@ export function drawComb(ctx, comb, scale, lens) {
   const { zoom: z, ox, oy } = lens;
   const per = comb.perSegment + 1;
   const count = comb.kappa.length;
+  const cap = THEME.comb.maxTooth / z;
   /** The tip of tooth i on screen. @param {number} i @returns {[number, number]} */
   const tip = (i) => {
-    // κ per world unit: a tooth keeps its length in world units, so it scales with the curve.
-    const len = -comb.kappa[i] * scale;
+    // κ per world unit: a tooth keeps its length in world units, so it scales with the curve;
+    // cut at maxTooth px on screen, where a cusp's κ would send it off the canvas.
+    const len = Math.max(-cap, Math.min(cap, -comb.kappa[i] * scale));
     return [(comb.xy[2 * i] + comb.normal[2 * i] * len) * z + ox, (comb.xy[2 * i + 1] + comb.normal[2 * i + 1] * len) * z + oy];
   };
   ctx.lineWidth = 1;

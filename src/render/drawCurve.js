@@ -122,11 +122,12 @@ export function drawLegend(ctx, rows, width) {
   // The whole-pixel sums are formed before the (fractional) text width enters, so that x and the
   // plate round exactly as the literal layout (x = width − textWidth − 54) did.
   const x = width - textWidth - (L.margin + textX + L.padRight);
+  const top = width <= L.narrowWidth ? L.narrowTop : L.margin;
   ctx.fillStyle = THEME.background;
   ctx.globalAlpha = 0.9;
-  ctx.fillRect(x - L.padLeft, L.margin, textWidth + (L.padLeft + textX + L.padRight), rows.length * L.rowHeight + 2 * L.padY);
+  ctx.fillRect(x - L.padLeft, top, textWidth + (L.padLeft + textX + L.padRight), rows.length * L.rowHeight + 2 * L.padY);
   ctx.globalAlpha = 1;
-  const firstY = L.margin + L.padY + L.rowHeight / 2;
+  const firstY = top + L.padY + L.rowHeight / 2;
   rows.forEach((r, i) => {
     const y = firstY + i * L.rowHeight;
     ctx.strokeStyle = r.colour;

@@ -3,16 +3,17 @@ import { THEME } from './theme.js';
 
 /**
  * The compare-families overlay: each other family's curve on the same points, thin, in its own
- * colour, under the current curve. A family that draws this very curve (Kochanek–Bartels with
- * c = b = 0 beside the Cardinal) is left out here and named as such in the legend.
+ * colour, under the current curve. A family that draws this very curve or an earlier ghost's
+ * (Kochanek–Bartels with c = b = 0 beside the Cardinal) is left out here and named as such in
+ * the legend.
  * @param {CanvasRenderingContext2D} ctx
- * @param {{ curve: string, samples: Float64Array, same: boolean }[]} ghosts
+ * @param {{ curve: string, samples: Float64Array, same: string | null }[]} ghosts
  * @param {import('./lens.js').Lens} lens
  */
 export function drawFamilyGhosts(ctx, ghosts, lens) {
   ctx.lineWidth = THEME.ghostWidth + 0.5;
   for (const g of ghosts) {
-    if (g.same) continue;
+    if (g.same !== null) continue;
     ctx.strokeStyle = /** @type {Record<string, string>} */ (THEME.families)[g.curve] ?? THEME.polygon;
     strokeSamples(ctx, g.samples, lens);
   }
@@ -28,8 +29,8 @@ export function drawFamilyGhosts(ctx, ghosts, lens) {
  */
 export function drawChangedSegments(ctx, b, changed, lens) {
   ctx.strokeStyle = THEME.changed;
-  ctx.lineWidth = THEME.curveWidth + 7;
-  ctx.globalAlpha = 0.4;
+  ctx.lineWidth = THEME.curveWidth + 8;
+  ctx.globalAlpha = 0.85;
   ctx.lineCap = 'round';
   ctx.beginPath();
   const { zoom: z, ox, oy } = lens;

@@ -139,7 +139,10 @@ function legendRows(state, derived, frame) {
     for (const g of derived.familyGhosts) {
       const colour = /** @type {Record<string, string>} */ (THEME.families)[g.curve];
       rows.push({
-        text: t(g.same ? 'legend.sameFamily' : 'legend.family', { family: name(g.curve) }),
+        text:
+          g.same === null
+            ? t('legend.family', { family: name(g.curve) })
+            : t('legend.sameFamily', { family: name(g.curve), other: name(g.same) }),
         colour,
         line: THEME.ghostWidth + 0.5,
       });
@@ -148,6 +151,9 @@ function legendRows(state, derived, frame) {
       const text = t('legend.changed', { count: frame.changed.length, total: derived.spline.segments });
       rows.push({ text, colour: THEME.changed, line: THEME.curveWidth + 4 });
     }
+  }
+  if (view.showComb && derived.joints().length > 0) {
+    rows.push({ text: t('legend.joints'), colour: THEME.comb.joint, line: 3 });
   }
   if (view.showParam) {
     rows.push({ text: t('legend.equalU'), colour: THEME.param.equalU, line: 2 * THEME.param.dot });

@@ -24,7 +24,19 @@ export const THEME = Object.freeze({
    * edges; in it one row per curve, `rowHeight` apart, each a swatch line `swatchLength` long, then
    * `swatchGap`, then the text. pad* is the plate's padding around the rows. Its font is `font`.
    */
-  legend: Object.freeze({ margin: 8, padLeft: 8, padRight: 16, padY: 3, rowHeight: 18, swatchLength: 24, swatchGap: 6 }),
+  legend: Object.freeze({
+    margin: 8,
+    padLeft: 8,
+    padRight: 16,
+    padY: 3,
+    rowHeight: 18,
+    swatchLength: 24,
+    swatchGap: 6,
+    // On a canvas this narrow (a phone: the page's 720 px breakpoint) the Controls button sits in
+    // the top right corner: the plate starts below it.
+    narrowWidth: 720,
+    narrowTop: 52,
+  }),
   /** Equal-time ticks across the path: half-lengths (CSS px) of the Δt ticks and the whole seconds'. */
   timeTicks: Object.freeze({ colour: '#111827', width: 1.5, short: 6, long: 11 }),
   /**
@@ -50,11 +62,14 @@ export const THEME = Object.freeze({
     cardinal: '#d55e00',
     'kochanek-bartels': '#cc79a7',
     'b-spline': '#009e73',
-    natural: '#e69f00',
+    natural: '#56b4e9',
   }),
-  changed: '#f59e0b',
-  /** The curvature comb: its teeth, the line through their tips, and the marks of joints that are not G¹. */
-  comb: Object.freeze({ tooth: 'rgba(124, 58, 237, 0.35)', tips: '#7c3aed', joint: '#b91c1c', jointSize: 9 }),
+  changed: '#facc15',
+  /**
+   * The curvature comb: its teeth, the line through their tips (a tooth is cut at maxTooth px on
+   * screen: near a cusp κ grows without bound), and the marks of joints that are not G¹.
+   */
+  comb: Object.freeze({ tooth: 'rgba(124, 58, 237, 0.35)', tips: '#7c3aed', joint: '#b91c1c', jointSize: 9, maxTooth: 150 }),
   /** Ticks at equal u (dots) and at equal arc length (bars across the path). */
   param: Object.freeze({ equalU: '#0f766e', equalS: '#b45309', dot: 3.5, bar: 7 }),
   /** The four blending functions, p_{k−1} … p_{k+2} (Okabe–Ito: told apart with any colour vision). */

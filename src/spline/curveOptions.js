@@ -40,7 +40,8 @@ const row = (row) => Object.freeze(row);
 /** @type {readonly CurveOptionRow[]} */
 export const CURVE_OPTIONS = Object.freeze([
   row({
-    // The family: how tangents or coefficients are formed (see curveFamilies.js).
+    // The family: how tangents or coefficients are formed (see curveFamilies.js). First in its
+    // section: it decides which of the controls below apply.
     key: 'curve',
     type: 'enum',
     default: 'cardinal',
@@ -48,7 +49,7 @@ export const CURVE_OPTIONS = Object.freeze([
     label: 'curve.label',
     help: 'explain.curve',
     share: 'f',
-    control: { kind: 'select', section: 'curve', order: 60 },
+    control: { kind: 'select', section: 'curve', order: 5 },
   }),
   row({
     // τ: 0 is Catmull-Rom, 1 gives straight chords (see cardinalMatrix).

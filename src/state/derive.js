@@ -36,8 +36,9 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
  * @property {Float64Array} bezier 8 numbers per segment
  * @property {import('../spline/createPath.js').Path} path arc length, for the car and hit tests
  * @property {{ tension: number, samples: Float64Array }[] | null} ghosts compare overlay
- * @property {{ curve: string, samples: Float64Array, same: boolean }[] | null} familyGhosts the
- *   other families on the same points (same: its samples are this curve's, number for number)
+ * @property {{ curve: string, samples: Float64Array, same: string | null }[] | null} familyGhosts the
+ *   other families on the same points; same: the family whose curve it is number for number
+ *   (this curve's, or an earlier ghost's), null for a curve of its own
  * @property {(start: import('./document.js').Doc) => number[]} changedSince the segments whose
  *   coefficients differ from those `start` has (all of them when the count differs)
  * @property {() => import('../spline/curvatureComb.js').Comb} comb the curvature comb and κ(s), made on first use
@@ -253,11 +254,16 @@ function changedSegments(before, after, segments) {
  */
 function familyGhosts(doc, samples) {
   const families = /** @type {readonly string[]} */ (CURVE_OPTION.curve.values).filter((f) => f !== doc.curve);
-  return families.map((curve) => {
+  /** @type {{ curve: string, samples: Float64Array, same: string | null }[]} */
+  const out = [];
+  const equal = (/** @type {Float64Array} */ a, /** @type {Float64Array} */ b) =>
+    a.length === b.length && a.every((v, i) => v === b[i]);
+  for (const curve of families) {
     const own = sampleSpline(doc.points, { ...doc, curve: /** @type {any} */ (curve) });
-    const same = own.length === samples.length && own.every((v, i) => v === samples[i]);
-    return { curve, samples: own, same };
-  });
+    const twin = equal(own, samples) ? doc.curve : (out.find((g) => g.same === null && equal(own, g.samples))?.curve ?? null);
+    out.push({ curve, samples: own, same: twin });
+  }
+  return out;
 }
 
 /** @param {object} o @param {string} key */

@@ -54,9 +54,12 @@ function drawCurvature(t, canvas, derived, list) {
   const at = breaks.map((b) => comb.s[Math.min(comb.s.length - 1, b.joint * per)] ?? 0);
   const text = { title: t('plot.curvature'), x: t('plot.arcLength'), y: t('plot.curvatureAxis') };
   drawProfilePlot(context(canvas), SIZE, { xs: comb.s, ys: comb.kappa, perSegment: per, breaks: at, least: 0.002 }, text);
-  const words = breaks.slice(0, 8).map((b) => {
-    const key = b.vanishes ? 'joint.vanishes' : 'joint.reverses';
-    return h('li', { text: t(key, { point: `p${subscript(b.joint)}`, angle: Math.round(b.angle) }) });
+  // One sentence per kind of break, naming each joint with its turn: "p₁ (21°), p₂ (89°)".
+  const words = [true, false].flatMap((vanishes) => {
+    const these = breaks.filter((b) => b.vanishes === vanishes);
+    if (these.length === 0) return [];
+    const points = these.map((b) => `p${subscript(b.joint)} (${Math.round(b.angle)}°)`).join(t('joint.list'));
+    return [h('li', { text: t(vanishes ? 'joint.vanishes' : 'joint.reverses', { points }) })];
   });
   list.replaceChildren(...(words.length > 0 ? words : [h('li', { text: t('joint.none') })]));
 }

@@ -95,7 +95,9 @@ test('Kochanek–Bartels: the global c and b, a point’s own t, c, b and its co
   // The corner: the heading jumps at p₂, where the comb's list says so.
   await page.locator('#ctl-showComb').check();
   await nextFrame(page);
-  await expect(page.locator('[data-plot="joints"] li')).toContainText(['At p₂ the curve arrives and leaves in directions']);
+  await expect(page.locator('[data-plot="joints"] li')).toHaveText([
+    /^At p₂ \(\d+°\) the curve arrives and leaves in different directions/,
+  ]);
   await page.locator('#ctl-showComb').uncheck();
   // Each was its own step: the own b, the corner, the global b, the family.
   for (const expected of [
@@ -123,8 +125,11 @@ test('the curvature comb lists the joints where the heading jumps, and the plots
   await expect(page.locator('[data-plot="curvature"]')).toBeVisible();
   await expect(page.locator('[data-plot="param-speed"]')).toBeHidden();
   const joints = page.locator('[data-plot="joints"] li');
-  expect(await joints.count()).toBe((await state(page)).points.length - 2);
+  // One sentence for the kind, every interior joint in it with its turn.
+  await expect(joints).toHaveCount(1);
   await expect(joints.first()).toContainText('the tangent vanishes');
+  const named = (await joints.first().textContent())?.match(/p[₀-₉]+ \(\d+°\)/g) ?? [];
+  expect(named.length).toBe((await state(page)).points.length - 2);
   await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.5 }));
   await nextFrame(page);
   await expect(joints).toHaveText(['Every joint is G¹: the direction never jumps.']);

@@ -214,7 +214,7 @@ test.describe('controls', () => {
 
   test('the Chinese UI is chosen by ?lang=zh and can be switched', async ({ page }) => {
     await openApp(page, '?lang=zh');
-    await expect(page.locator('label[for=ctl-tension]')).toContainText('张量 τ');
+    await expect(page.locator('label[for=ctl-tension]')).toContainText('张力 τ');
     await page.click('[data-action=lang]');
     await expect(page.locator('label[for=ctl-tension]')).toContainText('Tension τ');
   });

@@ -54,7 +54,7 @@ test.describe('every refusal the UI shows is in Chinese with ?lang=zh', () => {
     await nextFrame(page);
     await page.locator('#ctl-knot-tension-number').fill('3');
     await page.locator('#ctl-knot-tension-number').press('Enter');
-    await saysInChinese(page, 'p₁ 的张量 τ 必须在 [0, 1] 内，得到的是 3');
+    await saysInChinese(page, 'p₁ 的张力 τ 必须在 [0, 1] 内，得到的是 3');
     const newer = Buffer.from(JSON.stringify({ v: 9, p: [0, 0, 10, 10] })).toString('base64url');
     await page.goto(`/?lang=zh#path=${newer}`);
     await page.waitForFunction(() => 'cardinal' in window);

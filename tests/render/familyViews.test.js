@@ -17,7 +17,7 @@ const points = [
 ];
 
 describe('the curvature comb', () => {
-  it('draws each tooth κ·scale long along the normal, away from the centre of curvature', () => {
+  it('draws each tooth κ·scale long along the normal (cut at maxTooth), away from the centre of curvature', () => {
     const comb = curvatureComb(createPath(points, {}), 4);
     for (const scale of [1000, 5000]) {
       const ctx = fakeContext();
@@ -27,12 +27,16 @@ describe('the curvature comb', () => {
       comb.kappa.forEach((k, i) => {
         const [x, y] = [comb.xy[2 * i], comb.xy[2 * i + 1]];
         const [, tx, ty] = /** @type {[string, number, number]} */ (ends[i]);
-        expect(Math.hypot(tx - x, ty - y)).toBeCloseTo(Math.abs(k) * scale, 9);
+        expect(Math.hypot(tx - x, ty - y)).toBeCloseTo(Math.min(Math.abs(k) * scale, THEME.comb.maxTooth), 9);
         // The centre of curvature lies at xy + normal/κ: the tooth points the other way.
         const towardsCentre = ((tx - x) * comb.normal[2 * i] + (ty - y) * comb.normal[2 * i + 1]) * Math.sign(k);
         if (Math.abs(k) > 1e-9) expect(towardsCentre).toBeLessThan(0);
       });
     }
+    // Both lengths occur: teeth in proportion, and teeth cut.
+    const lengths = Array.from(comb.kappa, (k) => Math.abs(k) * 5000);
+    expect(Math.min(...lengths)).toBeLessThan(THEME.comb.maxTooth);
+    expect(Math.max(...lengths)).toBeGreaterThan(THEME.comb.maxTooth);
   });
 
   it('marks each joint that is not G¹ with a triangle above its point', () => {

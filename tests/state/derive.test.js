@@ -113,9 +113,9 @@ describe('derive, the curve-family views', () => {
     store.subscribe((_, c) => (change = c));
     const a = derive(store.getState());
     expect(a.familyGhosts?.map((g) => [g.curve, g.same])).toEqual([
-      ['cardinal', true],
-      ['b-spline', false],
-      ['natural', false],
+      ['cardinal', 'kochanek-bartels'],
+      ['b-spline', null],
+      ['natural', null],
     ]);
     expect(a.familyGhosts?.[1].samples).toEqual(sampleSpline(points, { curve: 'b-spline' }));
     const start = store.getState().doc;
@@ -126,7 +126,12 @@ describe('derive, the curve-family views', () => {
     store.actions.setOption('curve', 'natural');
     const c = derive(store.getState(), change);
     expect(c.changedSince(start)).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
-    expect(c.familyGhosts?.map((g) => g.curve)).toEqual(['cardinal', 'kochanek-bartels', 'b-spline']);
+    // Under the natural spline the Cardinal and Kochanek–Bartels (c = b = 0) ghosts are one curve: the second says so.
+    expect(c.familyGhosts?.map((g) => [g.curve, g.same])).toEqual([
+      ['cardinal', null],
+      ['kochanek-bartels', 'cardinal'],
+      ['b-spline', null],
+    ]);
   });
 
   it('makes the comb, the joints, |P′(u)| and the equal-length ticks on first use, from this document', () => {

@@ -45,7 +45,7 @@ describe('errorText', () => {
       }),
     );
     expect(errorText(translator('en'), own)).toBe('the Tension τ of p₁ must be in [0, 1], got 3');
-    expect(errorText(translator('zh'), own)).toBe('p₁ 的张量 τ 必须在 [0, 1] 内，得到的是 3');
+    expect(errorText(translator('zh'), own)).toBe('p₁ 的张力 τ 必须在 [0, 1] 内，得到的是 3');
     const grain = caught(() => validateDoc({ points: [], grain: 2.5 }));
     expect(errorText(translator('zh'), grain)).toContain('插值密度');
   });
