@@ -5,7 +5,8 @@ import { THEME } from './theme.js';
  * stood frame after frame) and short bars across the path at equal steps of arc length (where a
  * car at constant speed stands). Where the dots spread out |P′(u)| is large.
  * @param {CanvasRenderingContext2D} ctx
- * @param {Float64Array} samples the grain samples [x0, y0, …], world units
+ * @param {Float64Array} samples points at equal steps of u [x0, y0, …] (the grain samples, or every
+ *   few of them on a long path), world units
  * @param {Float64Array} even as many points at equal arc length, world units
  * @param {import('./lens.js').Lens} lens
  */

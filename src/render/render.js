@@ -30,7 +30,8 @@ import { drawKnotSpeeds, knotPlaces } from './drawKnotSpeeds.js';
  * @property {boolean} [grainPreview] the grain is being changed: show the samples and their
  *   polyline over the exact curve, so that the slider's effect is visible
  * @property {import('../view/camera.js').Camera | null} [camera] what part of the world to show;
- *   without one, world = canvas CSS px * @property {readonly number[] | null} [changed] the segments a drag under way has changed
+ *   without one, world = canvas CSS px
+ * @property {readonly number[] | null} [changed] the segments a drag under way has changed
  *   (compare families), highlighted and counted
  */
 
@@ -74,7 +75,10 @@ export function render(ctx, state, derived, frame) {
   const phantoms = view.showPhantoms && doc.curve !== 'natural';
   if (phantoms) drawPhantoms(ctx, derived, lens);
   if (view.showSamples || frame.grainPreview) drawSamples(ctx, derived.samples, lens);
-  if (view.showParam) drawParamTicks(ctx, derived.samples, derived.equalLength(), lens);
+  if (view.showParam) {
+    const ticks = derived.paramTicks();
+    drawParamTicks(ctx, ticks.equalU, ticks.equalS, lens);
+  }
   if (state.guides.length > 0) drawSnapGuides(ctx, state.guides, lens);
   drawControlPoints(ctx, doc.points, state.selection, lens);
   if (state.box) drawSelectionBox(ctx, state.box, lens);

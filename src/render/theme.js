@@ -52,11 +52,6 @@ export const THEME = Object.freeze({
     plate: 'rgba(251, 250, 247, 0.9)',
     stops: Object.freeze(['#440154', '#3b528b', '#21918c', '#27ad81', '#5ec962', '#a0da39']),
   }),
-  /**
-   * The car panel's two plots (canvases of their own): the set profile, the speed measured on
-   * screen, the car's place now; axes with ticks and a title. `margin` leaves room for the tick
-   * labels (left, bottom) and the title (top), CSS px.
-   */
   /** The compare-families ghosts, one colour per family (Okabe–Ito), and the segments a drag changed. */
   families: Object.freeze({
     cardinal: '#d55e00',
@@ -71,9 +66,14 @@ export const THEME = Object.freeze({
    */
   comb: Object.freeze({ tooth: 'rgba(124, 58, 237, 0.35)', tips: '#7c3aed', joint: '#b91c1c', jointSize: 9, maxTooth: 150 }),
   /** Ticks at equal u (dots) and at equal arc length (bars across the path). */
-  param: Object.freeze({ equalU: '#0f766e', equalS: '#b45309', dot: 3.5, bar: 7 }),
+  param: Object.freeze({ equalU: '#0f766e', equalS: '#525252', dot: 3.5, bar: 7 }),
   /** The four blending functions, p_{k−1} … p_{k+2} (Okabe–Ito: told apart with any colour vision). */
   basis: Object.freeze(['#0072b2', '#d55e00', '#009e73', '#cc79a7']),
+  /**
+   * The plots on canvases of their own (the car panel's two, the matrix panel's κ(s) and
+   * |P′(u)|): the set profile, the speed measured on screen, the car's place now; axes with ticks
+   * and a title. `margin` leaves room for the tick labels (left, bottom) and the title (top), CSS px.
+   */
   plot: Object.freeze({
     background: '#fff',
     axis: '#9ca3af',

@@ -52,9 +52,10 @@ export function curvatureComb(path, perSegment) {
  */
 function normalAt(coeffs, k, u, out, o) {
   const c = STRIDE * k;
-  const side = u > 0.5 ? -1 : 1;
+  // The side curvatureOnSegment takes its limit from: before u, except at the very start.
+  const side = u > 0 ? -1 : 1;
   for (let h = 0; h < 1; h = h === 0 ? 1e-6 : h * 2) {
-    const at = u + side * h;
+    const at = Math.min(1, Math.max(0, u + side * h));
     const dx = dxAt(coeffs, c, at);
     const dy = dyAt(coeffs, c, at);
     const speed = Math.hypot(dx, dy);

@@ -10,8 +10,9 @@ const STRAIGHT = 0.5;
  *   (for a B-spline the joint near that point)
  * @property {number} x @property {number} y where it is, world units
  * @property {number} angle how far the direction turns there, degrees in (0, 180]
- * @property {boolean} vanishes the tangent vanishes there (τ = 1, coincident points); otherwise
- *   both tangents exist and point different ways (Kochanek–Bartels' c ≠ 0)
+ * @property {'vanishes' | 'oneSided' | 'corner'} kind 'vanishes': both tangents are zero there
+ *   (τ = 1; the curve is still C¹); 'oneSided': one of them is (Kochanek–Bartels with |b| = |c| = 1);
+ *   'corner': both exist and point different ways (Kochanek–Bartels' c ≠ 0)
  */
 
 /**
@@ -33,9 +34,10 @@ export function jointBreaks(spline) {
     if (a === null || b === null) continue;
     const turn = (Math.abs(Math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1])) * 180) / Math.PI;
     if (!(turn > STRAIGHT)) continue;
-    const vanishes = tangentVanishes(coeffs, before, 1) || tangentVanishes(coeffs, k, 0);
+    const zeros = Number(tangentVanishes(coeffs, before, 1)) + Number(tangentVanishes(coeffs, k, 0));
+    const kind = zeros === 2 ? 'vanishes' : zeros === 1 ? 'oneSided' : 'corner';
     const o = STRIDE * k;
-    out.push({ joint: k, x: xAt(coeffs, o, 0), y: yAt(coeffs, o, 0), angle: turn, vanishes });
+    out.push({ joint: k, x: xAt(coeffs, o, 0), y: yAt(coeffs, o, 0), angle: turn, kind });
   }
   return out;
 }

@@ -10,6 +10,8 @@ import {
   jointBreaks,
   moveSplinePoint,
   parametricSpeed,
+  xAt,
+  yAt,
   sampleBuilt,
   sampleSpline,
   updatePath,
@@ -43,9 +45,10 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
  *   coefficients differ from those `start` has (all of them when the count differs)
  * @property {() => import('../spline/curvatureComb.js').Comb} comb the curvature comb and κ(s), made on first use
  * @property {() => import('../spline/jointBreaks.js').JointBreak[]} joints the joints that are not G¹
- * @property {() => Float64Array} paramSpeed |P′(u)| at the grain samples (grain + 1 per segment)
- * @property {() => Float64Array} equalLength as many points as there are grain samples, at equal
- *   steps of arc length [x0, y0, …]
+ * @property {() => Float64Array} paramSpeed |P′(u)| at equal steps of u on each segment, both
+ *   ends included: grain + 1 a segment, fewer on a long path (VIEW_BUDGET)
+ * @property {() => { equalU: Float64Array, equalS: Float64Array, every: number }} paramTicks
+ *   the ticks at equal u (every `every`-th grain sample) and as many at equal arc length
  * @property {number[] | null} changed segments changed by the last update, null after a rebuild
  * @property {() => import('../motion/createTiming.js').Timing} timing the car's timing on this path,
  *   made on first use (the 'limits' profile samples the whole path) and kept for this document
@@ -57,7 +60,8 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
 
 /**
  * Keeps the derived data in step with the state. A move of one point, or a change of one
- * point's own τ, updates only the segments it influences; anything else rebuilds. There is no "needs update" flag to forget:
+ * point's own τ, c or b, updates only the segments it influences; an edit that changes no
+ * geometry (a speed, the timing) keeps the curve and its views; anything else rebuilds. There is no "needs update" flag to forget:
  * the result is always computed from the state it is given.
  * @returns {(state: import('./store.js').State, change?: import('./store.js').Change) => Derived}
  */
@@ -70,8 +74,20 @@ export function createDeriver() {
 
   return function derive(state, change) {
     const { doc, view } = state;
-    if (last && last.doc === doc && lastCompare === overlays(view)) return last;
+    if (last && last.doc === doc) {
+      if (lastCompare === overlays(view)) return last;
+      // An overlay turned on or off: the curve is the same, only the ghosts are not.
+      lastCompare = overlays(view);
+      last = { ...last, ...ghostsOf(doc, view, last.samples) };
+      return last;
+    }
     const local = last && lastCompare === overlays(view) && change ? localChange(last, doc, change) : null;
+    if (last && local && local.length === 0) {
+      // Nothing the curve is made of changed (a point's speed, the timing): the ghosts, the comb
+      // and the ticks stay; only the timing is new.
+      last = { ...last, doc, changed: local, ...timed(last.path, doc) };
+      return last;
+    }
     if (last && local) {
       updateSamples(last.samples, last.spline, local);
       coefficientsToBezier(last.spline, last.bezier, local);
@@ -80,8 +96,7 @@ export function createDeriver() {
         ...last,
         doc,
         changed: local,
-        ghosts: view.compare && COMPARED.includes(doc.curve) ? ghosts(doc) : null,
-        familyGhosts: view.compareFamilies ? familyGhosts(doc, last.samples) : null,
+        ...ghostsOf(doc, view, last.samples),
         ...timed(last.path, doc),
         ...analysed(last.path, doc, starts),
       };
@@ -96,8 +111,7 @@ export function createDeriver() {
       samples,
       bezier: coefficientsToBezier(spline),
       path,
-      ghosts: view.compare && COMPARED.includes(doc.curve) ? ghosts(doc) : null,
-      familyGhosts: view.compareFamilies ? familyGhosts(doc, samples) : null,
+      ...ghostsOf(doc, view, samples),
       changed: null,
       ...timed(path, doc),
       ...analysed(path, doc, starts),
@@ -179,11 +193,32 @@ function timed(path, doc) {
   };
 }
 
+/**
+ * The compare overlays the view asks for: τ's ghosts (for the families τ enters) and the other
+ * families'. Resampled in full: updating them locally during a drag is the performance step's.
+ * @param {import('./document.js').Doc} doc @param {import('./document.js').View} view
+ * @param {Float64Array} samples this curve's
+ */
+function ghostsOf(doc, view, samples) {
+  return {
+    ghosts: view.compare && COMPARED.includes(doc.curve) ? ghosts(doc) : null,
+    familyGhosts: view.compareFamilies ? familyGhosts(doc, samples) : null,
+  };
+}
+
 /** Which ghost overlays the derived data was made with. @param {import('./document.js').View} view */
 const overlays = (view) => `${view.compare}|${view.compareFamilies}`;
 
-/** Ticks and comb teeth per segment: enough to draw κ smoothly, few enough for 20 000 points. */
-const COMB_PER_SEGMENT = 16;
+/**
+ * Samples the comb, the |P′(u)| plot and the ticks take at most, over the whole path: a curve of
+ * a few hundred segments gets 16 teeth a segment and every grain sample, one of 20 000 a tooth at
+ * each end of a segment and a tick every few samples, which is all a screen shows of it and keeps
+ * a drag's frame in milliseconds.
+ */
+const VIEW_BUDGET = 20000;
+
+/** Steps per segment within the budget: at most `most`, at least 1. @param {number} segments @param {number} most */
+const withinBudget = (segments, most) => Math.max(1, Math.min(most, Math.floor(VIEW_BUDGET / Math.max(1, segments))));
 
 /**
  * What the curvature, joint and parametrization views draw, each made once, when first asked for.
@@ -197,19 +232,22 @@ function analysed(path, doc, starts) {
   let joints = null;
   /** @type {Float64Array | null} */
   let speed = null;
-  /** @type {Float64Array | null} */
-  let even = null;
+  /** @type {{ equalU: Float64Array, equalS: Float64Array, every: number } | null} */
+  let ticks = null;
   const { spline } = path;
   return {
-    comb: () => (comb ??= curvatureComb(path, COMB_PER_SEGMENT)),
+    comb: () => (comb ??= curvatureComb(path, withinBudget(spline.segments, 16))),
     joints: () => (joints ??= jointBreaks(spline)),
-    paramSpeed: () => (speed ??= parametricSpeed(spline, doc.grain)),
-    equalLength: () => (even ??= equalLength(path, spline.segments * doc.grain)),
+    paramSpeed: () => (speed ??= parametricSpeed(spline, withinBudget(spline.segments, doc.grain))),
+    paramTicks: () => (ticks ??= paramTicks(path, doc.grain)),
     /** @param {import('./document.js').Doc} start */
     changedSince(start) {
       if (starts.doc !== start) {
         starts.doc = start;
-        starts.coeffs = buildSpline(start.points, start).coeffs;
+        // A gesture that began by adding the point it drags (a click on the curve or past its
+        // end) is measured from the first document that has that point: the drag, not the add.
+        const same = start.points.length === doc.points.length;
+        starts.coeffs = same ? buildSpline(start.points, start).coeffs : spline.coeffs.slice();
       }
       return changedSegments(starts.coeffs, spline.coeffs, spline.segments);
     },
@@ -217,18 +255,33 @@ function analysed(path, doc, starts) {
 }
 
 /**
- * n + 1 points at equal steps of arc length, both ends included.
- * @param {import('../spline/createPath.js').Path} path @param {number} n
+ * The two kinds of tick: points at equal steps of u (the grain samples, every `every`-th of them
+ * when there are more than the budget) and as many at equal steps of arc length, both ends
+ * included.
+ * @param {import('../spline/createPath.js').Path} path @param {number} grain
+ * @returns {{ equalU: Float64Array, equalS: Float64Array, every: number }}
  */
-function equalLength(path, n) {
-  const out = new Float64Array(2 * (n + 1));
-  if (!(path.length > 0)) return out.subarray(0, 0);
+function paramTicks(path, grain) {
+  const { spline } = path;
+  const steps = spline.segments * grain;
+  const every = Math.max(1, Math.ceil(steps / VIEW_BUDGET));
+  const n = Math.floor(steps / every);
+  const equalU = new Float64Array(2 * (n + 1));
+  const equalS = new Float64Array(2 * (n + 1));
+  if (!(path.length > 0) || n === 0) return { equalU: equalU.subarray(0, 0), equalS: equalS.subarray(0, 0), every };
+  const point = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
   for (let i = 0; i <= n; i++) {
-    const p = path.pointAt((i / n) * path.length);
-    out[2 * i] = p.x;
-    out[2 * i + 1] = p.y;
+    const j = i * every;
+    const k = Math.min(spline.segments - 1, Math.floor(j / grain));
+    const o = STRIDE * k;
+    const u = j / grain - k;
+    equalU[2 * i] = xAt(spline.coeffs, o, u);
+    equalU[2 * i + 1] = yAt(spline.coeffs, o, u);
+    path.pointAt((i / n) * path.length, point);
+    equalS[2 * i] = point.x;
+    equalS[2 * i + 1] = point.y;
   }
-  return out;
+  return { equalU, equalS, every };
 }
 
 /**
@@ -272,7 +325,7 @@ const field = (o, key) => /** @type {Record<string, unknown>} */ (o)[key];
 /**
  * The compare overlay: the curve at each global τ of COMPARE_TENSIONS, which is what the τ
  * slider would give. Points with their own τ keep it, as they would under the slider. Only for
- * the Cardinal: τ does not enter the other families, whose five ghosts would be the curve itself.
+ * the families τ enters (COMPARED): under the others the five ghosts would be the curve itself.
  * @param {import('./document.js').Doc} doc
  */
 function ghosts(doc) {

@@ -2,6 +2,9 @@ import { drawProfilePlot } from '../render/drawProfilePlot.js';
 import { subscript } from '../render/drawGuides.js';
 import { h } from './dom.js';
 
+/** Joints named in a sentence at most; the rest are counted ("and 17 more"). */
+const MAX_NAMED = 12;
+
 /** The plots' size, CSS px. */
 const SIZE = Object.freeze({ width: 300, height: 140 });
 
@@ -51,15 +54,17 @@ function drawCurvature(t, canvas, derived, list) {
   const comb = derived.comb();
   const breaks = derived.joints();
   const per = comb.perSegment + 1;
-  const at = breaks.map((b) => comb.s[Math.min(comb.s.length - 1, b.joint * per)] ?? 0);
+  const at = jointDistances(comb, breaks);
   const text = { title: t('plot.curvature'), x: t('plot.arcLength'), y: t('plot.curvatureAxis') };
-  drawProfilePlot(context(canvas), SIZE, { xs: comb.s, ys: comb.kappa, perSegment: per, breaks: at, least: 0.002 }, text);
+  const ctx = context(canvas);
+  if (ctx) drawProfilePlot(ctx, SIZE, { xs: comb.s, ys: comb.kappa, perSegment: per, breaks: at, least: 0.002 }, text);
   // One sentence per kind of break, naming each joint with its turn: "p₁ (21°), p₂ (89°)".
-  const words = [true, false].flatMap((vanishes) => {
-    const these = breaks.filter((b) => b.vanishes === vanishes);
+  const words = /** @type {const} */ (['vanishes', 'oneSided', 'corner']).flatMap((kind) => {
+    const these = breaks.filter((b) => b.kind === kind);
     if (these.length === 0) return [];
-    const points = these.map((b) => `p${subscript(b.joint)} (${Math.round(b.angle)}°)`).join(t('joint.list'));
-    return [h('li', { text: t(vanishes ? 'joint.vanishes' : 'joint.reverses', { points }) })];
+    const named = these.slice(0, MAX_NAMED).map((b) => `p${subscript(b.joint)} (${Math.round(b.angle)}°)`);
+    if (these.length > MAX_NAMED) named.push(t('joint.more', { count: these.length - MAX_NAMED }));
+    return [h('li', { text: t(`joint.${kind}`, { points: named.join(t('joint.list')) }) })];
   });
   list.replaceChildren(...(words.length > 0 ? words : [h('li', { text: t('joint.none') })]));
 }
@@ -70,19 +75,37 @@ function drawCurvature(t, canvas, derived, list) {
  */
 function drawSpeed(t, canvas, derived) {
   const speed = derived.paramSpeed();
-  const grain = derived.doc.grain;
-  const per = grain + 1;
-  const xs = Float64Array.from(speed, (_, i) => Math.floor(i / per) + (i % per) / grain);
+  // Steps per segment: the grain, or fewer on a long path (the derived data's budget).
+  const per = derived.spline.segments > 0 ? speed.length / derived.spline.segments : 1;
+  const steps = Math.max(1, per - 1);
+  const xs = Float64Array.from(speed, (_, i) => Math.floor(i / per) + (i % per) / steps);
   const text = { title: t('plot.paramSpeed'), x: t('plot.u'), y: t('plot.paramSpeedAxis') };
-  drawProfilePlot(context(canvas), SIZE, { xs, ys: speed, perSegment: per }, text);
+  const ctx = context(canvas);
+  if (ctx) drawProfilePlot(ctx, SIZE, { xs, ys: speed, perSegment: per }, text);
 }
 
-/** The canvas's context at the device's pixel ratio. @param {HTMLCanvasElement} canvas */
+/**
+ * The canvas's context at the device's pixel ratio, or null where there is none (a DOM without
+ * canvas, as in the unit tests: the words are written all the same).
+ * @param {HTMLCanvasElement} canvas
+ */
 function context(canvas) {
   const dpr = window.devicePixelRatio || 1;
   if (canvas.width !== SIZE.width * dpr) canvas.width = SIZE.width * dpr;
   if (canvas.height !== SIZE.height * dpr) canvas.height = SIZE.height * dpr;
-  const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const ctx = canvas.getContext('2d');
+  ctx?.setTransform(dpr, 0, 0, dpr, 0, 0);
   return ctx;
+}
+
+/**
+ * Where each joint that is not G¹ lies along the κ(s) plot: the arc length at the start of its
+ * segment, as the comb sampled it.
+ * @param {import('../spline/curvatureComb.js').Comb} comb
+ * @param {readonly { joint: number }[]} breaks
+ * @returns {number[]} px from the start of the path
+ */
+export function jointDistances(comb, breaks) {
+  const per = comb.perSegment + 1;
+  return breaks.map((b) => comb.s[Math.min(comb.s.length - 1, b.joint * per)] ?? 0);
 }

@@ -38,7 +38,7 @@ export const MESSAGES = Object.freeze({
     'knot.tension.global': '{value} (the global τ)',
     'knot.tension.reset': 'Use the global τ',
     'knot.tension.hint':
-      'A point’s own τ replaces the global τ at that point only: mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁). Only the two segments that meet there change.',
+      'A point’s own τ replaces the global τ at that point only (in the Cardinal tangent mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁), or as Kochanek–Bartels’ t). Only the two segments that meet there change.',
     'continuity.label': 'Continuity c',
     'continuity.hint': '0 smooth · −1 a corner · 1 a bulge',
     'bias.label': 'Bias b',
@@ -102,13 +102,13 @@ export const MESSAGES = Object.freeze({
       'Draws the other curve families on the same points, thin, under this curve. Drag a point and the segments whose shape changed light up and are counted: up to four for the local families (a point enters four segments; fewer beside a Kochanek–Bartels corner, whose tangents each read one chord), every one for the natural spline, which is global.',
     'show.comb': 'Curvature comb and κ(s)',
     'explain.comb':
-      'Each tooth is the normal scaled by the curvature κ = (x′y″ − y′x″)/|P′|³, pointing away from the side the curve turns to, the tips joined; the plot in “The matrix at work” shows κ against arc length s with the joints marked. A Cardinal or Kochanek–Bartels curve is C¹ but not C²: κ jumps at the joints. The B-spline and the natural spline are C²: κ is continuous. A red triangle marks a joint where the direction jumps (the tangent vanishes there, or the two tangents point different ways, as at a Kochanek–Bartels corner): the car’s heading jumps there.',
+      'Each tooth is the normal scaled by the curvature κ = (x′y″ − y′x″)/|P′|³, pointing away from the side the curve turns to, the tips joined; the plot in “The matrix at work” shows κ against arc length s with the joints marked. A Cardinal curve (and a Kochanek–Bartels one with c = 0) is C¹ but not C²: κ jumps at the joints. The B-spline and the natural spline are C²: κ is continuous. A red triangle marks a joint where the direction jumps (the tangent vanishes there, or the two tangents point different ways, as at a Kochanek–Bartels corner): the car’s heading jumps there.',
     'combScale.label': 'Comb length per κ',
-    'combScale.500': '×500 (κ 0.01 → 5 px)',
-    'combScale.1000': '×1000 (κ 0.01 → 10 px)',
-    'combScale.2000': '×2000 (κ 0.01 → 20 px)',
-    'combScale.5000': '×5000 (κ 0.01 → 50 px)',
-    'combScale.10000': '×10000 (κ 0.01 → 100 px)',
+    'combScale.500': '×500 (κ 0.01 → 5 px at 100 %)',
+    'combScale.1000': '×1000 (κ 0.01 → 10 px at 100 %)',
+    'combScale.2000': '×2000 (κ 0.01 → 20 px at 100 %)',
+    'combScale.5000': '×5000 (κ 0.01 → 50 px at 100 %)',
+    'combScale.10000': '×10000 (κ 0.01 → 100 px at 100 %)',
     'show.param': 'Equal u against equal length',
     'explain.param':
       'Round ticks sit at equal steps of u (the grain samples, where the lab’s car stood each frame); bars at equal steps of arc length (where a car at a constant speed is). Where the round ticks spread, |P′(u)| is large and a car stepping in u runs fast; where they bunch, it crawls — even at τ = 1, where every segment is straight. The plot in “The matrix at work” shows |P′(u)| along the path.',
@@ -126,8 +126,11 @@ export const MESSAGES = Object.freeze({
     'plot.u': 'u (segment + fraction)',
     'joint.vanishes':
       'At {points} the tangent vanishes (P′ = 0): the direction turns there by the angle given, a corner although the curve is C¹, and the car’s heading jumps.',
-    'joint.reverses':
+    'joint.oneSided':
+      'At {points} one of the two tangents vanishes (|b| = |c| = 1): the curve is not C¹ there; its direction turns by the angle given (a corner), and the car’s heading jumps.',
+    'joint.corner':
       'At {points} the curve arrives and leaves in different directions, apart by the angle given (a corner): the car’s heading jumps.',
+    'joint.more': 'and {count} more',
     'joint.none': 'Every joint is G¹: the direction never jumps.',
     'joint.list': ', ',
     'legend.joints': '▼ the heading jumps here',
@@ -502,7 +505,8 @@ export const MESSAGES = Object.freeze({
     'knot.tension.own': '{value}（自己的）',
     'knot.tension.global': '{value}（全局 τ）',
     'knot.tension.reset': '改用全局 τ',
-    'knot.tension.hint': '控制点自己的 τ 只在该点取代全局 τ：mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁)。只有在该点相接的两段会改变。',
+    'knot.tension.hint':
+      '控制点自己的 τ 只在该点取代全局 τ（Cardinal 切向量 mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁) 中的 τ，或 Kochanek–Bartels 的 t）。只有在该点相接的两段会改变。',
     'knot.number': '{name}（数值）',
     'continuity.label': '连续性 c',
     'continuity.hint': '0 光滑 · −1 折角 · 1 鼓起',
@@ -564,13 +568,13 @@ export const MESSAGES = Object.freeze({
       '在同样的控制点上用细线画出其他曲线族，位于当前曲线之下。拖动一个控制点时，形状改变的段会高亮并计数：局部曲线族最多四段（一个点进入四段；在 Kochanek–Bartels 折角旁更少，因为那里的切向量各自只取一条弦），自然样条为全部段，因为它是全局的。',
     'show.comb': '曲率梳与 κ(s)',
     'explain.comb':
-      '每根梳齿是按曲率 κ = (x′y″ − y′x″)/|P′|³ 缩放的法向量（背离曲线弯曲的一侧），齿尖相连；“矩阵与程序的对应”一节中的图给出 κ 随弧长 s 的变化，并标出各连接点。Cardinal 与 Kochanek–Bartels 曲线是 C¹ 而非 C² 连续：κ 在连接点处跳变。B 样条和自然样条是 C² 连续：κ 连续。红色三角形标出方向跳变的连接点（切向量在那里为零，或两个切向量指向不同方向，如 Kochanek–Bartels 折角）：小车的朝向在那里跳变。',
+      '每根梳齿是按曲率 κ = (x′y″ − y′x″)/|P′|³ 缩放的法向量（背离曲线弯曲的一侧），齿尖相连；“矩阵与程序的对应”一节中的图给出 κ 随弧长 s 的变化，并标出各连接点。Cardinal 曲线（以及 c = 0 的 Kochanek–Bartels 曲线）是 C¹ 而非 C² 连续：κ 在连接点处跳变。B 样条和自然样条是 C² 连续：κ 连续。红色三角形标出方向跳变的连接点（切向量在那里为零，或两个切向量指向不同方向，如 Kochanek–Bartels 折角）：小车的朝向在那里跳变。',
     'combScale.label': '梳齿长度与 κ 之比',
-    'combScale.500': '×500（κ 0.01 → 5 像素）',
-    'combScale.1000': '×1000（κ 0.01 → 10 像素）',
-    'combScale.2000': '×2000（κ 0.01 → 20 像素）',
-    'combScale.5000': '×5000（κ 0.01 → 50 像素）',
-    'combScale.10000': '×10000（κ 0.01 → 100 像素）',
+    'combScale.500': '×500（100 % 时 κ 0.01 → 5 像素）',
+    'combScale.1000': '×1000（100 % 时 κ 0.01 → 10 像素）',
+    'combScale.2000': '×2000（100 % 时 κ 0.01 → 20 像素）',
+    'combScale.5000': '×5000（100 % 时 κ 0.01 → 50 像素）',
+    'combScale.10000': '×10000（100 % 时 κ 0.01 → 100 像素）',
     'show.param': '等 u 间隔与等弧长',
     'explain.param':
       '圆点位于 u 的等间隔处（grain 采样点，即实验中小车每帧所在的位置）；短线位于弧长的等间隔处（匀速小车所在的位置）。圆点稀疏处 |P′(u)| 大，按 u 步进的小车跑得快；圆点密集处它就慢——即使在 τ = 1、每段都是直线时也是如此。“矩阵与程序的对应”一节中的图给出沿路径的 |P′(u)|。',
@@ -588,7 +592,10 @@ export const MESSAGES = Object.freeze({
     'plot.u': 'u（段号 + 小数）',
     'joint.vanishes':
       '在 {points} 处切向量为零（P′ = 0）：方向在那里转过括号中的角度，虽然曲线是 C¹ 连续的却有折角，小车的朝向会跳变。',
-    'joint.reverses': '在 {points} 处曲线到达与离开的方向不同，相差括号中的角度（折角）：小车的朝向会跳变。',
+    'joint.oneSided':
+      '在 {points} 处两个切向量之一为零（|b| = |c| = 1）：曲线在那里不是 C¹ 连续的，方向转过括号中的角度（折角），小车的朝向会跳变。',
+    'joint.corner': '在 {points} 处曲线到达与离开的方向不同，相差括号中的角度（折角）：小车的朝向会跳变。',
+    'joint.more': '另有 {count} 处',
     'joint.none': '每个连接点都是 G¹ 连续的：方向从不跳变。',
     'joint.list': '、',
     'legend.joints': '▼ 朝向在此跳变',

@@ -63,3 +63,14 @@ test('the curvature comb, the joints that are not G¹ and the equal-u and equal-
   await set(page, { tension: 1, view: { showComb: true, showParam: true } });
   await expect(page.locator('#stage')).toHaveScreenshot('comb-param-tension-1.png');
 });
+
+test('the curvature comb on a curved path: Kochanek–Bartels with a corner at p₂, its joint marked', async ({ page }) => {
+  await openApp(page);
+  await page.evaluate(() => {
+    const c = /** @type {any} */ (window).cardinal;
+    const points = c.getState().points.map((p, i) => (i === 2 ? { ...p, continuity: -1 } : p));
+    c.setState({ curve: 'kochanek-bartels', points, view: { showComb: true, combScale: 1000 } });
+  });
+  await nextFrame(page);
+  await expect(page.locator('#stage')).toHaveScreenshot('comb-kb-corner.png');
+});

@@ -29,6 +29,10 @@ describe('curvatureComb', () => {
       // The normal is the tangent turned a quarter: perpendicular to it.
       const t = d1(u);
       expect(Math.abs(t[0] * comb.normal[2 * i] + t[1] * comb.normal[2 * i + 1])).toBeLessThan(1e-9 * speed);
+      // …and sign(κ)·normal points where the curve bends, along P″'s part across the tangent.
+      const d2 = [6 * a[0] * u + 2 * a[1], 6 * a[4] * u + 2 * a[5]];
+      const bend = (d2[0] * comb.normal[2 * i] + d2[1] * comb.normal[2 * i + 1]) * Math.sign(comb.kappa[i]);
+      expect(bend).toBeGreaterThan(0);
     }
     // Arc length grows along the samples, and the last is the path's length.
     for (let i = 1; i < comb.s.length; i++) expect(comb.s[i]).toBeGreaterThanOrEqual(comb.s[i - 1]);
@@ -71,7 +75,7 @@ describe('jointBreaks', () => {
     const spline = buildSpline(POINTS, { tension: 1 });
     const breaks = jointBreaks(spline);
     expect(breaks.map((b) => b.joint)).toEqual([1, 2, 3]);
-    expect(breaks.every((b) => b.vanishes)).toBe(true);
+    expect(breaks.every((b) => b.kind === 'vanishes')).toBe(true);
     const chord = (i) => Math.atan2(POINTS[i + 1].y - POINTS[i].y, POINTS[i + 1].x - POINTS[i].x);
     const turn = Math.abs(chord(1) - chord(0)) * (180 / Math.PI);
     expect(breaks[0].angle).toBeCloseTo(Math.min(turn, 360 - turn), 1);
@@ -81,9 +85,25 @@ describe('jointBreaks', () => {
   it('finds a Kochanek–Bartels corner (c = −1: both tangents exist, pointing different ways) and none on a smooth curve', () => {
     const corner = POINTS.map((p, i) => (i === 2 ? { ...p, continuity: -1 } : p));
     const breaks = jointBreaks(buildSpline(corner, { curve: 'kochanek-bartels' }));
-    expect(breaks.map((b) => [b.joint, b.vanishes])).toEqual([[2, false]]);
+    expect(breaks.map((b) => [b.joint, b.kind])).toEqual([[2, 'corner']]);
     expect(breaks[0].angle).toBeGreaterThan(30);
     for (const curve of ['cardinal', 'b-spline', 'natural']) expect(jointBreaks(buildSpline(POINTS, { curve }))).toEqual([]);
+    // b = 1, c = −1: the leaving tangent (1−t)(1−b)Δ₊ is zero, the arriving one 2(1−t)Δ₋ is not.
+    const oneSided = POINTS.map((p, i) => (i === 2 ? { ...p, continuity: -1, bias: 1 } : p));
+    expect(jointBreaks(buildSpline(oneSided, { curve: 'kochanek-bartels' })).map((b) => [b.joint, b.kind])).toEqual([
+      [2, 'oneSided'],
+    ]);
+    // The threshold: a turn of 0.4° is rounding, one of 0.6° a corner.
+    const bend = (deg) => {
+      const a = (deg * Math.PI) / 180;
+      const line = [
+        { x: 0, y: 0 },
+        { x: 100, y: 0 },
+        { x: 100 + 100 * Math.cos(a), y: 100 * Math.sin(a) },
+      ];
+      return jointBreaks(buildSpline(line, { tension: 1 })).length;
+    };
+    expect([bend(0.4), bend(0.6)]).toEqual([0, 1]);
     // Closed: the joint at p₀ counts too.
     expect(jointBreaks(buildSpline(POINTS, { tension: 1, closed: true })).map((b) => b.joint)).toEqual([0, 1, 2, 3, 4]);
   });

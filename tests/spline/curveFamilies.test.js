@@ -51,9 +51,16 @@ describe('the Kochanek–Bartels spline', () => {
    * P(u) on segment k, straight from the stated tangents and the Hermite basis, with the points'
    * own t, c, b or the given globals (an independent evaluation: no code of the core).
    */
-  function kbPoint(points, k, u, { tension = 0.5, continuity = 0, bias = 0, closed = false }) {
+  function kbPoint(points, k, u, { tension = 0.5, continuity = 0, bias = 0, closed = false, ends = 'duplicate' }) {
     const n = points.length;
-    const p = (i) => (closed ? points[(i + n) % n] : points[Math.min(n - 1, Math.max(0, i))]);
+    // The phantoms: p₋₁ = p₀ (duplicate) or 2p₀ − p₁ (reflect), and so at the other end.
+    const mirror = (a, b) => ({ x: 2 * a.x - b.x, y: 2 * a.y - b.y });
+    const p = (i) => {
+      if (closed) return points[(i + n) % n];
+      if (i < 0) return ends === 'reflect' ? mirror(points[0], points[1]) : points[0];
+      if (i >= n) return ends === 'reflect' ? mirror(points[n - 1], points[n - 2]) : points[n - 1];
+      return points[i];
+    };
     const knot = (i) => {
       const q = p(i);
       return { t: q.tension ?? tension, c: q.continuity ?? continuity, b: q.bias ?? bias };
@@ -69,7 +76,7 @@ describe('the Kochanek–Bartels spline', () => {
     return ['x', 'y'].map((axis) => h[0] * p1[axis] + h[1] * m1[axis] + h[2] * p2[axis] + h[3] * m2[axis]);
   }
 
-  it('follows the stated tangents for random points and random t, c, b per knot, open and closed (property)', () => {
+  it('follows the stated tangents for random points and random t, c, b per knot, open (both ends) and closed (property)', () => {
     const unit = fc.double({ min: -1, max: 1, noNaN: true });
     const knot = fc.record(
       {
@@ -87,9 +94,10 @@ describe('the Kochanek–Bartels spline', () => {
         unit,
         unit,
         fc.boolean(),
+        fc.constantFrom('duplicate', 'reflect'),
         fc.double({ min: 0, max: 1, noNaN: true }),
-        (points, continuity, bias, closed, u) => {
-          const options = { curve: 'kochanek-bartels', tension: 0.3, continuity, bias, closed };
+        (points, continuity, bias, closed, ends, u) => {
+          const options = { curve: 'kochanek-bartels', tension: 0.3, continuity, bias, closed, ends };
           const spline = buildSpline(points, options);
           for (let k = 0; k < spline.segments; k++) {
             const [x, y] = at(spline.coeffs, k, u).p;

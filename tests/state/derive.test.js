@@ -141,10 +141,75 @@ describe('derive, the curve-family views', () => {
     // τ = 1: straight chords; the points climb in threes, so p₁, p₄, p₇ lie on a line and only the others turn.
     expect(d.joints().map((j) => j.joint)).toEqual([2, 3, 5, 6]);
     expect(d.paramSpeed().length).toBe(8 * 7);
-    const even = d.equalLength();
-    expect(even.length).toBe(2 * (8 * 6 + 1));
+    const { equalU, equalS: even, every } = d.paramTicks();
+    expect([even.length, equalU.length, every]).toEqual([2 * (8 * 6 + 1), 2 * (8 * 6 + 1), 1]);
+    equalU.forEach((v, i) => expect(v).toBeCloseTo(d.samples[i], 9));
     // Equal steps of arc length: every chord between neighbours the same (the path is straight pieces, τ = 1).
     const step = d.path.length / 48;
     expect(Math.hypot(even[2] - even[0], even[3] - even[1])).toBeCloseTo(step, 6);
+  });
+
+  it('keeps a long path’s views within their budget: a tooth at each end of a segment, a tick every few samples', () => {
+    const many = Array.from({ length: 20000 }, (_, i) => ({ x: i * 3, y: (i % 7) * 11 }));
+    const d = createDeriver()(createStore({ doc: makeDoc(many) }).getState());
+    expect(d.comb().perSegment).toBe(1);
+    expect(d.paramSpeed().length).toBe(2 * 19999);
+    const { equalU, every } = d.paramTicks();
+    expect(every).toBe(20);
+    // Every 20th grain sample (grain 20): one a segment, at its start.
+    expect([equalU[2], equalU[3]]).toEqual([many[1].x, many[1].y]);
+  });
+
+  it('keeps the curve and its views through an edit that changes no geometry, and rebuilds only the ghosts when an overlay toggles', () => {
+    const store = createStore({ doc: makeDoc(points, { timing: { ...makeDoc(points).timing, kind: 'keys' } }) });
+    const derive = createDeriver();
+    let change;
+    store.subscribe((_, c) => (change = c));
+    const a = derive(store.getState());
+    const comb = a.comb();
+    store.actions.setPointOption(2, 'speed', 300);
+    const b = derive(store.getState(), change);
+    expect(b.doc).not.toBe(a.doc);
+    expect(b.path).toBe(a.path);
+    expect(b.comb()).toBe(comb);
+    expect(b.timing()).not.toBe(a.timing());
+    store.actions.setView({ compareFamilies: true });
+    const c = derive(store.getState(), change);
+    expect(c.path).toBe(a.path);
+    expect(c.familyGhosts?.map((g) => g.curve)).toEqual(['kochanek-bartels', 'b-spline', 'natural']);
+    store.actions.setView({ compareFamilies: false });
+    expect(derive(store.getState(), change).familyGhosts).toBeNull();
+  });
+
+  it('measures a drag that began by adding its point from the first document with that point', () => {
+    const store = createStore({ doc: makeDoc(points) });
+    const derive = createDeriver();
+    let change;
+    store.subscribe((_, c) => (change = c));
+    derive(store.getState());
+    const start = store.getState().doc;
+    store.actions.beginGesture();
+    store.actions.insertPoint(3, 150, 60);
+    expect(derive(store.getState(), change).changedSince(start)).toEqual([]);
+    store.actions.movePoint(3, 160, 90, 'drag');
+    expect(derive(store.getState(), change).changedSince(start)).toEqual([1, 2, 3, 4]);
+  });
+
+  it('measures a second drag from its own start, not the first one’s', () => {
+    const store = createStore({ doc: makeDoc(points) });
+    const derive = createDeriver();
+    let change;
+    store.subscribe((_, c) => (change = c));
+    derive(store.getState());
+    const first = store.getState().doc;
+    store.actions.beginGesture();
+    store.actions.movePoint(1, 70, 10, 'drag');
+    store.actions.endGesture();
+    const second = store.getState().doc;
+    store.actions.beginGesture();
+    store.actions.movePoint(7, 400, 90, 'drag');
+    const d = derive(store.getState(), change);
+    expect(d.changedSince(first)).toEqual([0, 1, 2, 5, 6, 7]);
+    expect(d.changedSince(second)).toEqual([5, 6, 7]);
   });
 });
