@@ -670,7 +670,7 @@ test.describe('several points at once', () => {
     await one.keyboard.press('Control+c');
     const copied = await one.evaluate(() => navigator.clipboard.readText());
     const json = JSON.parse(copied);
-    expect(json).toMatchObject({ format: 'cardinal-path-studio', version: 5, points: [SIX[1], SIX[2]] });
+    expect(json).toMatchObject({ format: 'cardinal-path-studio', version: 6, points: [SIX[1], SIX[2]] });
 
     const two = await context.newPage();
     await openApp(two);
