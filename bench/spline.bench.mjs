@@ -95,7 +95,9 @@ for (const n of SIZES.filter((size) => size >= 1000)) {
   const coeffs = new Float64Array(8 * n);
   const open = time(() => naturalCoefficients(xy, options, coeffs)) * 1e3;
   const closed = time(() => naturalCoefficients(xy, resolveOptions({ curve: 'natural', closed: true }), coeffs)) * 1e3;
-  console.log(`natural spline, the whole solve and its coefficients at N=${n}: ${open.toFixed(1)} ms open, ${closed.toFixed(1)} ms closed (median)`);
+  console.log(
+    `natural spline, the whole solve and its coefficients at N=${n}: ${open.toFixed(1)} ms open, ${closed.toFixed(1)} ms closed (median)`,
+  );
 }
 
 // createPath build time and pointAt throughput at the largest size, on two kinds of path:

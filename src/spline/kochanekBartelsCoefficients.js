@@ -9,14 +9,15 @@ const g = new Float64Array(8);
 /**
  * Per-segment coefficients of the Kochanek–Bartels spline (1984), stored as cardinalCoefficients
  * stores them. Each knot k has a tension t, a continuity c and a bias b (its own, from `knots`,
- * or the options' where it has none; all in [−1, 1] in the editor), and two tangents, with
+ * or the options' where it has none; t ∈ [0, 1] and c, b ∈ [−1, 1] in the editor), and two tangents, with
  * Δ₋ = p_k − p_{k−1} and Δ₊ = p_{k+1} − p_k:
  *   outgoing (the start of segment k):  (1−t)(1+b)(1+c)/2 · Δ₋ + (1−t)(1−b)(1−c)/2 · Δ₊
  *   incoming (the end of segment k−1):  (1−t)(1+b)(1−c)/2 · Δ₋ + (1−t)(1−b)(1+c)/2 · Δ₊
  * then the Hermite form of each segment. c ≠ 0 makes the two tangents differ (c = −1: a corner,
  * each tangent along its own chord); b leans both towards Δ₋ (b > 0) or Δ₊ (b < 0). With c = b = 0
- * both are (1−t)/2 · (p_{k+1} − p_{k−1}), the Cardinal tangent with τ = t: that case is the
- * Cardinal's own code, so its samples are the Cardinal's number for number. The ends' phantoms
+ * both are (1−t)/2 · (p_{k+1} − p_{k−1}), the Cardinal tangent with τ = t: when no c or b is set
+ * anywhere that case is the Cardinal's own code, so its samples are the Cardinal's number for
+ * number (a point's own c = 0 takes the general code: the same curve to 1e-13). The ends' phantoms
  * and the closed wrap are the Cardinal's; the parametrization is uniform (α does not enter).
  * @param {Float64Array} xy control points [x0, y0, …]
  * @param {import('./resolveOptions.js').ResolvedOptions} opts tension, continuity, bias, closed, ends

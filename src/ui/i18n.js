@@ -40,7 +40,7 @@ export const MESSAGES = Object.freeze({
     'knot.tension.hint':
       'A point’s own τ replaces the global τ at that point only (in the Cardinal tangent mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁), or as Kochanek–Bartels’ t). Only the two segments that meet there change.',
     'continuity.label': 'Continuity c',
-    'continuity.hint': '0 smooth · −1 a corner · 1 a bulge',
+    'continuity.hint': '0 smooth · ≠ 0 a corner · −1 tangents along their own chords · 1 along the other chords',
     'bias.label': 'Bias b',
     'bias.hint': '> 0 leans towards the chord before a point · < 0 after it',
     'knot.continuity.label': '{point}’s own c',
@@ -48,7 +48,7 @@ export const MESSAGES = Object.freeze({
     'knot.continuity.global': '{value} (the global c)',
     'knot.continuity.reset': 'Use the global c',
     'knot.continuity.hint':
-      'With c ≠ 0 the tangent arriving at the point and the one leaving it differ; c = −1 makes a corner, each tangent along its own chord. Only the two segments that meet there change.',
+      'With c ≠ 0 the tangent arriving at the point and the one leaving it point different ways: the point becomes a corner. At c = −1 each tangent lies along its own chord; at c = 1 each along the other one (an inverted corner, the curve bulging out). Only the two segments that meet there change.',
     'knot.bias.label': '{point}’s own b',
     'knot.bias.own': '{value} (its own)',
     'knot.bias.global': '{value} (the global b)',
@@ -72,7 +72,7 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       'An open curve has no p₋₁ before p₀ (nor one after the last point), so a phantom point stands in: duplicate repeats the end point (p₋₁ = p₀, as the lab did); reflect mirrors the neighbour (p₋₁ = 2p₀ − p₁). Both start along the first chord; reflect gives a tangent twice as long.',
     'explain.curve':
-      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents mₖ = s·(pₖ₊₁ − pₖ₋₁): moving a point changes four segments. Kochanek–Bartels is the Cardinal with a tension t, a continuity c and a bias b at every point: c ≠ 0 makes the tangent arriving differ from the one leaving (c = −1 a corner), b leans both towards one chord; with c = b = 0 it is the Cardinal. The uniform B-spline uses the same four points per segment with another matrix, M_B: it only passes near the points, but it is C² (its curvature never jumps); τ and α do not enter it. The natural spline passes through every point and is C² too, with zero curvature at its ends, but it is global: its second derivatives solve one system over all the points, so moving one point changes every segment; τ, α and the end condition do not enter it.',
+      'How the segments are formed from the points. The Cardinal spline passes through every point, with tangents mₖ = s·(pₖ₊₁ − pₖ₋₁): moving a point changes up to four segments. Kochanek–Bartels is the Cardinal with a tension t, a continuity c and a bias b at every point: c ≠ 0 makes the tangent arriving differ from the one leaving (c = −1 a corner), b leans both towards one chord; with c = b = 0 it is the uniform (α = 0) Cardinal. The uniform B-spline uses the same four points per segment with another matrix, M_B: it only passes near the points, but it is C² (its curvature does not jump where P′ ≠ 0); τ and α do not enter it. The natural spline passes through every point and is C² too, with zero curvature at the ends of an open curve, but it is global: its second derivatives solve one system over all the points, so moving one point changes every segment; τ, α and the end condition do not enter it.',
     'explain.alpha':
       'How the knots are spaced. Uniform: every segment takes the same parameter time (the lab’s matrix M_C). Centripetal (α = 0.5): spacing by the square root of the chord length, which never makes cusps or loops inside a segment. Chordal (α = 1): spacing by the chord length.',
     'explain.bezier':
@@ -99,10 +99,10 @@ export const MESSAGES = Object.freeze({
     'show.compare': 'Compare tensions (τ = 0 … 1)',
     'show.compareFamilies': 'Compare families',
     'explain.compareFamilies':
-      'Draws the other curve families on the same points, thin, under this curve. Drag a point and the segments whose shape changed light up and are counted: up to four for the local families (a point enters four segments; fewer beside a Kochanek–Bartels corner, whose tangents each read one chord), every one for the natural spline, which is global.',
+      'Draws the other curve families on the same points, thin, under this curve. Drag a point and the segments whose shape changed light up and are counted: up to four for the local families (a point enters four segments; fewer beside a Kochanek–Bartels point with c = −1 or b = ±1, not at c = 1), every one for the natural spline, which is global.',
     'show.comb': 'Curvature comb and κ(s)',
     'explain.comb':
-      'Each tooth is the normal scaled by the curvature κ = (x′y″ − y′x″)/|P′|³, pointing away from the side the curve turns to, the tips joined; the plot in “The matrix at work” shows κ against arc length s with the joints marked. A Cardinal curve (and a Kochanek–Bartels one with c = 0) is C¹ but not C²: κ jumps at the joints. The B-spline and the natural spline are C²: κ is continuous. A red triangle marks a joint where the direction jumps (the tangent vanishes there, or the two tangents point different ways, as at a Kochanek–Bartels corner): the car’s heading jumps there.',
+      'Each tooth is the normal scaled by the curvature κ = (x′y″ − y′x″)/|P′|³, pointing away from the side the curve turns to, the tips joined (a tooth longer than 150 px on screen is cut there); the plot in “The matrix at work” shows κ against arc length s with the joints marked. A uniform Cardinal curve (and a Kochanek–Bartels one with c = 0) is C¹ but not C², so κ in general jumps at the joints (not where the curve is straight, as at τ = 1); with α = 0.5 or 1 the Cardinal is only G¹ (|P′| jumps too), and a Kochanek–Bartels curve with c ≠ 0 is not even G¹. The B-spline and the natural spline are C²: κ is continuous wherever P′ ≠ 0. A red triangle marks a joint where the direction jumps (the tangent vanishes there, or the two tangents point different ways, as at a Kochanek–Bartels corner): the car’s heading jumps there.',
     'combScale.label': 'Comb length per κ',
     'combScale.500': '×500 (κ 0.01 → 5 px at 100 %)',
     'combScale.1000': '×1000 (κ 0.01 → 10 px at 100 %)',
@@ -127,11 +127,11 @@ export const MESSAGES = Object.freeze({
     'joint.vanishes':
       'At {points} the tangent vanishes (P′ = 0): the direction turns there by the angle given, a corner although the curve is C¹, and the car’s heading jumps.',
     'joint.oneSided':
-      'At {points} one of the two tangents vanishes (|b| = |c| = 1): the curve is not C¹ there; its direction turns by the angle given (a corner), and the car’s heading jumps.',
+      'At {points} one of the two tangents vanishes (e.g. |b| = |c| = 1): the curve is not C¹ there; its direction turns by the angle given (a corner), and the car’s heading jumps.',
     'joint.corner':
       'At {points} the curve arrives and leaves in different directions, apart by the angle given (a corner): the car’s heading jumps.',
     'joint.more': 'and {count} more',
-    'joint.none': 'Every joint is G¹: the direction never jumps.',
+    'joint.none': 'No joint turns by more than 0.5°: the direction does not visibly jump.',
     'joint.list': ', ',
     'legend.joints': '▼ the heading jumps here',
     'show.car': 'The car',
@@ -227,7 +227,7 @@ export const MESSAGES = Object.freeze({
     'matrix.coefficients.b-spline': '[a b c d]ᵀ = M_B · G',
     'matrix.coefficients.kochanek-bartels': '[a b c d]ᵀ = M_{KB} · G',
     'matrix.kb':
-      'M_{KB} = M_H · T: the Hermite matrix times the step from G to [p_k, p_{k+1}, m_k, m_{k+1}], with the tangents m_k = ((1−t)(1+b)(1+c)/2)(p_k − p_{k−1}) + ((1−t)(1−b)(1−c)/2)(p_{k+1} − p_k) leaving p_k and m_{k+1} = ((1−t)(1+b)(1−c)/2)(p_{k+1} − p_k) + ((1−t)(1−b)(1+c)/2)(p_{k+2} − p_{k+1}) arriving at p_{k+1}. t is τ (the point’s own or the global one). With c = b = 0 it is M_C.',
+      'M_{KB} = M_H · T: the Hermite matrix times the step from G to [p_k, p_{k+1}, m_k, m_{k+1}], with the tangent leaving p_k m_k = ((1−t_k)(1+b_k)(1+c_k)/2)(p_k − p_{k−1}) + ((1−t_k)(1−b_k)(1−c_k)/2)(p_{k+1} − p_k) and the one arriving at p_{k+1} m_{k+1} = ((1−t_{k+1})(1+b_{k+1})(1−c_{k+1})/2)(p_{k+1} − p_k) + ((1−t_{k+1})(1−b_{k+1})(1+c_{k+1})/2)(p_{k+2} − p_{k+1}). t is τ (the point’s own or the global one). With c = b = 0 at both ends it is the Cardinal matrix (M_C when t_k = t_{k+1}).',
     'matrix.kbEnds': 'At p_k: t = {t0}, c = {c0}, b = {b0}; at p_{k+1}: t = {t1}, c = {c1}, b = {b1}.',
     'matrix.coefficients.natural': 'a = (M_{k+1} − M_k)/6, b = M_k/2, c = p_{k+1} − p_k − (2M_k + M_{k+1})/6, d = p_k',
     'matrix.bSpline':
@@ -509,7 +509,7 @@ export const MESSAGES = Object.freeze({
       '控制点自己的 τ 只在该点取代全局 τ（Cardinal 切向量 mₖ = ((1 − τₖ)/2)(pₖ₊₁ − pₖ₋₁) 中的 τ，或 Kochanek–Bartels 的 t）。只有在该点相接的两段会改变。',
     'knot.number': '{name}（数值）',
     'continuity.label': '连续性 c',
-    'continuity.hint': '0 光滑 · −1 折角 · 1 鼓起',
+    'continuity.hint': '0 光滑 · ≠ 0 折角 · −1 切向量沿各自的弦 · 1 沿另一条弦',
     'bias.label': '偏置 b',
     'bias.hint': '> 0 偏向控制点之前的弦 · < 0 偏向之后的弦',
     'knot.continuity.label': '{point} 自己的 c',
@@ -517,7 +517,7 @@ export const MESSAGES = Object.freeze({
     'knot.continuity.global': '{value}（全局 c）',
     'knot.continuity.reset': '改用全局 c',
     'knot.continuity.hint':
-      'c ≠ 0 时，到达该点的切向量与离开它的切向量不同；c = −1 形成折角，两个切向量各沿自己的弦。只有在该点相接的两段会改变。',
+      'c ≠ 0 时，到达该点与离开该点的切向量方向不同，该点成为折角：c = −1 时两个切向量各沿自己的弦；c = 1 时各沿另一条弦（反向折角，曲线向外鼓出）。只有在该点相接的两段会改变。',
     'knot.bias.label': '{point} 自己的 b',
     'knot.bias.own': '{value}（自己的）',
     'knot.bias.global': '{value}（全局 b）',
@@ -539,7 +539,7 @@ export const MESSAGES = Object.freeze({
     'explain.ends':
       '开放曲线在 p₀ 之前没有 p₋₁（最后一点之后也没有），所以用隐含点代替：复制端点即 p₋₁ = p₀（实验的做法）；反射端点即 p₋₁ = 2p₀ − p₁。两者都沿第一条弦出发，反射端点的切向量长一倍。',
     'explain.curve':
-      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 mₖ = s·(pₖ₊₁ − pₖ₋₁)：移动一个点只改变四段。Kochanek–Bartels 样条是在每个控制点带有张力 t、连续性 c 与偏置 b 的 Cardinal 样条：c ≠ 0 时到达与离开的切向量不同（c = −1 为折角），b 使两者偏向一侧的弦；c = b = 0 时它就是 Cardinal 样条。均匀 B 样条每段用同样的四个点，但换成矩阵 M_B：它只从控制点附近经过，却是 C² 连续的（曲率不会跳变）；τ 和 α 对它不起作用。自然样条经过每个控制点，也是 C² 连续的，两端曲率为零，但它是全局的：二阶导数由所有点组成的一个方程组解出，移动一个点会改变每一段；τ、α 和端点条件对它不起作用。',
+      '由控制点构成各段曲线的方式。Cardinal 样条经过每个控制点，切向量为 mₖ = s·(pₖ₊₁ − pₖ₋₁)：移动一个点最多改变四段。Kochanek–Bartels 样条是在每个控制点带有张力 t、连续性 c 与偏置 b 的 Cardinal 样条：c ≠ 0 时到达与离开的切向量不同（c = −1 为折角），b 使两者偏向一侧的弦；c = b = 0 时它就是均匀参数化（α = 0）的 Cardinal 样条。均匀 B 样条每段用同样的四个点，但换成矩阵 M_B：它只从控制点附近经过，却是 C² 连续的（在 P′ ≠ 0 处曲率不会跳变）；τ 和 α 对它不起作用。自然样条经过每个控制点，也是 C² 连续的，开放曲线两端曲率为零，但它是全局的：二阶导数由所有点组成的一个方程组解出，移动一个点会改变每一段；τ、α 和端点条件对它不起作用。',
     'explain.alpha':
       '节点的间距。均匀：每段占相同的参数区间（实验的矩阵 M_C）。向心（α = 0.5）：按弦长的平方根，段内不会出现尖点或自交。弦长（α = 1）：按弦长。',
     'explain.bezier':
@@ -565,10 +565,10 @@ export const MESSAGES = Object.freeze({
     'show.compare': '比较不同张力（τ = 0 … 1）',
     'show.compareFamilies': '比较曲线族',
     'explain.compareFamilies':
-      '在同样的控制点上用细线画出其他曲线族，位于当前曲线之下。拖动一个控制点时，形状改变的段会高亮并计数：局部曲线族最多四段（一个点进入四段；在 Kochanek–Bartels 折角旁更少，因为那里的切向量各自只取一条弦），自然样条为全部段，因为它是全局的。',
+      '在同样的控制点上用细线画出其他曲线族，位于当前曲线之下。拖动一个控制点时，形状改变的段会高亮并计数：局部曲线族最多四段（一个点进入四段；在 c = −1 或 b = ±1 的 Kochanek–Bartels 控制点旁更少，c = 1 时不会），自然样条为全部段，因为它是全局的。',
     'show.comb': '曲率梳与 κ(s)',
     'explain.comb':
-      '每根梳齿是按曲率 κ = (x′y″ − y′x″)/|P′|³ 缩放的法向量（背离曲线弯曲的一侧），齿尖相连；“矩阵与程序的对应”一节中的图给出 κ 随弧长 s 的变化，并标出各连接点。Cardinal 曲线（以及 c = 0 的 Kochanek–Bartels 曲线）是 C¹ 而非 C² 连续：κ 在连接点处跳变。B 样条和自然样条是 C² 连续：κ 连续。红色三角形标出方向跳变的连接点（切向量在那里为零，或两个切向量指向不同方向，如 Kochanek–Bartels 折角）：小车的朝向在那里跳变。',
+      '每根梳齿是按曲率 κ = (x′y″ − y′x″)/|P′|³ 缩放的法向量（背离曲线弯曲的一侧），齿尖相连（屏幕上长于 150 像素的梳齿在此截断）；“矩阵与程序的对应”一节中的图给出 κ 随弧长 s 的变化，并标出各连接点。均匀参数化的 Cardinal 曲线（以及 c = 0 的 Kochanek–Bartels 曲线）是 C¹ 而非 C² 连续的，因此 κ 一般在连接点处跳变（曲线为直线时除外，如 τ = 1）；α = 0.5 或 1 时 Cardinal 曲线只有 G¹ 连续（|P′| 也跳变），c ≠ 0 的 Kochanek–Bartels 曲线连 G¹ 都不是。B 样条和自然样条是 C² 连续的：在 P′ ≠ 0 处 κ 连续。红色三角形标出方向跳变的连接点（切向量在那里为零，或两个切向量指向不同方向，如 Kochanek–Bartels 折角）：小车的朝向在那里跳变。',
     'combScale.label': '梳齿长度与 κ 之比',
     'combScale.500': '×500（100 % 时 κ 0.01 → 5 像素）',
     'combScale.1000': '×1000（100 % 时 κ 0.01 → 10 像素）',
@@ -580,7 +580,7 @@ export const MESSAGES = Object.freeze({
       '圆点位于 u 的等间隔处（grain 采样点，即实验中小车每帧所在的位置）；短线位于弧长的等间隔处（匀速小车所在的位置）。圆点稀疏处 |P′(u)| 大，按 u 步进的小车跑得快；圆点密集处它就慢——即使在 τ = 1、每段都是直线时也是如此。“矩阵与程序的对应”一节中的图给出沿路径的 |P′(u)|。',
     'legend.familyCurrent': '{family}（当前曲线）',
     'legend.family': '{family}',
-    'legend.sameFamily': '{family}：此处与{other}相同',
+    'legend.sameFamily': '{family}：此处与 {other} 相同',
     'legend.changed': '{total} 段中有 {count} 段改变',
     'legend.equalU': 'u 等间隔',
     'legend.equalS': '弧长等间隔',
@@ -593,10 +593,10 @@ export const MESSAGES = Object.freeze({
     'joint.vanishes':
       '在 {points} 处切向量为零（P′ = 0）：方向在那里转过括号中的角度，虽然曲线是 C¹ 连续的却有折角，小车的朝向会跳变。',
     'joint.oneSided':
-      '在 {points} 处两个切向量之一为零（|b| = |c| = 1）：曲线在那里不是 C¹ 连续的，方向转过括号中的角度（折角），小车的朝向会跳变。',
+      '在 {points} 处两个切向量之一为零（例如 |b| = |c| = 1）：曲线在那里不是 C¹ 连续的，方向转过括号中的角度（折角），小车的朝向会跳变。',
     'joint.corner': '在 {points} 处曲线到达与离开的方向不同，相差括号中的角度（折角）：小车的朝向会跳变。',
     'joint.more': '另有 {count} 处',
-    'joint.none': '每个连接点都是 G¹ 连续的：方向从不跳变。',
+    'joint.none': '没有哪个连接点的方向转角超过 0.5°：方向没有可见的跳变。',
     'joint.list': '、',
     'legend.joints': '▼ 朝向在此跳变',
     'show.car': '小车',
@@ -688,7 +688,7 @@ export const MESSAGES = Object.freeze({
     'matrix.coefficients.b-spline': '[a b c d]ᵀ = M_B · G',
     'matrix.coefficients.kochanek-bartels': '[a b c d]ᵀ = M_{KB} · G',
     'matrix.kb':
-      'M_{KB} = M_H · T：Hermite 矩阵乘以由 G 到 [p_k, p_{k+1}, m_k, m_{k+1}] 的变换，其中离开 p_k 的切向量 m_k = ((1−t)(1+b)(1+c)/2)(p_k − p_{k−1}) + ((1−t)(1−b)(1−c)/2)(p_{k+1} − p_k)，到达 p_{k+1} 的切向量 m_{k+1} = ((1−t)(1+b)(1−c)/2)(p_{k+1} − p_k) + ((1−t)(1−b)(1+c)/2)(p_{k+2} − p_{k+1})。t 即 τ（控制点自己的或全局的）。c = b = 0 时它就是 M_C。',
+      'M_{KB} = M_H · T：Hermite 矩阵乘以由 G 到 [p_k, p_{k+1}, m_k, m_{k+1}] 的变换，其中离开 p_k 的切向量 m_k = ((1−t_k)(1+b_k)(1+c_k)/2)(p_k − p_{k−1}) + ((1−t_k)(1−b_k)(1−c_k)/2)(p_{k+1} − p_k)，到达 p_{k+1} 的切向量 m_{k+1} = ((1−t_{k+1})(1+b_{k+1})(1−c_{k+1})/2)(p_{k+1} − p_k) + ((1−t_{k+1})(1−b_{k+1})(1+c_{k+1})/2)(p_{k+2} − p_{k+1})。t 即 τ（控制点自己的或全局的）。两端 c = b = 0 时它就是 Cardinal 矩阵（t_k = t_{k+1} 时即 M_C）。',
     'matrix.kbEnds': 'p_k 处：t = {t0}，c = {c0}，b = {b0}；p_{k+1} 处：t = {t1}，c = {c1}，b = {b1}。',
     'matrix.coefficients.natural': 'a = (M_{k+1} − M_k)/6，b = M_k/2，c = p_{k+1} − p_k − (2M_k + M_{k+1})/6，d = p_k',
     'matrix.bSpline':

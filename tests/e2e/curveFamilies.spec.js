@@ -132,7 +132,7 @@ test('the curvature comb lists the joints where the heading jumps, and the plots
   expect(named.length).toBe((await state(page)).points.length - 2);
   await page.evaluate(() => /** @type {any} */ (window).cardinal.setState({ tension: 0.5 }));
   await nextFrame(page);
-  await expect(joints).toHaveText(['Every joint is G¹: the direction never jumps.']);
+  await expect(joints).toHaveText(['No joint turns by more than 0.5°: the direction does not visibly jump.']);
   await page.locator('#ctl-showParam').check();
   await nextFrame(page);
   await expect(page.locator('[data-plot="param-speed"]')).toBeVisible();

@@ -83,6 +83,27 @@ describe.each(Object.entries(cases))('%s', (_, points) => {
   });
 });
 
+describe.each(Object.entries(cases))('%s, every family and its views', (_, points) => {
+  it.each(['cardinal', 'kochanek-bartels', 'b-spline', 'natural'])(
+    '%s: no NaN in the ghosts, the comb, the ticks or the joints',
+    (curve) => {
+      const view = { ...DEFAULT_VIEW, compare: true, compareFamilies: true, showComb: true, showParam: true };
+      // A corner at p₁ and a one-sided one at p₂ where the family reads them.
+      const own = points.map((p, i) => (i === 1 ? { ...p, continuity: -1 } : i === 2 ? { ...p, continuity: 1, bias: -1 } : p));
+      const doc = makeDoc(own, { curve, tension: 1 });
+      const state = { doc, view, selected: 1, hoverSegment: 0, guides: [], selection: [1], box: null, car: createCar() };
+      const derived = createDeriver()(/** @type {any} */ (state));
+      const ctx = fakeContext();
+      const frame = { width: 800, height: 600, t: (k) => k, carImage: /** @type {any} */ (image), changed: [0] };
+      render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, frame);
+      for (const call of ctx.calls)
+        for (const arg of call.slice(1)) if (typeof arg === 'number') expect(Number.isFinite(arg), call[0]).toBe(true);
+      for (const j of derived.joints())
+        expect(Number.isFinite(j.angle) && Number.isFinite(j.x) && Number.isFinite(j.y)).toBe(true);
+    },
+  );
+});
+
 describe('the car picture', () => {
   it('is drawn only once loaded, rotated about its centre', () => {
     const doc = makeDoc(cases.collinear);
