@@ -17,7 +17,7 @@ const g = new Float64Array(8);
  * each tangent along its own chord); b leans both towards Δ₋ (b > 0) or Δ₊ (b < 0). With c = b = 0
  * both are (1−t)/2 · (p_{k+1} − p_{k−1}), the Cardinal tangent with τ = t: when no c or b is set
  * anywhere that case is the Cardinal's own code, so its samples are the Cardinal's number for
- * number (a point's own c = 0 takes the general code: the same curve to 1e-13). The ends' phantoms
+ * number; so is every segment with c = b = 0 at both its ends. The ends' phantoms
  * and the closed wrap are the Cardinal's; the parametrization is uniform (α does not enter).
  * @param {Float64Array} xy control points [x0, y0, …]
  * @param {import('./resolveOptions.js').ResolvedOptions} opts tension, continuity, bias, closed, ends
@@ -27,8 +27,9 @@ const g = new Float64Array(8);
  * @returns {Float64Array} out (or the new array)
  */
 export function kochanekBartelsCoefficients(xy, opts, out, first = 0, last = Infinity, base = 0, knots = NO_KNOTS) {
+  const uniform = opts.alpha === 0 ? opts : { ...opts, alpha: 0 };
   if (opts.continuity === 0 && opts.bias === 0 && knots.continuity === null && knots.bias === null) {
-    return cardinalCoefficients(xy, opts.alpha === 0 ? opts : { ...opts, alpha: 0 }, out, first, last, base, knots);
+    return cardinalCoefficients(xy, uniform, out, first, last, base, knots);
   }
   const n = xy.length >> 1;
   const end = Math.min(last, segmentCount(n, opts.closed) - 1);
@@ -43,6 +44,12 @@ export function kochanekBartelsCoefficients(xy, opts, out, first = 0, last = Inf
     const t1 = 1 - own(knots.tension, j, opts.tension);
     const c1 = own(knots.continuity, j, opts.continuity);
     const b1 = own(knots.bias, j, opts.bias);
+    // c = b = 0 at both ends: the Cardinal's own numbers for this segment, so that whether a far
+    // point has a c of its own never changes this segment by a rounding (local updates equal rebuilds).
+    if (c0 === 0 && b0 === 0 && c1 === 0 && b1 === 0) {
+      cardinalCoefficients(xy, uniform, c, k, k, base, knots);
+      continue;
+    }
     // The weights of Δ₋ and Δ₊ in the start's outgoing and the end's incoming tangent.
     const outBefore = (t0 * (1 + b0) * (1 + c0)) / 2;
     const outAfter = (t0 * (1 - b0) * (1 - c0)) / 2;

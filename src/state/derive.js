@@ -5,7 +5,6 @@ import {
   setKnotValue,
   coefficientsToBezier,
   createPathFromSpline,
-  CURVE_OPTION,
   curvatureComb,
   jointBreaks,
   moveSplinePoint,
@@ -13,7 +12,6 @@ import {
   xAt,
   yAt,
   sampleBuilt,
-  sampleSpline,
   updatePath,
   updateSamples,
   STRIDE,
@@ -22,13 +20,10 @@ import { createTiming } from '../motion/createTiming.js';
 import { speedPieces } from '../motion/speedPieces.js';
 import { timeTicks } from '../motion/timeTicks.js';
 import { timingProfile } from './timingSettings.js';
-import { VIEW_OPTIONS } from './viewOptions.js';
+import { COMPARE_TENSIONS, makeGhosts, updateGhosts } from './ghosts.js';
 
-/** The families whose τ the compare overlay varies: the rows' own list (viewOptions.js). */
-const COMPARED = /** @type {readonly string[]} */ (VIEW_OPTIONS.find((r) => r.key === 'compare')?.families ?? []);
-
-/** The tensions the compare overlay draws. */
-export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
+/** The tensions the compare overlay draws (ghosts.js). */
+export { COMPARE_TENSIONS };
 
 /**
  * @typedef {object} Derived everything computed from the document, in one place
@@ -37,10 +32,8 @@ export const COMPARE_TENSIONS = Object.freeze([0, 0.25, 0.5, 0.75, 1]);
  * @property {Float64Array} samples the grain samples [x0, y0, …]
  * @property {Float64Array} bezier 8 numbers per segment
  * @property {import('../spline/createPath.js').Path} path arc length, for the car and hit tests
- * @property {{ tension: number, samples: Float64Array }[] | null} ghosts compare overlay
- * @property {{ curve: string, samples: Float64Array, same: string | null }[] | null} familyGhosts the
- *   other families on the same points; same: the family whose curve it is number for number
- *   (this curve's, or an earlier ghost's), null for a curve of its own
+ * @property {import('./ghosts.js').TensionGhost[] | null} ghosts compare overlay
+ * @property {import('./ghosts.js').FamilyGhost[] | null} familyGhosts the other families on the same points
  * @property {(start: import('./document.js').Doc) => number[]} changedSince the segments whose
  *   coefficients differ from those `start` has (all of them when the count differs)
  * @property {() => import('../spline/curvatureComb.js').Comb} comb the curvature comb and κ(s), made on first use
@@ -78,7 +71,7 @@ export function createDeriver() {
       if (lastCompare === overlays(view)) return last;
       // An overlay turned on or off: the curve is the same, only the ghosts are not.
       lastCompare = overlays(view);
-      last = { ...last, ...ghostsOf(doc, view, last.samples) };
+      last = { ...last, ...makeGhosts(doc, view, last.samples) };
       return last;
     }
     const local = last && lastCompare === overlays(view) && change ? localChange(last, doc, change) : null;
@@ -96,7 +89,8 @@ export function createDeriver() {
         ...last,
         doc,
         changed: local,
-        ...ghostsOf(doc, view, last.samples),
+        // The ghosts follow the same edit, segment by segment (ghosts.js).
+        ...updateGhosts({ ghosts: last.ghosts, familyGhosts: last.familyGhosts }, doc, /** @type {any} */ (change), last.samples),
         ...timed(last.path, doc),
         ...analysed(last.path, doc, starts),
       };
@@ -111,7 +105,7 @@ export function createDeriver() {
       samples,
       bezier: coefficientsToBezier(spline),
       path,
-      ...ghostsOf(doc, view, samples),
+      ...makeGhosts(doc, view, samples),
       changed: null,
       ...timed(path, doc),
       ...analysed(path, doc, starts),
@@ -190,19 +184,6 @@ function timed(path, doc) {
       if (!ticks.has(step)) ticks.set(step, timeTicks(path, timing(), step));
       return /** @type {ReturnType<typeof timeTicks>} */ (ticks.get(step));
     },
-  };
-}
-
-/**
- * The compare overlays the view asks for: τ's ghosts (for the families τ enters) and the other
- * families'. Resampled in full: updating them locally during a drag is the performance step's.
- * @param {import('./document.js').Doc} doc @param {import('./document.js').View} view
- * @param {Float64Array} samples this curve's
- */
-function ghostsOf(doc, view, samples) {
-  return {
-    ghosts: view.compare && COMPARED.includes(doc.curve) ? ghosts(doc) : null,
-    familyGhosts: view.compareFamilies ? familyGhosts(doc, samples) : null,
   };
 }
 
@@ -301,33 +282,5 @@ function changedSegments(before, after, segments) {
   return out;
 }
 
-/**
- * The compare-families overlay: the curve as each other family draws it on the same points.
- * @param {import('./document.js').Doc} doc @param {Float64Array} samples this curve's
- */
-function familyGhosts(doc, samples) {
-  const families = /** @type {readonly string[]} */ (CURVE_OPTION.curve.values).filter((f) => f !== doc.curve);
-  /** @type {{ curve: string, samples: Float64Array, same: string | null }[]} */
-  const out = [];
-  const equal = (/** @type {Float64Array} */ a, /** @type {Float64Array} */ b) =>
-    a.length === b.length && a.every((v, i) => v === b[i]);
-  for (const curve of families) {
-    const own = sampleSpline(doc.points, { ...doc, curve: /** @type {any} */ (curve) });
-    const twin = equal(own, samples) ? doc.curve : (out.find((g) => g.same === null && equal(own, g.samples))?.curve ?? null);
-    out.push({ curve, samples: own, same: twin });
-  }
-  return out;
-}
-
 /** @param {object} o @param {string} key */
 const field = (o, key) => /** @type {Record<string, unknown>} */ (o)[key];
-
-/**
- * The compare overlay: the curve at each global τ of COMPARE_TENSIONS, which is what the τ
- * slider would give. Points with their own τ keep it, as they would under the slider. Only for
- * the families τ enters (COMPARED): under the others the five ghosts would be the curve itself.
- * @param {import('./document.js').Doc} doc
- */
-function ghosts(doc) {
-  return COMPARE_TENSIONS.map((tension) => ({ tension, samples: sampleSpline(doc.points, { ...doc, tension }) }));
-}

@@ -64,6 +64,20 @@ describe('derive', () => {
     expect(check().spline.knots.tension?.[4]).toBe(0.9);
   });
 
+  it('updates a Kochanek–Bartels curve locally when a point gets its own c or b, number for number a rebuild', () => {
+    const { store, check } = watched();
+    store.actions.setOption('curve', 'kochanek-bartels');
+    check();
+    store.actions.setPointOption(4, 'continuity', -1);
+    expect(check().changed).toEqual([3, 4]);
+    store.actions.setPointOption(6, 'bias', 0.5);
+    expect(check().changed).toEqual([5, 6]);
+    store.actions.movePoint(5, 300, 70);
+    expect(check().changed).toEqual([3, 4, 5, 6]);
+    store.actions.setPointOption(4, 'continuity', undefined);
+    expect(check().changed).toEqual([3, 4]);
+  });
+
   it('rebuilds when the last change does not explain every difference (a move, then that point’s τ)', () => {
     const store = createStore({ doc: makeDoc(points) });
     const derive = createDeriver();
