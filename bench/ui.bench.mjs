@@ -3,10 +3,22 @@
 // 20 000-point path is panned at zoom 0.1. Per frame it reports the main-thread work (the
 // pointer handler plus the app's frame callback, from the page's User Timing entries) and the
 // interval between animation frames; medians and 95th percentiles.
+// npm run bench:ui -- --compare <git-ref>: the page at <git-ref> (its index.html, src/ and
+// assets/, extracted with `git archive` and served by a second Vite server) against the working
+// tree, each row measured old, new, old, new… in one run, printing the ratio new / old of the
+// medians: above 1 the new page is slower.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, rmSync, symlinkSync } from 'node:fs';
 import os from 'node:os';
+import { join, resolve } from 'node:path';
 import { chromium } from '@playwright/test';
 import { createServer } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from '../scripts/findChromium.mjs';
+
+const compareAt = process.argv.indexOf('--compare');
+const ref = compareAt >= 0 ? process.argv[compareAt + 1] : null;
+if (compareAt >= 0 && (!ref || ref.startsWith('--'))) throw new Error('usage: npm run bench:ui -- --compare <git-ref>');
+const ROUNDS = Number(process.env.BENCH_ROUNDS || 3);
 
 const MOVES = 240;
 /**
@@ -19,10 +31,35 @@ const ROWS = [
   { label: 'drag', n: 10000, scale: 1, zoom: 1, gesture: 'drag' },
   { label: 'drag at zoom 4', n: 1000, scale: 1, zoom: 4, gesture: 'drag' },
   { label: 'pan at zoom 0.1', n: 20000, scale: 10, zoom: 0.1, gesture: 'pan' },
+  // The compare overlays on: five τ ghosts and the three other families, following the drag.
+  {
+    label: 'drag, compare τ and families',
+    n: 10000,
+    scale: 1,
+    zoom: 1,
+    gesture: 'drag',
+    view: { compare: true, compareFamilies: true },
+  },
 ];
-const server = await createServer({ server: { port: 0, host: '127.0.0.1' }, logLevel: 'error' });
-await server.listen();
-const url = server.resolvedUrls?.local[0] ?? 'http://127.0.0.1:5173/';
+/** A Vite dev server of a folder (the working tree, or the old page), and its address. @param {string} [root] */
+async function serve(root) {
+  const server = await createServer({ root, configFile: false, server: { port: 0, host: '127.0.0.1' }, logLevel: 'error' });
+  await server.listen();
+  return { server, url: server.resolvedUrls?.local[0] ?? 'http://127.0.0.1:5173/' };
+}
+
+/** The page at a git ref, in a temporary folder with this checkout's node_modules. @param {string} at */
+function extract(at) {
+  const dir = mkdtempSync(join(os.tmpdir(), 'cps-bench-ui-'));
+  const tar = execFileSync('git', ['archive', '--format=tar', at, 'index.html', 'src', 'assets'], { maxBuffer: 1 << 28 });
+  execFileSync('tar', ['-x', '-C', dir], { input: tar });
+  symlinkSync(resolve('node_modules'), join(dir, 'node_modules'));
+  return dir;
+}
+
+const now = await serve(undefined);
+const oldDir = ref ? extract(ref) : null;
+const before = oldDir ? await serve(oldDir) : null;
 const found = findChromium();
 const browser = await chromium.launch({ executablePath: found?.path, args: CHROMIUM_ARGS });
 console.log(`UI benchmark — ${found?.path}, ${os.cpus().length} × ${os.cpus()[0]?.model}, viewport 1280×720, DPR 1`);
@@ -86,19 +123,55 @@ async function inPage({ n, scale, zoom, gesture, moves }) {
   return { work, intervals, count: frames.length, moved: cardinal.getState().camera };
 }
 
-for (const row of ROWS) {
+/**
+ * One row in a fresh page of the page at `url`.
+ * @param {string} url @param {(typeof ROWS)[number]} row
+ */
+async function measure(url, row) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
-  if (process.env.BENCH_VIEW) await page.addInitScript((v) => (globalThis.__benchView = JSON.parse(v)), process.env.BENCH_VIEW);
+  const view = row.view ?? (process.env.BENCH_VIEW ? JSON.parse(process.env.BENCH_VIEW) : null);
+  if (view) await page.addInitScript((v) => (globalThis.__benchView = v), view);
   await page.goto(url + '?lang=en');
   await page.waitForFunction(() => 'cardinal' in window);
   const result = await page.evaluate(inPage, { ...row, moves: MOVES });
-  const fmt = (v) => v.toFixed(2).padStart(6);
-  const name = `${String(row.n).padStart(6)} points, grain 20, ${row.label}:`.padEnd(42);
-  console.log(
-    `${name} frame work p50 ${fmt(quantile(result.work, 0.5))} ms, p95 ${fmt(quantile(result.work, 0.95))} ms` +
-      ` | rAF interval p50 ${fmt(quantile(result.intervals, 0.5))} ms, p95 ${fmt(quantile(result.intervals, 0.95))} ms (${result.count} frames)`,
-  );
   await page.close();
+  return result;
+}
+
+const fmt = (/** @type {number} */ v) => v.toFixed(2).padStart(6);
+const nameOf = (/** @type {(typeof ROWS)[number]} */ row) =>
+  `${String(row.n).padStart(6)} points, grain 20, ${row.label}:`.padEnd(48);
+if (!before) {
+  for (const row of ROWS) {
+    const result = await measure(now.url, row);
+    console.log(
+      `${nameOf(row)} frame work p50 ${fmt(quantile(result.work, 0.5))} ms, p95 ${fmt(quantile(result.work, 0.95))} ms` +
+        ` | rAF interval p50 ${fmt(quantile(result.intervals, 0.5))} ms, p95 ${fmt(quantile(result.intervals, 0.95))} ms (${result.count} frames)`,
+    );
+  }
+} else {
+  console.log(`the working tree against ${ref}, ${ROUNDS} alternating rounds a row; frame work, ms (all frames of the rounds)`);
+  for (const row of ROWS) {
+    const old = { work: /** @type {number[]} */ ([]), intervals: /** @type {number[]} */ ([]) };
+    const fresh = { work: /** @type {number[]} */ ([]), intervals: /** @type {number[]} */ ([]) };
+    for (let r = 0; r < ROUNDS; r++) {
+      for (const [url, into] of /** @type {const} */ ([
+        [before.url, old],
+        [now.url, fresh],
+      ])) {
+        const result = await measure(url, row);
+        into.work.push(...result.work);
+        into.intervals.push(...result.intervals);
+      }
+    }
+    const p = (/** @type {number[]} */ v, /** @type {number} */ q) => quantile(v, q);
+    console.log(
+      `${nameOf(row)} work p50 ${fmt(p(old.work, 0.5))} → ${fmt(p(fresh.work, 0.5))} (${(p(fresh.work, 0.5) / p(old.work, 0.5)).toFixed(2)}×),` +
+        ` p95 ${fmt(p(old.work, 0.95))} → ${fmt(p(fresh.work, 0.95))} | interval p95 ${fmt(p(old.intervals, 0.95))} → ${fmt(p(fresh.intervals, 0.95))}`,
+    );
+  }
 }
 await browser.close();
-await server.close();
+await now.server.close();
+if (before) await before.server.close();
+if (oldDir) rmSync(oldDir, { recursive: true, force: true });
