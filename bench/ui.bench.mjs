@@ -2,7 +2,8 @@
 // 1 000 and 10 000 control points at grain 20, while a point is dragged at zoom 4, and while a
 // 20 000-point path is panned at zoom 0.1. Per frame it reports the main-thread work (the
 // pointer handler plus the app's frame callback, from the page's User Timing entries) and the
-// interval between animation frames; medians and 95th percentiles.
+// interval between animation frames; medians and 95th percentiles. Then 5 s of the road example
+// playing, at DPR 1 and 2: main-thread task, script and layout time and the frame callbacks.
 // npm run bench:ui -- --compare <git-ref>: the page at <git-ref> (its index.html, src/ and
 // assets/, extracted with `git archive` and served by a second Vite server) against the working
 // tree, each row measured old, new, old, new… in one run, printing the ratio new / old of the
@@ -138,6 +139,59 @@ async function measure(url, row) {
   return result;
 }
 
+/**
+ * 5 s of the road example with the car playing, in a fresh page at `url`: the main thread's task,
+ * script and layout time over those 5 s (Chrome DevTools Protocol Performance.getMetrics) and the
+ * animation-frame callbacks that ran, counted by a wrapper installed before the page's code.
+ * @param {string} url @param {number} dpr
+ * @returns {Promise<{ task: number, script: number, layout: number, callbacks: number, seconds: number }>} ms, ms, ms
+ */
+async function playback(url, dpr) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: dpr });
+  await page.addInitScript(() => {
+    const raf = window.requestAnimationFrame.bind(window);
+    /** @type {any} */ (window).__callbacks = 0;
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        /** @type {any} */ (window).__callbacks++;
+        cb(t);
+      });
+  });
+  await page.goto(url + '?lang=en');
+  await page.waitForFunction(() => 'cardinal' in window);
+  await page.evaluate(() => /** @type {any} */ (window).cardinal.loadExample('road'));
+  await page.waitForTimeout(500);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const metric = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
+  const before = await metric();
+  const start = await page.evaluate(() => {
+    /** @type {any} */ (window).__callbacks = 0;
+    /** @type {any} */ (window).cardinal.play();
+    return performance.now();
+  });
+  await page.waitForTimeout(5000);
+  const { callbacks, end } = await page.evaluate(() => ({
+    callbacks: /** @type {any} */ (window).__callbacks,
+    end: performance.now(),
+  }));
+  const after = await metric();
+  await page.close();
+  const ms = (/** @type {string} */ name) => (after[name] - before[name]) * 1000;
+  return {
+    task: ms('TaskDuration'),
+    script: ms('ScriptDuration'),
+    layout: ms('LayoutDuration'),
+    callbacks,
+    seconds: (end - start) / 1000,
+  };
+}
+
+/** @param {Awaited<ReturnType<typeof playback>>} r */
+const playbackLine = (r) =>
+  `task ${r.task.toFixed(0).padStart(5)} ms (${((r.task / (r.seconds * 1000)) * 100).toFixed(1)} %), script ${r.script.toFixed(0)} ms, layout ${r.layout.toFixed(0)} ms, ` +
+  `${r.callbacks} frame callbacks in ${r.seconds.toFixed(2)} s (${(r.callbacks / r.seconds).toFixed(1)}/s)`;
+
 const fmt = (/** @type {number} */ v) => v.toFixed(2).padStart(6);
 const nameOf = (/** @type {(typeof ROWS)[number]} */ row) =>
   `${String(row.n).padStart(6)} points, grain 20, ${row.label}:`.padEnd(48);
@@ -168,6 +222,18 @@ if (!before) {
     console.log(
       `${nameOf(row)} work p50 ${fmt(p(old.work, 0.5))} → ${fmt(p(fresh.work, 0.5))} (${(p(fresh.work, 0.5) / p(old.work, 0.5)).toFixed(2)}×),` +
         ` p95 ${fmt(p(old.work, 0.95))} → ${fmt(p(fresh.work, 0.95))} | interval p95 ${fmt(p(old.intervals, 0.95))} → ${fmt(p(fresh.intervals, 0.95))}`,
+    );
+  }
+}
+// Playback: 5 s of the road example with the car playing (the performance issue's first target).
+for (const dpr of [1, 2]) {
+  const label = `playback, road example, 1280×800, DPR ${dpr}:`.padEnd(48);
+  if (!before) console.log(`${label} ${playbackLine(await playback(now.url, dpr))}`);
+  else {
+    const old = await playback(before.url, dpr);
+    const fresh = await playback(now.url, dpr);
+    console.log(
+      `${label} before ${playbackLine(old)}\n${''.padEnd(48)} now    ${playbackLine(fresh)} (${(fresh.task / old.task).toFixed(2)}× task)`,
     );
   }
 }
