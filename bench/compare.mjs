@@ -38,6 +38,8 @@ const CASES = [
   ['sampleSpline 100 000 pts, grain 20, out', (lib) => () => lib.sampleSpline(large, { grain: 20 }, out)],
   ['sampleSpline 100 000 pts, centripetal', (lib) => () => lib.sampleSpline(large, { grain: 20, alpha: 0.5 }, out)],
   ['buildSpline 100 000 pts', (lib) => () => lib.buildSpline(large)],
+  ['sampleSpline 100 000 pts, natural, out', (lib) => () => lib.sampleSpline(large, { curve: 'natural', grain: 20 }, out)],
+  ['sampleSpline 100 000 pts, B-spline, out', (lib) => () => lib.sampleSpline(large, { curve: 'b-spline', grain: 20 }, out)],
   ['createPath 100 000 pts', (lib) => () => lib.createPath(large)],
   [
     'drag: moveSplinePoint + updateSamples, 1 000 pts',

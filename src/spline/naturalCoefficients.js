@@ -23,13 +23,17 @@ export function naturalCoefficients(xy, opts, out, first = 0, last = Infinity, b
   const size = STRIDE * (end - base + 1);
   const c = out && out.length >= size ? out : new Float64Array(size);
   if (end < 0) return c;
-  const second = secondDerivatives(xy, n, closed);
+  // Into a buffer kept between calls: a drag solves the whole system on every move.
+  if (scratch.second.length < 2 * n) scratch.second = new Float64Array(2 * n);
+  const second = solveInto(scratch.second, xy, n, closed);
   for (let k = Math.max(0, first); k <= end; k++) {
     const j = (k + 1) % n;
     const o = STRIDE * (k - base);
     for (let axis = 0; axis < 2; axis++) {
-      const [p0, p1] = [xy[2 * k + axis], xy[2 * j + axis]];
-      const [m0, m1] = [second[2 * k + axis], second[2 * j + axis]];
+      const p0 = xy[2 * k + axis],
+        p1 = xy[2 * j + axis];
+      const m0 = second[2 * k + axis],
+        m1 = second[2 * j + axis];
       c[o + 4 * axis] = (m1 - m0) / 6;
       c[o + 4 * axis + 1] = m0 / 2;
       c[o + 4 * axis + 2] = p1 - p0 - (2 * m0 + m1) / 6;
@@ -47,9 +51,26 @@ export function naturalCoefficients(xy, opts, out, first = 0, last = Infinity, b
  * @returns {Float64Array}
  */
 export function secondDerivatives(xy, n, closed) {
-  const out = new Float64Array(2 * n);
+  return solveInto(new Float64Array(2 * n), xy, n, closed);
+}
+
+/** Buffers reused from call to call (the core is single-threaded): the M_i and the solver's rows. */
+const scratch = { second: new Float64Array(0), cp: new Float64Array(0), dp: new Float64Array(0), z: new Float64Array(0) };
+
+/**
+ * secondDerivatives into `out` (its first 2n numbers; the rest is left alone).
+ * @param {Float64Array} out @param {Float64Array} xy @param {number} n @param {boolean} closed
+ * @returns {Float64Array} out
+ */
+function solveInto(out, xy, n, closed) {
+  out.fill(0, 0, 2 * n);
   const rhs = (/** @type {number} */ i, /** @type {number} */ axis) =>
     6 * (xy[2 * ((i - 1 + n) % n) + axis] - 2 * xy[2 * i + axis] + xy[2 * ((i + 1) % n) + axis]);
+  if (scratch.cp.length < n) {
+    scratch.cp = new Float64Array(n);
+    scratch.dp = new Float64Array(n);
+    scratch.z = new Float64Array(n);
+  }
   if (!closed) {
     if (n < 3) return out;
     // Unknowns M_1 … M_{n−2}: the tridiagonal system with 4 on the diagonal and 1 beside it.
@@ -63,7 +84,9 @@ export function secondDerivatives(xy, n, closed) {
   // Cyclic: A = T + u vᵀ with u = (γ, 0, …, 0, 1), v = (1, 0, …, 0, 1/γ), γ = −4, T the
   // tridiagonal matrix with its first and last diagonal entries changed to 4 − γ and 4 − 1/γ.
   const gamma = -4;
-  const z = thomasEnds(n, (i) => (i === 0 ? gamma : i === n - 1 ? 1 : 0), gamma);
+  // z is kept apart: the next solve reuses the rows thomas works in.
+  const z = scratch.z;
+  z.set(thomasEnds(n, (i) => (i === 0 ? gamma : i === n - 1 ? 1 : 0), gamma).subarray(0, n));
   for (let axis = 0; axis < 2; axis++) {
     const y = thomasEnds(n, (i) => rhs(i, axis), gamma);
     const factor = (y[0] + y[n - 1] / gamma) / (1 + z[0] + z[n - 1] / gamma);
@@ -77,10 +100,10 @@ export function secondDerivatives(xy, n, closed) {
  * right-hand side d(i) (the Thomas algorithm; the matrix is diagonally dominant, so no pivoting).
  * @param {number} m @param {(i: number) => number} d @param {number} diagonal
  * @param {number} [first] the first diagonal entry (default `diagonal`) @param {number} [lastEntry] the last
+ * @returns {Float64Array} the solution in its first m numbers (the scratch row: read it before the next solve)
  */
 function thomas(m, d, diagonal, first = diagonal, lastEntry = diagonal) {
-  const cp = new Float64Array(m);
-  const dp = new Float64Array(m);
+  const { cp, dp } = scratch;
   for (let i = 0; i < m; i++) {
     const b = i === 0 ? first : i === m - 1 ? lastEntry : diagonal;
     const denominator = b - (i > 0 ? cp[i - 1] : 0);
