@@ -61,14 +61,27 @@ export function strokeBezier(ctx, b, closed, lens) {
  */
 export function drawSegmentHighlight(ctx, b, k, lens) {
   if (k < 0 || 8 * k >= b.length) return;
-  const i = 8 * k;
-  ctx.strokeStyle = THEME.hover;
-  ctx.lineWidth = THEME.curveWidth + 4;
-  ctx.globalAlpha = 0.45;
+  strokeSegments(ctx, b, [k], lens, { colour: THEME.hover, width: THEME.curveWidth + 4, alpha: 0.45 });
+}
+
+/**
+ * Strokes some segments of the Bézier form wide and translucent, in world units (worldPath):
+ * the hovered segment, the segments a drag changed.
+ * @param {CanvasRenderingContext2D} ctx @param {Float64Array} b 8 numbers a segment
+ * @param {readonly number[]} segments indices @param {import('./lens.js').Lens} lens
+ * @param {{ colour: string, width: number, alpha: number }} look width in CSS px
+ */
+export function strokeSegments(ctx, b, segments, lens, { colour, width, alpha }) {
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = width;
+  ctx.globalAlpha = alpha;
   worldPath(ctx, lens, (rx, ry) => {
     ctx.beginPath();
-    ctx.moveTo(b[i] - rx, b[i + 1] - ry);
-    ctx.bezierCurveTo(b[i + 2] - rx, b[i + 3] - ry, b[i + 4] - rx, b[i + 5] - ry, b[i + 6] - rx, b[i + 7] - ry);
+    for (const k of segments) {
+      const i = 8 * k;
+      ctx.moveTo(b[i] - rx, b[i + 1] - ry);
+      ctx.bezierCurveTo(b[i + 2] - rx, b[i + 3] - ry, b[i + 4] - rx, b[i + 5] - ry, b[i + 6] - rx, b[i + 7] - ry);
+    }
   });
   ctx.stroke();
   ctx.globalAlpha = 1;

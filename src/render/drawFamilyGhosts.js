@@ -1,4 +1,4 @@
-import { strokeSamples } from './drawCurve.js';
+import { strokeSamples, strokeSegments } from './drawCurve.js';
 import { THEME } from './theme.js';
 
 /**
@@ -28,20 +28,7 @@ export function drawFamilyGhosts(ctx, ghosts, lens) {
  * @param {import('./lens.js').Lens} lens
  */
 export function drawChangedSegments(ctx, b, changed, lens) {
-  ctx.strokeStyle = THEME.changed;
-  ctx.lineWidth = THEME.curveWidth + 8;
-  ctx.globalAlpha = 0.85;
   ctx.lineCap = 'round';
-  ctx.beginPath();
-  const { zoom: z, ox, oy } = lens;
-  for (const k of changed) {
-    const i = 8 * k;
-    const X = (/** @type {number} */ j) => b[i + j] * z + ox;
-    const Y = (/** @type {number} */ j) => b[i + j + 1] * z + oy;
-    ctx.moveTo(X(0), Y(0));
-    ctx.bezierCurveTo(X(2), Y(2), X(4), Y(4), X(6), Y(6));
-  }
-  ctx.stroke();
-  ctx.globalAlpha = 1;
+  strokeSegments(ctx, b, changed, lens, { colour: THEME.changed, width: THEME.curveWidth + 8, alpha: 0.85 });
   ctx.lineCap = 'butt';
 }

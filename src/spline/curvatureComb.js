@@ -1,4 +1,5 @@
-import { curvatureOnSegment, dxAt, dyAt, vanishingSpeed, xAt, yAt } from './evaluate.js';
+import { curvatureOnSegment, xAt, yAt } from './evaluate.js';
+import { headingAt } from './heading.js';
 import { STRIDE } from './stride.js';
 
 /**
@@ -15,7 +16,7 @@ import { STRIDE } from './stride.js';
 /**
  * Samples the curvature of a path for its comb and its κ(s) plot: perSegment + 1 samples on
  * every segment, at equal steps of u, both ends included. Finite everywhere: where the tangent
- * vanishes, κ and the normal are the limits from inside the segment.
+ * vanishes, κ is the limit from inside the segment and the normal follows the car's heading.
  * @param {import('./createPath.js').Path} path
  * @param {number} perSegment ≥ 1, an integer
  * @returns {Comb}
@@ -35,36 +36,13 @@ export function curvatureComb(path, perSegment) {
       const u = j / perSegment;
       comb.xy[2 * i] = xAt(spline.coeffs, STRIDE * k, u);
       comb.xy[2 * i + 1] = yAt(spline.coeffs, STRIDE * k, u);
-      normalAt(spline.coeffs, k, u, comb.normal, 2 * i);
+      // The direction of travel, defined where P′ vanishes too (headingAt), turned a quarter.
+      const heading = headingAt(spline.coeffs, spline.segments, spline.closed, k, u);
+      comb.normal[2 * i] = -Math.sin(heading);
+      comb.normal[2 * i + 1] = Math.cos(heading);
       comb.kappa[i] = curvatureOnSegment(spline.coeffs, k, u);
       comb.s[i] = path.distanceAt(k, u);
     }
   }
   return comb;
-}
-
-/**
- * The unit normal (−y′, x′)/|P′| at u, written at out[o], out[o + 1]; where P′ vanishes, the
- * direction from a little way inside the segment (halving steps), and (0, 0) on a segment
- * with no length at all.
- * @param {Float64Array} coeffs @param {number} k @param {number} u
- * @param {Float64Array} out @param {number} o
- */
-function normalAt(coeffs, k, u, out, o) {
-  const c = STRIDE * k;
-  // The side curvatureOnSegment takes its limit from: before u, except at the very start.
-  const side = u > 0 ? -1 : 1;
-  for (let h = 0; h < 1; h = h === 0 ? 1e-6 : h * 2) {
-    const at = Math.min(1, Math.max(0, u + side * h));
-    const dx = dxAt(coeffs, c, at);
-    const dy = dyAt(coeffs, c, at);
-    const speed = Math.hypot(dx, dy);
-    if (speed > vanishingSpeed(coeffs, c)) {
-      out[o] = -dy / speed;
-      out[o + 1] = dx / speed;
-      return;
-    }
-  }
-  out[o] = 0;
-  out[o + 1] = 0;
 }

@@ -149,11 +149,8 @@ export function tangentVanishes(coeffs, k, u) {
   return !(Math.hypot(dxAt(coeffs, o, u), dyAt(coeffs, o, u)) > vanishingSpeed(coeffs, o));
 }
 
-/**
- * Speeds below this are rounding, not motion: 10⁻⁹ of the segment's a, b, c, px per unit u.
- * @param {Float64Array} coeffs @param {number} o STRIDE·k
- */
-export function vanishingSpeed(coeffs, o) {
+/** Speeds below this are rounding, not motion: 10⁻⁹ of the segment's a, b, c. @param {Float64Array} coeffs @param {number} o */
+function vanishingSpeed(coeffs, o) {
   let scale = 0;
   for (const i of [0, 1, 2, 4, 5, 6]) scale += Math.abs(coeffs[o + i]);
   return 1e-9 * scale;

@@ -1,4 +1,5 @@
-import { dxAt, dyAt, tangentVanishes, vanishingSpeed, xAt, yAt } from './evaluate.js';
+import { tangentVanishes, xAt, yAt } from './evaluate.js';
+import { headingAt } from './heading.js';
 import { STRIDE } from './stride.js';
 
 /** A turn below this many degrees at a joint is rounding, not a corner. */
@@ -16,8 +17,8 @@ const STRAIGHT = 0.5;
  */
 
 /**
- * The joints where a spline is not G¹: where the direction arriving and the direction leaving
- * differ (where P′ vanishes, the direction just beside it). There the car's heading jumps. The
+ * The joints where a spline is not G¹: where the heading arriving and the heading leaving
+ * differ (headingAt, the car's own: defined where P′ vanishes too). There the car's heading jumps. The
  * ends of an open curve are no joints.
  * @param {import('./buildSpline.js').Spline} spline
  * @returns {JointBreak[]}
@@ -29,10 +30,11 @@ export function jointBreaks(spline) {
   const first = closed ? 0 : 1;
   for (let k = first; k < segments; k++) {
     const before = (k - 1 + segments) % segments;
-    const a = direction(coeffs, before, 1);
-    const b = direction(coeffs, k, 0);
-    if (a === null || b === null) continue;
-    const turn = (Math.abs(Math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1])) * 180) / Math.PI;
+    // The heading arriving and the heading leaving (headingAt: where P′ vanishes, the way the
+    // curve really travels), and the turn between them.
+    const arriving = headingAt(coeffs, segments, closed, before, 1);
+    const leaving = headingAt(coeffs, segments, closed, k, 0);
+    const turn = (Math.abs(Math.atan2(Math.sin(leaving - arriving), Math.cos(leaving - arriving))) * 180) / Math.PI;
     if (!(turn > STRAIGHT)) continue;
     const zeros = Number(tangentVanishes(coeffs, before, 1)) + Number(tangentVanishes(coeffs, k, 0));
     const kind = zeros === 2 ? 'vanishes' : zeros === 1 ? 'oneSided' : 'corner';
@@ -40,24 +42,4 @@ export function jointBreaks(spline) {
     out.push({ joint: k, x: xAt(coeffs, o, 0), y: yAt(coeffs, o, 0), angle: turn, kind });
   }
   return out;
-}
-
-/**
- * The unit direction of travel at an end of segment k (end 1: arriving, end 0: leaving): the
- * tangent itself, or where it vanishes its direction just inside the segment (halving steps in
- * from 1e-3 of u), which is where the car is headed; null on a segment with no length at all.
- * @param {Float64Array} coeffs @param {number} k @param {0 | 1} end
- * @returns {[number, number] | null}
- */
-function direction(coeffs, k, end) {
-  const o = STRIDE * k;
-  const floor = vanishingSpeed(coeffs, o);
-  for (let h = 0; h <= 1e-3; h = h === 0 ? 1e-12 : h * 2) {
-    const u = end === 1 ? 1 - h : h;
-    const dx = dxAt(coeffs, o, u);
-    const dy = dyAt(coeffs, o, u);
-    const d = Math.hypot(dx, dy);
-    if (d > floor) return [dx / d, dy / d];
-  }
-  return null;
 }
