@@ -8,6 +8,7 @@ import os from 'node:os';
 import { buildSpline, createPath, naturalCoefficients, resolveOptions, sampleSpline } from '../src/spline/index.js';
 import { time } from './time.mjs';
 import { benchTiming } from './timing.bench.mjs';
+import { benchAccuracy } from './accuracy.mjs';
 import { cardinalSplineJs, d3Flattened, hornerCeiling, labPort, threeGetPoints, toVectors } from './competitors.mjs';
 
 if (process.argv.includes('--compare')) {
@@ -142,6 +143,7 @@ function makeWalk(n) {
 }
 
 benchTiming(createPath(walk), bigN);
+benchAccuracy(makeWalk);
 
 // Bytes per sample: the output buffer (Float64 x, y) and the heap growth of one allocating call.
 const big = makePoints(bigN);

@@ -20,6 +20,10 @@ const compareAt = process.argv.indexOf('--compare');
 const ref = compareAt >= 0 ? process.argv[compareAt + 1] : null;
 if (compareAt >= 0 && (!ref || ref.startsWith('--'))) throw new Error('usage: npm run bench:ui -- --compare <git-ref>');
 const ROUNDS = Number(process.env.BENCH_ROUNDS || 3);
+// --only <word>: the rows (and playback lines) whose label contains it, e.g. --only playback.
+const onlyAt = process.argv.indexOf('--only');
+const only = onlyAt >= 0 ? String(process.argv[onlyAt + 1] ?? '') : '';
+const wanted = (/** @type {string} */ label) => label.includes(only);
 
 const MOVES = 240;
 /**
@@ -196,7 +200,7 @@ const fmt = (/** @type {number} */ v) => v.toFixed(2).padStart(6);
 const nameOf = (/** @type {(typeof ROWS)[number]} */ row) =>
   `${String(row.n).padStart(6)} points, grain 20, ${row.label}:`.padEnd(48);
 if (!before) {
-  for (const row of ROWS) {
+  for (const row of ROWS.filter((r) => wanted(nameOf(r)))) {
     const result = await measure(now.url, row);
     console.log(
       `${nameOf(row)} frame work p50 ${fmt(quantile(result.work, 0.5))} ms, p95 ${fmt(quantile(result.work, 0.95))} ms` +
@@ -205,7 +209,7 @@ if (!before) {
   }
 } else {
   console.log(`the working tree against ${ref}, ${ROUNDS} alternating rounds a row; frame work, ms (all frames of the rounds)`);
-  for (const row of ROWS) {
+  for (const row of ROWS.filter((r) => wanted(nameOf(r)))) {
     const old = { work: /** @type {number[]} */ ([]), intervals: /** @type {number[]} */ ([]) };
     const fresh = { work: /** @type {number[]} */ ([]), intervals: /** @type {number[]} */ ([]) };
     for (let r = 0; r < ROUNDS; r++) {
@@ -228,6 +232,7 @@ if (!before) {
 // Playback: 5 s of the road example with the car playing (the performance issue's first target).
 for (const dpr of [1, 2]) {
   const label = `playback, road example, 1280×800, DPR ${dpr}:`.padEnd(48);
+  if (!wanted(label)) continue;
   if (!before) console.log(`${label} ${playbackLine(await playback(now.url, dpr))}`);
   else {
     const old = await playback(before.url, dpr);

@@ -25,8 +25,17 @@ export function drawDistancePlot(ctx, frame, data, text) {
     else ctx.lineTo(x, y);
   }
   ctx.stroke();
-  if (now) marker(ctx, scale.x(now.time), scale.y(now.distance), scale.box, look.now);
+  drawDistanceNow(ctx, scale, now);
   return scale;
+}
+
+/**
+ * The car's place on an s(t) plot drawn before (what changes from frame to frame while it drives).
+ * @param {CanvasRenderingContext2D} ctx @param {import('./plotAxes.js').PlotScale} scale the plot's
+ * @param {{ time: number, distance: number } | null} now s, px
+ */
+export function drawDistanceNow(ctx, scale, now) {
+  if (now) marker(ctx, scale.x(now.time), scale.y(now.distance), scale.box, THEME.plot.now);
 }
 
 /**

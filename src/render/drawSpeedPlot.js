@@ -32,8 +32,20 @@ export function drawSpeedPlot(ctx, frame, data, text) {
     }
     ctx.stroke();
   }
+  drawSpeedNow(ctx, scale, { trace, length, now });
+  return scale;
+}
+
+/**
+ * What changes on a v(s) plot drawn before while the car drives: the speeds traced and the car now.
+ * @param {CanvasRenderingContext2D} ctx @param {import('./plotAxes.js').PlotScale} scale the plot's
+ * @param {{ trace: import('../car/speedTrace.js').SpeedTrace, length: number,
+ *   now: { distance: number, speed: number } | null }} data px, px/s
+ */
+export function drawSpeedNow(ctx, scale, { trace, length, now }) {
+  const look = THEME.plot;
+  const clampY = (/** @type {number} */ v) => scale.y(Math.min(Math.max(v, 0), scale.yAxis.max));
   ctx.fillStyle = look.trace;
   trace.forEach((f, v) => ctx.fillRect(scale.x(f * length) - 1, clampY(v) - 1, 2, 2));
   if (now) marker(ctx, scale.x(now.distance), clampY(now.speed), scale.box, look.now);
-  return scale;
 }

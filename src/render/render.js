@@ -45,8 +45,29 @@ import { drawKnotSpeeds, knotPlaces } from './drawKnotSpeeds.js';
  * @param {Frame} frame
  */
 export function render(ctx, state, derived, frame) {
+  renderBelowCar(ctx, state, derived, frame);
+  renderCar(ctx, state, derived, frame);
+  renderAboveCar(ctx, state, derived, frame);
+}
+
+/** What a frame shows of the world: its lens. @param {Frame} frame */
+const lensOfFrame = (frame) => (frame.camera ? lensOf(frame.camera, frame.width, frame.height) : IDENTITY_LENS);
+
+/**
+ * The picture under the car: background, grid, overlays, the curve and its guides, the points.
+ * Nothing here depends on where the car is, so a playing car can draw it once (sceneLayers).
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/store.js').State} state
+ * @param {import('../state/derive.js').Derived} derived @param {Frame} frame
+ */
+export function renderBelowCar(ctx, state, derived, frame) {
   const { view, doc, hoverSegment } = state;
-  const lens = frame.camera ? lensOf(frame.camera, frame.width, frame.height) : IDENTITY_LENS;
+  const lens = lensOfFrame(frame);
+  // Every frame starts from the same strokes: the curve's round joins and caps, which the draws
+  // below leave set. Without this, a new context's first frame (the page's first, an export, a
+  // layer) drew the dashed polygon with square dash ends and every later frame with round ones.
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'round';
+  ctx.globalAlpha = 1;
   ctx.fillStyle = THEME.background;
   ctx.fillRect(0, 0, frame.width, frame.height);
   if (view.showGrid) drawGrid(ctx, frame.camera ?? identityCamera(frame), frame.width, frame.height);
@@ -83,13 +104,56 @@ export function render(ctx, state, derived, frame) {
   drawControlPoints(ctx, doc.points, state.selection, lens);
   if (state.box) drawSelectionBox(ctx, state.box, lens);
   if (state.stroke) drawStroke(ctx, state.stroke, lens);
-  if (view.showCar && state.car && frame.carImage && derived.path.length > 0) {
-    drawCar(ctx, frame.carImage, carPose(state.car, derived.path), state.car.size, lens);
-  }
+}
+
+/**
+ * Where the car is drawn, when it is shown and its picture has loaded: its centre in canvas CSS
+ * px, its heading (radians) and its length and height in CSS px; null when it is not drawn.
+ * @param {import('../state/store.js').State} state @param {import('../state/derive.js').Derived} derived
+ * @param {Frame} frame
+ * @returns {{ x: number, y: number, angle: number, length: number, height: number, pose: { x: number, y: number, angle: number } } | null}
+ */
+export function carPlacement(state, derived, frame) {
+  const image = frame.carImage;
+  if (!(state.view.showCar && state.car && image && derived.path.length > 0)) return null;
+  if (image.complete === false || image.naturalWidth === 0) return null;
+  const lens = lensOfFrame(frame);
+  const pose = carPose(state.car, derived.path);
+  const length = state.car.size * lens.zoom;
+  const aspect =
+    /** @type {number} */ (/** @type {any} */ (image).naturalHeight ?? 1) / /** @type {number} */ (image.naturalWidth ?? 2);
+  return {
+    x: pose.x * lens.zoom + lens.ox,
+    y: pose.y * lens.zoom + lens.oy,
+    angle: pose.angle,
+    length,
+    height: length * aspect,
+    pose,
+  };
+}
+
+/**
+ * The car at its pose (nothing when carPlacement is null).
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/store.js').State} state
+ * @param {import('../state/derive.js').Derived} derived @param {Frame} frame
+ * @param {ReturnType<typeof carPlacement>} [placed] carPlacement's answer, when the caller has it
+ */
+export function renderCar(ctx, state, derived, frame, placed = carPlacement(state, derived, frame)) {
+  if (placed) drawCar(ctx, /** @type {CanvasImageSource} */ (frame.carImage), placed.pose, state.car.size, lensOfFrame(frame));
+}
+
+/**
+ * What is drawn over the car: the joint marks, then the words (nothing drawn may hide a label).
+ * @param {CanvasRenderingContext2D} ctx @param {import('../state/store.js').State} state
+ * @param {import('../state/derive.js').Derived} derived @param {Frame} frame
+ */
+export function renderAboveCar(ctx, state, derived, frame) {
+  const { view, doc } = state;
+  const lens = lensOfFrame(frame);
   // The joints where the heading jumps: over the points and the car, so that none hides one.
   if (view.showComb) drawJointMarks(ctx, derived.joints(), lens);
   // Words last: nothing drawn may hide a label.
-  if (phantoms) drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
+  if (view.showPhantoms && doc.curve !== 'natural') drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
   if (view.showNumbers) drawPointNumbers(ctx, doc.points, lens);
   const own = ownRows(doc.curve, derived.spline.knots);
   if (own.length > 0) drawOwnValues(ctx, doc.points, own, lens);

@@ -108,7 +108,8 @@ export function startApp(page, win) {
   const input = { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay, t, win, sketchTolerance, sketched };
   const viewing = attachCanvasInput(canvas, input);
   const requestFrame = frames.request;
-  const drawFrame = createDrawFrame({ store, derived, canvas, stage, camera, t, grain, chrome, motion, requestFrame });
+  const { lang } = language;
+  const drawFrame = createDrawFrame({ store, derived, canvas, stage, camera, t, lang, grain, chrome, motion, requestFrame });
 
   /** @type {any} */ (win).cardinal = createAutomation({ store, work, links, car, camera, files });
   if (opening.message) notify(opening.message);

@@ -68,6 +68,7 @@ export function createCarPanel(t, on) {
     h('div', { class: 'field plots' }, [plots.distance, plots.speed, h('div', { class: 'hint', text: t('plot.hint') })]),
   ]);
 
+  let readoutAt = -Infinity;
   return {
     element,
     plots,
@@ -95,11 +96,20 @@ export function createCarPanel(t, on) {
       setText(sizeOut, String(car.size));
       if (loop.value !== car.loop) loop.value = car.loop;
       if (mode.value !== car.mode) mode.value = car.mode;
+      // While the car drives, the numbers change every frame, faster than anyone reads them, and
+      // each change lays the page out again: they are written READOUT_HZ times a second.
+      const now = performance.now();
+      if (car.playing && now - readoutAt < 1000 / READOUT_HZ && now >= readoutAt) return;
+      readoutAt = now;
+      // The scrubber too: moving its thumb lays out and repaints the page (3 ms a frame, measured).
       if (document.activeElement !== progress) progress.value = String(car.fraction);
       readouts.update(derived, car, pose, actualSpeed, lab);
     },
   };
 }
+
+/** How often the readouts are written while the car drives, Hz (the performance issue: ≤ 10). */
+const READOUT_HZ = 10;
 
 /**
  * The readouts under the scrubber: distance / length and the measured speed; time in the pass /

@@ -1,4 +1,5 @@
 import { render } from '../render/render.js';
+import { createSceneLayers } from '../render/sceneLayers.js';
 import { loadCarImage } from './carImage.js';
 
 /**
@@ -11,15 +12,19 @@ import { loadCarImage } from './carImage.js';
  * @param {{ canvasView: () => ReturnType<typeof import('./canvasView.js').createCanvasView> | null }} deps.stage
  * @param {{ current: () => import('../view/camera.js').Camera }} deps.camera what part of the world to draw
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
+ * @param {() => string} deps.lang the words' language (the layers are redrawn when it changes)
  * @param {{ active: () => boolean }} deps.grain whether the grain's samples are shown now
  * @param {Pick<ReturnType<typeof import('./liveChrome.js').createLiveChrome>, 'update'>} deps.chrome
  * @param {Pick<ReturnType<typeof import('./carMotion.js').createCarMotion>, 'actualSpeed' | 'trace'>} deps.motion
  * @param {() => void} deps.requestFrame asks for a frame (when the car's picture has loaded)
  * @returns {() => void}
  */
-export function createDrawFrame({ store, derived, canvas, stage, camera, t, grain, chrome, motion, requestFrame }) {
+export function createDrawFrame({ store, derived, canvas, stage, camera, t, lang, grain, chrome, motion, requestFrame }) {
   const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
   const carImage = loadCarImage(requestFrame);
+  // While the car plays, the picture it drives over is drawn once (see sceneLayers); an edit
+  // redraws everything anyway, so frames of a stopped car draw straight onto the canvas.
+  const layers = createSceneLayers((w, h) => Object.assign(document.createElement('canvas'), { width: w, height: h }));
   return () => {
     const canvasView = stage.canvasView();
     if (!canvasView) return;
@@ -31,7 +36,12 @@ export function createDrawFrame({ store, derived, canvas, stage, camera, t, grai
     // What a drag has changed so far, for the compare-families overlay.
     const start = state.view.compareFamilies ? store.gestureStart() : null;
     const changed = start && start !== state.doc ? d.changedSince(start) : null;
-    render(ctx, state, d, { width, height, camera: camera.current(), t, carImage, grainPreview: grain.active(), changed });
+    const frame = { width, height, camera: camera.current(), t, carImage, grainPreview: grain.active(), changed };
+    if (state.car.playing) layers.draw(ctx, state, d, frame, { dpr: canvasView.dpr, lang: lang() });
+    else {
+      layers.forget();
+      render(ctx, state, d, frame);
+    }
     const extra = { canUndo: store.canUndo(), canRedo: store.canRedo(), actualSpeed: motion.actualSpeed(), trace: motion.trace };
     chrome.update(state, d, extra);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).

@@ -7,8 +7,9 @@ import { createTimingPlots } from './timingPlots.js';
 /**
  * The page around the canvas, in the page's language and in step with the state: the side
  * panel (built by buildChrome, and again on a language switch) with the page's lang and title,
- * the canvas's and the panel's names, the Controls button and the first-time hint's text; every
- * frame, the panels and the canvas's description for screen readers written from the state;
+ * the canvas's and the panel's names, the Controls button and the first-time hint's text; the
+ * panels and the canvas's description for screen readers written from the state (each frame,
+ * what changed);
  * the Recent list as the storage has it (another tab's change included: a click opens an entry
  * by its index).
  * @param {object} deps
@@ -31,6 +32,13 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
   let parts;
   /** @type {ReturnType<typeof createTimingPlots> | undefined} */
   let plots;
+  /** @type {unknown[] | null} what the panels were last written from */
+  let shown = null;
+  // A control the user changed shows what the state says on the next frame, even when the
+  // change was refused and the state stayed as it was.
+  const touched = () => (shown = null);
+  host.addEventListener('input', touched, true);
+  host.addEventListener('change', touched, true);
   const updateRecent = () => parts?.recentPanel.update(recentList());
   win.addEventListener('storage', (e) => {
     if (e.key === RECENT_KEY) updateRecent();
@@ -59,12 +67,20 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
      */
     update(state, derived, { canUndo, canRedo, actualSpeed, trace }) {
       if (!parts) return;
-      parts.matrix.update(state, derived);
-      parts.libraries.update(state);
-      parts.panel.update(state, canUndo, canRedo);
+      // A playing car changes only the car: the panels that do not show it are written when
+      // something they show changes (or the user touched one of their controls).
+      /** @type {unknown[]} */
+      const shows = [parts, state.doc, state.view, state.selected, state.selection, state.hoverSegment, state.hoverU];
+      shows.push(derived, canUndo, canRedo);
+      if (!shown || shows.some((v, i) => !Object.is(v, shown?.[i]))) {
+        parts.matrix.update(state, derived);
+        parts.libraries.update(state);
+        parts.panel.update(state, canUndo, canRedo);
+        description.update(state.doc);
+        shown = shows;
+      }
       parts.carPanel.update(state, derived, actualSpeed);
       plots?.draw(state, derived, trace, language.t);
-      description.update(state.doc);
     },
     /** Shows a link to copy by hand in the File section ('' hides it). @param {string} url */
     showShareLink: (url) => parts?.panel.showShareLink(url),

@@ -1,8 +1,12 @@
 import { carTime } from '../car/advance.js';
 import { labSamplesPerFrame } from '../car/labStepping.js';
 import { sampleTiming } from '../motion/sampleTiming.js';
-import { drawDistancePlot } from '../render/drawDistancePlot.js';
-import { drawSpeedPlot } from '../render/drawSpeedPlot.js';
+import { drawDistanceNow, drawDistancePlot } from '../render/drawDistancePlot.js';
+import { drawSpeedNow, drawSpeedPlot } from '../render/drawSpeedPlot.js';
+import { createPlotLayer } from './plotLayer.js';
+
+/** No speeds traced: the plot's base shows none (they are drawn over it each frame). */
+const NO_TRACE = /** @type {import('../car/speedTrace.js').SpeedTrace} */ (/** @type {unknown} */ ({ forEach() {} }));
 
 /** The refresh rate the lab's stepping is estimated at, Hz: what rAF runs at on most screens. */
 const ASSUMED_HZ = 60;
@@ -36,6 +40,7 @@ export function createTimingPlots(canvases, win, on) {
   for (const c of [canvases.distance, canvases.speed]) observer?.observe(c);
   /** @param {HTMLCanvasElement} c */
   const sizeOf = (c) => sizes.get(c) ?? { width: c.clientWidth, height: c.clientHeight };
+  const layers = { distance: createPlotLayer(canvases.distance, win), speed: createPlotLayer(canvases.speed, win) };
 
   canvases.distance.addEventListener('click', (e) => {
     const { timing, length } = shown;
@@ -65,18 +70,28 @@ export function createTimingPlots(canvases, win, on) {
       const distance = state.car.fraction * length;
       if (canvases.distance.hidden !== lab) canvases.distance.hidden = lab;
       if (!lab && sizeOf(canvases.distance).width > 0) {
-        const frame = prepare(canvases.distance, sizeOf(canvases.distance), win);
         const now = length > 0 ? { time: tau, distance } : null;
         const text = { title: t('plot.distance'), x: t('plot.axis.time'), y: t('plot.axis.distance') };
-        scales.distance = drawDistancePlot(frame.ctx, frame, { samples, duration: timing.duration, now }, text);
+        const data = { samples, duration: timing.duration, now: null };
+        scales.distance = layers.distance.draw(
+          sizeOf(canvases.distance),
+          [samples, timing.duration, text.title, text.x, text.y],
+          (ctx, frame) => drawDistancePlot(ctx, frame, data, text),
+          (ctx, scale) => drawDistanceNow(ctx, scale, now),
+        );
       }
       axis = speedAxis(axis, state, derived, samples, trace, lab);
       if (!(sizeOf(canvases.speed).width > 0)) return;
-      const frame = prepare(canvases.speed, sizeOf(canvases.speed), win);
       const now = length > 0 && !lab ? { distance, speed: timing.speedAt(distance) } : null;
       const text = { title: t('plot.speed'), x: t('plot.axis.distance'), y: t('plot.axis.speed') };
-      const data = { samples: lab ? null : samples, trace, length, top: axis.top, now };
-      scales.speed = drawSpeedPlot(frame.ctx, frame, data, text);
+      const profile = lab ? null : samples;
+      const data = { samples: profile, trace: NO_TRACE, length, top: axis.top, now: null };
+      scales.speed = layers.speed.draw(
+        sizeOf(canvases.speed),
+        [profile, length, axis.top, text.title, text.x, text.y],
+        (ctx, frame) => drawSpeedPlot(ctx, frame, data, text),
+        (ctx, scale) => drawSpeedNow(ctx, scale, { trace, length, now }),
+      );
     },
   };
 }
@@ -105,22 +120,6 @@ function speedAxis(axis, state, derived, samples, trace, lab) {
     if (v > top) top = v;
   });
   return { ...next, top };
-}
-
-/**
- * Sizes a canvas's store to its CSS box × devicePixelRatio and returns a context drawing in CSS px.
- * @param {HTMLCanvasElement} canvas @param {{ width: number, height: number }} size CSS px, inside the border
- * @param {Window} win
- */
-function prepare(canvas, size, win) {
-  const width = size.width || 300;
-  const height = size.height || 150;
-  const dpr = win.devicePixelRatio || 1;
-  if (canvas.width !== Math.round(width * dpr)) canvas.width = Math.round(width * dpr);
-  if (canvas.height !== Math.round(height * dpr)) canvas.height = Math.round(height * dpr);
-  const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  return { ctx, width, height };
 }
 
 /**

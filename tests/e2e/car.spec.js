@@ -146,3 +146,69 @@ test.describe('the car', () => {
     await expect(page).toHaveScreenshot('car-mid-path.png');
   });
 });
+
+test.describe('the car playing over a picture drawn once', () => {
+  test('each frame shows what a still frame at the same place shows, words over the car included', async ({ page }) => {
+    await openApp(page);
+    // Words over the car's road (numbers, a legend), the curve's overlays under it.
+    await page.evaluate(() =>
+      /** @type {any} */ (window).cardinal.setState({
+        view: { showNumbers: true, compare: true, showPolygon: true },
+        // Fast, so that a frame's car lies outside the last frame's box: what it leaves must go.
+        car: { size: 90, speed: 1000 },
+      }),
+    );
+    await nextFrame(page);
+    // The canvas's pixels, kept in the page under a name (a frame is 3.7 MB: compared there too).
+    const snap = (/** @type {string} */ name) =>
+      page.evaluate((n) => {
+        const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+        const all = /** @type {any} */ (window).__pixels ?? /** @type {any} */ (window.__pixels = {});
+        all[n] = /** @type {CanvasRenderingContext2D} */ (c.getContext('2d')).getImageData(0, 0, c.width, c.height).data;
+      }, name);
+    const compare = (/** @type {string} */ a, /** @type {string} */ b) => page.evaluate(differ, [a, b]);
+    await snap('still');
+    await page.click('[data-action=play]');
+    /** @type {number[][]} */
+    const differences = [];
+    for (const ms of [50, 400, 900]) {
+      // Frames of the car driving: the picture copied back where it was, the car where it is.
+      await page.clock.runFor(ms);
+      await snap('playing');
+      await page.evaluate(() => /** @type {any} */ (window).cardinal.pause());
+      await nextFrame(page);
+      // The same place, drawn whole (a stopped car's frame is drawn straight onto the canvas).
+      await snap('stopped');
+      differences.push(await compare('playing', 'stopped'));
+      await page.evaluate(() => /** @type {any} */ (window).cardinal.play());
+      await nextFrame(page);
+    }
+    // The car did move: the last frame differs from the first where the car was and is.
+    const [moved] = await compare('still', 'stopped');
+    expect(moved).toBeGreaterThan(500);
+    expect(differences).toEqual([
+      [0, 0],
+      [0, 0],
+      [0, 0],
+    ]);
+  });
+});
+
+/**
+ * In the page: of two kept frames, the pixels where some channel differs by more than 3 levels,
+ * and the largest difference of the others.
+ * @param {[string, string]} names
+ */
+function differ([x, y]) {
+  const all = /** @type {any} */ (window).__pixels;
+  const a = all[x];
+  const b = all[y];
+  let count = 0;
+  let largest = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    const d = Math.max(Math.abs(a[i] - b[i]), Math.abs(a[i + 1] - b[i + 1]), Math.abs(a[i + 2] - b[i + 2]));
+    if (d > 3) count++;
+    else largest = Math.max(largest, d);
+  }
+  return [count, largest];
+}

@@ -1,11 +1,13 @@
 /**
  * A recording stand-in for CanvasRenderingContext2D: every method call is logged with its
  * arguments and every property write with its value, so drawing code is tested in Node.
+ * `props` are read as they are (a context's `canvas`, for example).
+ * @param {Record<string, unknown>} [props]
  */
-export function fakeContext() {
+export function fakeContext(props = {}) {
   /** @type {[string, ...unknown[]][]} */
   const calls = [];
-  const target = { calls };
+  const target = { calls, ...props };
   return new Proxy(target, {
     get(t, name) {
       if (name in t) return t[name];
