@@ -28,8 +28,27 @@ function makePoints(n) {
   return Array.from({ length: n }, (_, i) => ({ x: (i / n) * 1000 + rnd() * 5, y: rnd() * 1000 }));
 }
 
+/** A smooth random walk, as in spline.bench.mjs: steps of 10 units, turning by at most ±0.4 rad. */
+function makeWalk(n) {
+  let seed = 777;
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+  let a = 0;
+  let x = 0;
+  let y = 0;
+  return Array.from({ length: n }, () => {
+    a += (rnd() - 0.5) * 0.8;
+    x += Math.cos(a) * 10;
+    y += Math.sin(a) * 10;
+    return { x, y };
+  });
+}
+
 const small = makePoints(1000);
 const large = makePoints(100000);
+const walk = makeWalk(100000);
+/** 20 000 distances spread over a path's length, in a scattered order. */
+const scattered = (/** @type {number} */ length) =>
+  Float64Array.from({ length: 20000 }, (_, i) => (((i * 7919) % 20000) / 20000) * length);
 const out = new Float64Array(2 * (100000 * 20 + 1));
 
 /** Each case gets the library and returns the function to time. */
@@ -41,6 +60,18 @@ const CASES = [
   ['sampleSpline 100 000 pts, natural, out', (lib) => () => lib.sampleSpline(large, { curve: 'natural', grain: 20 }, out)],
   ['sampleSpline 100 000 pts, B-spline, out', (lib) => () => lib.sampleSpline(large, { curve: 'b-spline', grain: 20 }, out)],
   ['createPath 100 000 pts', (lib) => () => lib.createPath(large)],
+  ['createPath 100 000 pts, random walk', (lib) => () => lib.createPath(walk)],
+  [
+    'pointAt × 20 000, random distances, 100 000 pts',
+    (lib) => {
+      const path = lib.createPath(large);
+      const ds = scattered(path.length);
+      const probe = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
+      return () => {
+        for (let i = 0; i < ds.length; i++) path.pointAt(ds[i], probe);
+      };
+    },
+  ],
   [
     'drag: moveSplinePoint + updateSamples, 1 000 pts',
     (lib) => {

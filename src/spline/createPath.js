@@ -1,18 +1,15 @@
-import { adaptiveLength, gaussLength } from './arcLength.js';
+import { gaussLength, partLength, smoothOn } from './arcLength.js';
 import { buildSpline } from './buildSpline.js';
 import { curvatureNear, directionFloor } from './curvature.js';
 import { STRIDE } from './coefficients.js';
 import { speedAt, xAt, yAt } from './evaluate.js';
 import { headingAt } from './heading.js';
+import { speedRoots } from './speedRoots.js';
 
 /** Pieces per segment in the distance table (quarters of u): inversion starts inside one. */
 const PIECES = 4;
-/**
- * A half segment is accepted when Gauss–Legendre on it and on its two quarters agree to this
- * fraction of the segment's length. The quarters, which are kept, are then far more accurate
- * still (the rule's error falls as h¹⁰ on a smooth speed); elsewhere they are refined.
- */
-const CHECK_TOL = 3e-7;
+/** speedRoots' answer for the segment being measured: [r₁, w₁, r₂, w₂, lead]. */
+const roots = new Float64Array(5);
 
 /**
  * @typedef {object} PathPoint
@@ -28,9 +25,9 @@ const CHECK_TOL = 3e-7;
  * @property {number} length total arc length, in the points' units
  * @property {import('./buildSpline.js').Spline} spline the curve it measures
  * @property {Float64Array} pieces arc length of each quarter [j/4, (j+1)/4] of every segment
- * @property {Uint8Array} refined 1 where a quarter needed adaptive refinement (near a cusp)
- * @property {Float64Array} tolerance the tolerance a refined quarter was measured to (0 elsewhere):
- *   lengths within it are measured to the same, so the whole quarter is exactly its table length
+ * @property {Uint8Array} refined 1 where a quarter is near a cusp or a tight turn (a root of
+ *   P′ near it, see speedRoots) and was measured by partLength's finer rules; 0 where one
+ *   Gauss–Legendre rule measures it
  * @property {Float64Array} table cumulative length at the start of every quarter, and the total
  * @property {number} floor lengths below this are rounding noise for this drawing
  * @property {(distance: number, out?: PathPoint) => PathPoint} pointAt
@@ -43,8 +40,9 @@ const CHECK_TOL = 3e-7;
 
 /**
  * An arc-length parametrized path over the Cardinal spline through `points`. Lengths come from
- * the polynomials themselves (Gauss–Legendre on |P′(u)|, adaptive near cusps), never from the
- * grain polyline, so they do not depend on grain.
+ * the polynomials themselves (Gauss–Legendre on |P′(u)|, and near a cusp a rule that integrates
+ * the kink exactly, placed where the roots of P′ say it is), never from the grain polyline, so
+ * they do not depend on grain.
  * @param {ArrayLike<import('./readPoints.js').PointLike>} points
  * @param {import('./resolveOptions.js').SplineOptions} [options]
  * @returns {Path}
@@ -68,7 +66,6 @@ export function createPathFromSpline(spline) {
     spline,
     pieces: new Float64Array(count),
     refined: new Uint8Array(count),
-    tolerance: new Float64Array(count),
     table: new Float64Array(count + 1),
     // Without a floor, a segment 1e-158 across squares its speed into subnormals and the
     // refinement never converges.
@@ -107,38 +104,29 @@ function accumulate(path, from) {
 /** @param {Path} path @param {number} k */
 function measureSegment(path, k) {
   const { coeffs } = path.spline;
-  const { pieces, refined, floor } = path;
+  const { pieces, refined } = path;
   const o = STRIDE * k;
   const i = k * PIECES;
-  let total = 0;
-  for (let j = 0; j < PIECES; j++) total += pieces[i + j] = gaussLength(coeffs, o, j / PIECES, (j + 1) / PIECES);
-  const tol = Math.max(CHECK_TOL * total, floor);
-  for (let h = 0; h < 2; h++) {
-    const a = h / 2;
-    const half = gaussLength(coeffs, o, a, a + 0.5);
-    const q = i + 2 * h;
-    const ok = Math.abs(pieces[q] + pieces[q + 1] - half) <= tol;
-    refined[q] = refined[q + 1] = ok ? 0 : 1;
-    if (!ok) {
-      pieces[q] = adaptiveLength(coeffs, o, a, a + 0.25, tol / 4, pieces[q]);
-      pieces[q + 1] = adaptiveLength(coeffs, o, a + 0.25, a + 0.5, tol / 4, pieces[q + 1]);
-      path.tolerance[q] = path.tolerance[q + 1] = tol / 4;
-    }
+  const count = speedRoots(coeffs, o, roots);
+  for (let j = 0; j < PIECES; j++) {
+    const a = j / PIECES;
+    const b = (j + 1) / PIECES;
+    refined[i + j] = smoothOn(roots, count, a, b) ? 0 : 1;
+    pieces[i + j] = refined[i + j] ? partLength(coeffs, o, a, b, roots, count) : gaussLength(coeffs, o, a, b);
   }
 }
 
 /**
- * Length from the start of piece i (at u = ua) to u, as accurately as the piece was measured.
+ * Length from the start of piece i (at u = ua) to u, by the rule the piece was measured with:
+ * the whole quarter then comes out as its table length exactly, and pointAt never stands still
+ * at a quarter's end.
  * @param {Path} path @param {number} i piece index @param {number} ua @param {number} u
  */
 function lengthWithin(path, i, ua, u) {
   const o = STRIDE * ((i / PIECES) | 0);
   const { coeffs } = path.spline;
   if (!path.refined[i]) return gaussLength(coeffs, o, ua, u);
-  // To the tolerance the quarter itself was measured to: the whole quarter then comes out as its
-  // table length exactly. (With a tolerance of its own it stopped up to 1e-4 of the quarter
-  // short near a cusp: pointAt stood still there, and distances disagreed with the table.)
-  return adaptiveLength(coeffs, o, ua, u, path.tolerance[i]);
+  return partLength(coeffs, o, ua, u, roots, speedRoots(coeffs, o, roots));
 }
 
 /**
