@@ -113,16 +113,9 @@ export function partLength(coeffs, o, a, b, roots, count) {
   const m = (a + b) / 2;
   const h = (b - a) / 2;
   const h2 = h * h;
-  let near = -1;
-  let nearCount = 0;
-  for (let k = 0; k < count; k++) {
-    if (inside(roots, k, m, h2, NEAR)) {
-      near = k;
-      nearCount++;
-    }
-  }
-  if (nearCount === 0) return gaussLength(coeffs, o, a, b);
-  if (nearCount === 1) {
+  const near = nearRoot(roots, count, m, h2);
+  if (near === NONE) return gaussLength(coeffs, o, a, b);
+  if (near !== BOTH) {
     const other = count === 2 ? 1 - near : -1;
     if (other < 0 || !inside(roots, other, m, h2, FAR)) {
       // Written to a slot, not returned: a double returned from a call that is not inlined is
@@ -132,6 +125,21 @@ export function partLength(coeffs, o, a, b, roots, count) {
     }
   }
   return split(coeffs, o, a, b, roots, count, 0);
+}
+
+/** nearRoot's answers besides a root's index. */
+const NONE = -1;
+const BOTH = 2;
+
+/**
+ * Which root of speedRoots is near the piece m ± h: its index (0 or 1), NONE or BOTH.
+ * @param {Float64Array} roots @param {number} count @param {number} m @param {number} h2 h²
+ */
+function nearRoot(roots, count, m, h2) {
+  const first = count > 0 && inside(roots, 0, m, h2, NEAR);
+  const second = count > 1 && inside(roots, 1, m, h2, NEAR);
+  if (first && second) return BOTH;
+  return first ? 0 : second ? 1 : NONE;
 }
 
 /**
@@ -151,16 +159,9 @@ function split(coeffs, o, a, b, roots, count, depth) {
   ]) {
     const c = (x + y) / 2;
     const g2 = ((y - x) / 2) ** 2;
-    let near = -1;
-    let nearCount = 0;
-    for (let k = 0; k < count; k++) {
-      if (inside(roots, k, c, g2, NEAR)) {
-        near = k;
-        nearCount++;
-      }
-    }
-    if (nearCount === 0) sum += gaussLength(coeffs, o, x, y);
-    else if (nearCount === 1 && (count < 2 || !inside(roots, 1 - near, c, g2, FAR))) {
+    const near = nearRoot(roots, count, c, g2);
+    if (near === NONE) sum += gaussLength(coeffs, o, x, y);
+    else if (near !== BOTH && (count < 2 || !inside(roots, 1 - near, c, g2, FAR))) {
       productLength(x, y, roots, near, count === 2 ? 1 - near : -1);
       sum += scratch.sum[0];
     } else sum += split(coeffs, o, x, y, roots, count, depth + 1);
