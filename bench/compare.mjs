@@ -62,6 +62,18 @@ const CASES = [
   ['createPath 100 000 pts', (lib) => () => lib.createPath(large)],
   ['createPath 100 000 pts, random walk', (lib) => () => lib.createPath(walk)],
   [
+    'pointAt × 20 000, steps of 3.3 px (a cursor where there is one), random walk',
+    (lib) => {
+      const path = lib.createPath(walk);
+      const at = path.cursor ? path.cursor() : path.pointAt;
+      const probe = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
+      let d = 0;
+      return () => {
+        for (let i = 0; i < 20000; i++) at((d = (d + 3.3) % path.length), probe);
+      };
+    },
+  ],
+  [
     'pointAt × 20 000, random distances, 100 000 pts',
     (lib) => {
       const path = lib.createPath(large);

@@ -118,12 +118,19 @@ for (const [label, pts] of [
   const querySec = time(() => {
     for (let i = 0; i < queries; i++) path.pointAt(ds[i], probe);
   });
+  // The car's kind of queries: each a little further on (a 60 Hz car at 200 px/s moves 3.3 px).
+  const cursor = path.cursor();
+  const steps = Float64Array.from({ length: queries }, (_, i) => (i * 3.3) % path.length);
+  const cursorSec = time(() => {
+    for (let i = 0; i < queries; i++) cursor(steps[i], probe);
+  });
   let refined = 0;
   for (const r of path.refined) refined += r;
   console.log(
     `\ncreatePath, ${bigN} points, ${label}: ${buildMs.toFixed(1)} ms (median); ` +
-      `pointAt ${(queries / querySec / 1e6).toFixed(2)} M queries/s; ` +
-      `${((100 * refined) / path.refined.length).toFixed(1)} % of quarter-segments needed refinement`,
+      `pointAt ${(queries / querySec / 1e6).toFixed(2)} M queries/s (random), ` +
+      `${(queries / cursorSec / 1e6).toFixed(2)} M/s through a cursor (steps of 3.3 px); ` +
+      `${((100 * refined) / path.refined.length).toFixed(1)} % of quarter-segments are near a cusp (the product rule)`,
   );
 }
 

@@ -221,3 +221,53 @@ describe('refined quarters end where the table says', () => {
     expect(checked).toBeGreaterThan(0);
   });
 });
+
+describe('a cursor', () => {
+  /** Uniform random points (cusps and loops) and a smooth walk. */
+  const paths = () => {
+    let seed = 4242;
+    const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+    const random = Array.from({ length: 60 }, () => ({ x: rnd() * 800, y: rnd() * 600 }));
+    let a = 0;
+    let x = 0;
+    let y = 0;
+    const walk = Array.from({ length: 60 }, () => {
+      a += (rnd() - 0.5) * 0.8;
+      x += 30 * Math.cos(a);
+      y += 30 * Math.sin(a);
+      return { x, y };
+    });
+    return [createPath(random), createPath(walk), createPath(walk, { closed: true, tension: 1 })];
+  };
+
+  it('gives pointAt’s points for a car’s queries, forwards, backwards and jumping', () => {
+    for (const path of paths()) {
+      const cursor = path.cursor();
+      const steps = [];
+      for (let i = 0; i <= 3000; i++) steps.push((i / 3000) * path.length);
+      for (let i = 3000; i >= 0; i -= 7) steps.push((i / 3000) * path.length);
+      steps.push(path.length * 0.9, 0, path.length, path.length * 0.31, -5, path.length + 5);
+      let worst = 0;
+      for (const d of steps) {
+        const a = cursor(d);
+        const b = path.pointAt(d);
+        worst = Math.max(worst, Math.hypot(a.x - b.x, a.y - b.y));
+        expect(a.segment).toBe(b.segment);
+      }
+      // both solve to 1e-12 of a piece: they agree far below a pixel's billionth
+      expect(worst).toBeLessThan(1e-8);
+    }
+  });
+
+  it('and pointAt put a point at its distance: distanceAt of the answer is the question', () => {
+    for (const path of paths()) {
+      const cursor = path.cursor();
+      let worst = 0;
+      for (let i = 0; i <= 2000; i++) {
+        const d = (i / 2000) * path.length;
+        for (const p of [cursor(d), path.pointAt(d)]) worst = Math.max(worst, Math.abs(path.distanceAt(p.segment, p.u) - d));
+      }
+      expect(worst / path.length).toBeLessThan(1e-11);
+    }
+  });
+});
