@@ -203,8 +203,10 @@ function pieceOf(table, d, hint) {
     if (hint + 1 === last || d < table[hint + 2]) return hint + 1;
   }
   const length = table[last + 1];
-  let g = length > 0 ? Math.min(last, Math.floor((d / length) * (last + 1))) : 0;
+  const g = length > 0 ? Math.min(last, Math.floor((d / length) * (last + 1))) : 0;
+  /** @type {number} */
   let lo;
+  /** @type {number} */
   let hi;
   if (table[g] <= d) {
     // Gallop up: lo stays at or below the answer, hi ends above it.
