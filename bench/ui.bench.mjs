@@ -3,7 +3,9 @@
 // 20 000-point path is panned at zoom 0.1. Per frame it reports the main-thread work (the
 // pointer handler plus the app's frame callback, from the page's User Timing entries) and the
 // interval between animation frames; medians and 95th percentiles. Then 5 s of the road example
-// playing, at DPR 1 and 2: main-thread task, script and layout time and the frame callbacks.
+// playing, at DPR 1 and 2: main-thread task, script and layout time and the frame callbacks;
+// the JS heap of a 20 000-point session after a collection; the single file's start from file://.
+// --only <word> runs the rows whose label has it (playback, memory, single file, 20000…).
 // npm run bench:ui -- --compare <git-ref>: the page at <git-ref> (its index.html, src/ and
 // assets/, extracted with `git archive` and served by a second Vite server) against the working
 // tree, each row measured old, new, old, new… in one run, printing the ratio new / old of the
@@ -12,6 +14,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync, symlinkSync } from 'node:fs';
 import os from 'node:os';
 import { join, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { chromium } from '@playwright/test';
 import { createServer } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from '../scripts/findChromium.mjs';
@@ -26,6 +29,8 @@ const only = onlyAt >= 0 ? String(process.argv[onlyAt + 1] ?? '') : '';
 const wanted = (/** @type {string} */ label) => label.includes(only);
 
 const MOVES = 240;
+/** The guides a drag is measured with in the performance issue's rows. */
+const GUIDES = { showSamples: true, showPolygon: true, showTangents: true };
 /**
  * The rows: how many points, the path's size (1: the canvas; 10: ten canvases wide, for the
  * zoomed-out pan), the zoom, and what the pointer does (drag the middle point, or pan with the
@@ -36,6 +41,9 @@ const ROWS = [
   { label: 'drag', n: 10000, scale: 1, zoom: 1, gesture: 'drag' },
   { label: 'drag at zoom 4', n: 1000, scale: 1, zoom: 4, gesture: 'drag' },
   { label: 'pan at zoom 0.1', n: 20000, scale: 10, zoom: 0.1, gesture: 'pan' },
+  // The performance issue's drag: samples, polygon and tangents shown, at the editor's limit.
+  { label: 'drag, samples, polygon, tangents', n: 1000, scale: 1, zoom: 1, gesture: 'drag', view: GUIDES },
+  { label: 'drag, samples, polygon, tangents', n: 20000, scale: 1, zoom: 1, gesture: 'drag', view: GUIDES },
   // The compare overlays on: five τ ghosts and the three other families, following the drag.
   {
     label: 'drag, compare τ and families',
@@ -241,6 +249,58 @@ for (const dpr of [1, 2]) {
       `${label} before ${playbackLine(old)}\n${''.padEnd(48)} now    ${playbackLine(fresh)} (${(fresh.task / old.task).toFixed(2)}× task)`,
     );
   }
+}
+// Memory: a 20 000-point session (the path set, a drag of MOVES moves, the car played for a
+// second), then the JS heap after a collection (DevTools Protocol).
+if (wanted('memory')) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+  await page.goto(now.url + '?lang=en');
+  await page.waitForFunction(() => 'cardinal' in window);
+  const cdp = await page.context().newCDPSession(page);
+  const heap = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    return (await cdp.send('Runtime.getHeapUsage')).usedSize / 2 ** 20;
+  };
+  const empty = await heap();
+  await page.evaluate(inPage, { n: 20000, scale: 1, zoom: 1, gesture: 'drag', moves: MOVES });
+  await page.evaluate(() => /** @type {any} */ (window).cardinal.play());
+  await page.waitForTimeout(1000);
+  await page.evaluate(() => /** @type {any} */ (window).cardinal.pause());
+  const session = await heap();
+  await page.close();
+  console.log(
+    `${'memory, 20 000-point session:'.padEnd(48)} JS heap after GC ${session.toFixed(1)} MB (the page alone ${empty.toFixed(1)} MB)`,
+  );
+}
+// The single file from file:// (npm run build's dist/cardinal-path-studio.html): first
+// contentful paint and the app's mark after the first frame that draws the path, over ten loads.
+if (wanted('single file')) {
+  const dir = mkdtempSync(join(os.tmpdir(), 'cps-bench-single-'));
+  execFileSync('node', ['scripts/build.mjs', dir], { stdio: 'ignore' });
+  const url = pathToFileURL(join(dir, 'cardinal-path-studio.html')).href + '?lang=en';
+  const paints = [];
+  const shown = [];
+  for (let i = 0; i < 10; i++) {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    await page.goto(url);
+    await page.waitForFunction(
+      () =>
+        performance.getEntriesByName('cps:path-shown').length > 0 &&
+        performance.getEntriesByName('first-contentful-paint').length > 0,
+    );
+    const times = await page.evaluate(() => ({
+      paint: performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN,
+      shown: performance.getEntriesByName('cps:path-shown')[0].startTime,
+    }));
+    paints.push(times.paint);
+    shown.push(times.shown);
+    await page.close();
+  }
+  rmSync(dir, { recursive: true, force: true });
+  const range = (/** @type {number[]} */ v) => `${fmt(quantile(v, 0.5))} ms (${fmt(Math.min(...v))}–${fmt(Math.max(...v))})`;
+  console.log(
+    `${'single file from file://, 10 loads:'.padEnd(48)} first contentful paint ${range(paints)}, path on screen ${range(shown)}`,
+  );
 }
 await browser.close();
 await now.server.close();

@@ -56,7 +56,9 @@ export function startApp(page, win) {
   const { actions } = store;
   const derived = liveDerived(store);
   const camera = createViewCamera({ store, size, derived });
-  const frames = createFrameScheduler(win, () => drawFrame());
+  // The panel is built after the first frame has drawn the path: it is a third of the start-up's
+  // script, and a page whose picture comes first is ready sooner (bench:ui, the single file).
+  const frames = createFrameScheduler(win, () => (drawFrame(), buildPanel()));
   const grain = createGrainPreview(win, frames.request);
   const recentDate = (/** @type {number} */ ms) => recentDateFormat(language.lang()).format(ms);
   const onRecentChange = () => chrome.updateRecent();
@@ -97,7 +99,7 @@ export function startApp(page, win) {
   const openRecent = (/** @type {number} */ i) => guarded(() => work.openRecent(i));
   const recentList = () => recent.list();
   const chrome = createLiveChrome({ win, page, elements, language, handlers, car, openRecent, prefs, recentList, hint });
-  chrome.rebuild();
+  const buildPanel = once(() => win.setTimeout(() => (chrome.rebuild(), frames.request()), 0));
   attachDropImport(canvas, (file) => (isSvg(file) ? void chrome.openImport(file) : files.importFile(file)));
   const { toCanvas } = stage.measure(frames.request);
   const savedOn = saved.status === 'ok' ? saved.extra.canvas : null;
@@ -117,6 +119,15 @@ export function startApp(page, win) {
   hint.watch();
   frames.request();
   return { store, derived, messages: MESSAGES };
+}
+
+/** A function that runs `fn` the first time it is called, and does nothing after. @param {() => void} fn */
+function once(fn) {
+  let done = false;
+  return () => {
+    if (!done) fn();
+    done = true;
+  };
 }
 
 /** The car's settings that are saved with the work (not its motion). @param {import('../car/carState.js').Car} car */

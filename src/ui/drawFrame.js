@@ -24,6 +24,7 @@ export function createDrawFrame({ store, derived, canvas, stage, camera, t, lang
   const carImage = loadCarImage(requestFrame);
   // While the car plays, the picture it drives over is drawn once (see sceneLayers); an edit
   // redraws everything anyway, so frames of a stopped car draw straight onto the canvas.
+  let pathShown = false;
   const layers = createSceneLayers((w, h) => Object.assign(document.createElement('canvas'), { width: w, height: h }));
   return () => {
     const canvasView = stage.canvasView();
@@ -46,5 +47,10 @@ export function createDrawFrame({ store, derived, canvas, stage, camera, t, lang
     chrome.update(state, d, extra);
     // A User Timing entry per frame: npm run bench:ui reads these (and so can devtools).
     performance.measure('cps:frame', { start: began, end: performance.now() });
+    // And once, when the path is first on screen: how soon a page is ready (bench:ui, single file).
+    if (!pathShown && state.doc.points.length >= 2) {
+      pathShown = true;
+      performance.mark('cps:path-shown');
+    }
   };
 }

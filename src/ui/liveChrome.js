@@ -40,6 +40,17 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
   host.addEventListener('input', touched, true);
   host.addEventListener('change', touched, true);
   const updateRecent = () => parts?.recentPanel.update(recentList());
+  // The page's language, title and names: at once (the panel itself is built after the first frame).
+  const namePage = () => {
+    const { t } = language;
+    page.documentElement.lang = language.lang() === 'zh' ? 'zh-CN' : 'en';
+    page.title = t('app.title');
+    panelToggle.setText(t('panel.toggle'));
+    canvas.setAttribute('aria-label', t('app.title'));
+    host.setAttribute('aria-label', t('panel.toggle'));
+    hint.setText(t(win.matchMedia?.('(pointer: coarse)').matches ? 'canvas.firstHint.touch' : 'canvas.firstHint'));
+  };
+  namePage();
   win.addEventListener('storage', (e) => {
     if (e.key === RECENT_KEY) updateRecent();
   });
@@ -48,16 +59,11 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
     rebuild() {
       const { t } = language;
       const lang = language.lang();
-      page.documentElement.lang = lang === 'zh' ? 'zh-CN' : 'en';
-      page.title = t('app.title');
+      namePage();
       const { switchLanguage } = handlers;
       parts = buildChrome({ host, lang, t, handlers, carHandlers: car, openRecent, switchLanguage, prefs });
       updateRecent();
       plots = createTimingPlots(parts.carPanel.plots, win, car);
-      panelToggle.setText(t('panel.toggle'));
-      canvas.setAttribute('aria-label', t('app.title'));
-      host.setAttribute('aria-label', t('panel.toggle'));
-      hint.setText(t(win.matchMedia?.('(pointer: coarse)').matches ? 'canvas.firstHint.touch' : 'canvas.firstHint'));
     },
     /**
      * Writes the state into the panels and the canvas's description.

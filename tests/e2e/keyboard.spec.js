@@ -116,6 +116,8 @@ test.describe('first steps', () => {
     await expect(page.locator('#ctl-showSamples')).toBeHidden();
     await page.reload();
     await page.waitForFunction(() => 'cardinal' in window);
+    // The panel is built after the first frame (the path comes first).
+    await nextFrame(page);
     await expect(page.locator('[data-section=show]')).not.toHaveAttribute('open');
     await expect(page.locator('[data-section=curve]')).toHaveAttribute('open');
   });
