@@ -185,10 +185,31 @@ describe('toSvg', () => {
 });
 
 describe('dense markers', () => {
+  it('draws dense markers once a half-pixel cell along the way, every marker inside a square drawn', async () => {
+    const { drawSamples, DENSE_MARKERS } = await import('../../src/render/drawPoints.js');
+    // a spiral of 50 000 samples, 0.01–0.05 px apart, crossing nothing
+    const n = 25 * DENSE_MARKERS;
+    const samples = new Float64Array(2 * n);
+    for (let i = 0; i < n; i++) {
+      const a = i / 2000;
+      samples[2 * i] = 400 + (20 + a * 12) * Math.cos(a);
+      samples[2 * i + 1] = 300 + (20 + a * 12) * Math.sin(a);
+    }
+    const ctx = fakeContext();
+    drawSamples(/** @type {any} */ (ctx), samples, { zoom: 1, ox: 0, oy: 0 });
+    const squares = named(ctx.calls, 'fillRect').map((c) => /** @type {number[]} */ (c.slice(1)));
+    // 4 300 px of spiral: about two squares a pixel along it, instead of 50 000
+    expect(squares.length).toBeLessThan(n / 4);
+    const inside = (/** @type {number} */ px, /** @type {number} */ py) =>
+      squares.some(([x, y, w, h]) => px >= x && px <= x + w && py >= y && py <= y + h);
+    for (let i = 0; i < n; i += 97) expect(inside(samples[2 * i], samples[2 * i + 1])).toBe(true);
+  });
+
   it('draws control points as circles, and as squares past DENSE_MARKERS', async () => {
     const { DENSE_MARKERS } = await import('../../src/render/drawPoints.js');
     const few = Array.from({ length: 50 }, (_, i) => ({ x: i, y: i % 7 }));
-    const many = Array.from({ length: DENSE_MARKERS + 1 }, (_, i) => ({ x: i % 900, y: Math.floor(i / 900) * 10 }));
+    // squares 10 px apart: each in a cell of its own, each drawn
+    const many = Array.from({ length: DENSE_MARKERS + 1 }, (_, i) => ({ x: (i % 90) * 10, y: Math.floor(i / 90) * 10 }));
     for (const [pts, arcs, rects] of [
       [few, 50, 0],
       [many, 0, DENSE_MARKERS + 1],
