@@ -73,15 +73,15 @@ function fillCircles(ctx, count, x, y, r) {
  */
 function fillSquares(ctx, count, x, y, r) {
   // At this density consecutive markers fall within a pixel of each other (400 000 samples of a
-  // 20 000-point path lie 0.03 px apart): one square a half-pixel cell is the same band on
-  // screen at a fraction of the calls (each about a microsecond of the canvas's bindings).
+  // 20 000-point path lie 0.03 px apart): one square a pixel is the same band on screen at a
+  // fraction of the calls (each about a microsecond of the canvas's bindings).
   let cx = NaN;
   let cy = NaN;
   for (let i = 0; i < count; i++) {
     const px = x(i);
     const py = y(i);
-    const qx = Math.round(2 * px);
-    const qy = Math.round(2 * py);
+    const qx = Math.round(px);
+    const qy = Math.round(py);
     if (qx === cx && qy === cy) continue;
     cx = qx;
     cy = qy;

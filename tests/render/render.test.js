@@ -185,7 +185,7 @@ describe('toSvg', () => {
 });
 
 describe('dense markers', () => {
-  it('draws dense markers once a half-pixel cell along the way, every marker inside a square drawn', async () => {
+  it('draws dense markers once a pixel along the way, every marker inside a square drawn', async () => {
     const { drawSamples, DENSE_MARKERS } = await import('../../src/render/drawPoints.js');
     // a spiral of 50 000 samples, 0.01–0.05 px apart, crossing nothing
     const n = 25 * DENSE_MARKERS;
@@ -198,8 +198,8 @@ describe('dense markers', () => {
     const ctx = fakeContext();
     drawSamples(/** @type {any} */ (ctx), samples, { zoom: 1, ox: 0, oy: 0 });
     const squares = named(ctx.calls, 'fillRect').map((c) => /** @type {number[]} */ (c.slice(1)));
-    // 4 300 px of spiral: about two squares a pixel along it, instead of 50 000
-    expect(squares.length).toBeLessThan(n / 4);
+    // 4 300 px of spiral: about a square a pixel along it, instead of 50 000
+    expect(squares.length).toBeLessThan(n / 8);
     const inside = (/** @type {number} */ px, /** @type {number} */ py) =>
       squares.some(([x, y, w, h]) => px >= x && px <= x + w && py >= y && py <= y + h);
     for (let i = 0; i < n; i += 97) expect(inside(samples[2 * i], samples[2 * i + 1])).toBe(true);
