@@ -69,6 +69,8 @@ export function createSceneLayers(makeCanvas) {
       ctx.clip();
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       renderCar(ctx, state, derived, frame, placed);
+      // The words over the car start from the state the picture under it left, as in render().
+      copyState(/** @type {CanvasRenderingContext2D} */ (below.getContext('2d')), ctx);
       renderAboveCar(ctx, state, derived, frame);
       ctx.restore();
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -144,4 +146,27 @@ function copy(ctx, layer, r) {
   const w = r.x1 - r.x0;
   const h = r.y1 - r.y0;
   ctx.drawImage(layer, r.x0, r.y0, w, h, r.x0, r.y0, w, h);
+}
+
+/** The drawing state render's later draws read without always setting it. */
+const STATE = /** @type {const} */ ([
+  'textBaseline',
+  'textAlign',
+  'lineJoin',
+  'lineCap',
+  'lineDashOffset',
+  'globalAlpha',
+  'font',
+]);
+
+/**
+ * Gives `to` the drawing state of `from` (not the transform, which the caller sets).
+ * @param {CanvasRenderingContext2D} from @param {CanvasRenderingContext2D} to
+ */
+function copyState(from, to) {
+  for (const key of STATE) /** @type {any} */ (to)[key] = from[key];
+  to.fillStyle = from.fillStyle;
+  to.strokeStyle = from.strokeStyle;
+  to.lineWidth = from.lineWidth;
+  to.setLineDash(from.getLineDash());
 }

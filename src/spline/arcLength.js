@@ -112,6 +112,8 @@ export function smoothOn(roots, count, a, b) {
 export function partLength(coeffs, o, a, b, roots, count) {
   const m = (a + b) / 2;
   const h = (b - a) / 2;
+  // (The product rule's 1/h⁵ overflows on pieces shorter than ~1e-62; they are nil anyway.)
+  if (h < SHORTEST) return gaussLength(coeffs, o, a, b);
   const h2 = h * h;
   const near = nearRoot(roots, count, m, h2);
   if (near === NONE) return gaussLength(coeffs, o, a, b);

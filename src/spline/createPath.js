@@ -265,9 +265,11 @@ function invert(path, i, ua, r, guess) {
     const speed = Math.sqrt(x1 * x1 + y1 * y1);
     let next = speed > 0 ? u - f / speed : NaN;
     if (!(next > lo && next < hi)) next = (lo + hi) / 2;
-    else if (smooth && Math.abs(next - u) < 1e-3 * (ub - ua)) {
+    else if (smooth && Math.abs(next - u) < 1e-3 * (ub - ua) && Math.abs(f) <= 1e5 * tol) {
       // Newton's residual after a short step on a smooth piece is ½·s″·δu² (s″ = d|P′|/du, the
       // next term a thousandth of it): when that is within tol, the step is taken unmeasured.
+      // (The measured length's slope differs from the speed by up to ~1e-6 of it near the rule's
+      // limit, a residual of 1e-6·|f|: hence |f| ≤ 1e5·tol.)
       const bend = (x1 * ddxAt(coeffs, o, u) + y1 * ddyAt(coeffs, o, u)) / speed;
       const du = next - u;
       if (Math.abs(0.5 * bend * du * du) <= 0.5 * tol) return next;

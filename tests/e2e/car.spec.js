@@ -153,7 +153,7 @@ test.describe('the car playing over a picture drawn once', () => {
     // Words over the car's road (numbers, a legend), the curve's overlays under it.
     await page.evaluate(() =>
       /** @type {any} */ (window).cardinal.setState({
-        view: { showNumbers: true, compare: true, showPolygon: true },
+        view: { showNumbers: true, compare: true, showPolygon: true, showGrid: true, showPhantoms: true },
         // Fast, so that a frame's car lies outside the last frame's box: what it leaves must go.
         car: { size: 90, speed: 1000 },
       }),

@@ -71,7 +71,12 @@ describe('the scene layers of a playing car', () => {
     expect(named(main.calls, 'drawImage').filter((c) => c[1] === image)).toHaveLength(1);
 
     draw({ ...base, car: { ...base.car, fraction: 0.25 } });
-    expect(below.ctx.calls).toHaveLength(0);
+    // nothing drawn into the layer again (its state is read, for the words)
+    expect(below.ctx.calls.filter((c) => c[0] !== 'getLineDash')).toHaveLength(0);
+    // the words start from the state the picture under them left, as in render()
+    const words = main.calls.findIndex((c) => c[0] === 'fillText');
+    expect(main.calls.findIndex((c) => c[0] === 'set textBaseline')).toBeLessThan(words);
+    expect(main.calls.findIndex((c) => c[0] === 'setLineDash')).toBeLessThan(words);
     const [region] = copies(main);
     const [, , w, h] = region;
     // two car boxes (a 40 × 20 px car at DPR 2: a circle of radius 45 device px), a few px apart

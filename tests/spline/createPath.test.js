@@ -271,3 +271,24 @@ describe('a cursor', () => {
     }
   });
 });
+
+describe('a piece far shorter than a pixel beside a cusp', () => {
+  it('measures to a finite length, not NaN (the product rule’s 1/h⁵ would overflow)', () => {
+    const path = createPath(
+      [
+        { x: 0, y: 0 },
+        { x: 0, y: 0 },
+        { x: 100, y: 0 },
+        { x: 100, y: 30 },
+        { x: 200, y: 50 },
+      ],
+      { tension: 0 },
+    );
+    for (const u of [1e-100, 1e-60, 1e-20]) {
+      const d = path.distanceAt(0, u);
+      expect(Number.isFinite(d)).toBe(true);
+      expect(d).toBeGreaterThanOrEqual(0);
+      expect(d).toBeLessThan(1e-6);
+    }
+  });
+});
