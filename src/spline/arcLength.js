@@ -102,8 +102,9 @@ export function smoothOn(roots, count, a, b) {
  * P′ (speedRoots) say where the speed has a kink. A piece no root comes near gets one 5-point
  * Gauss–Legendre rule; a piece with one root near and the other far gets the product rule
  * (productLength), exact in the kink's factor; a piece with both near is halved. Relative
- * error per piece ≲ 1e-6 (measured: 5.7e-7 at worst over the 400 000 quarters of 100 000
- * uniform random points, where most segments have a cusp or a loop, 1.8e-11 over their total).
+ * error per piece: 5.7e-7 at worst over the 400 000 quarters of 100 000 uniform random points,
+ * where most segments have a cusp or a loop (1.8e-11 over their total); 2.2e-6 in a search of
+ * the worst case, the other root just outside the ρ = 4 ellipse (the refinement before had 2.4e-6).
  * @param {Float64Array} coeffs @param {number} o segment offset
  * @param {number} a @param {number} b 0 ≤ a ≤ b ≤ 1
  * @param {Float64Array} roots speedRoots(coeffs, o, roots)'s out @param {number} count its answer

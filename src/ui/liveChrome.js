@@ -39,6 +39,8 @@ export function createLiveChrome({ win, page, elements, language, handlers, car,
   const touched = () => (shown = null);
   host.addEventListener('input', touched, true);
   host.addEventListener('change', touched, true);
+  // A field skips writing while it has the focus: the frame after it loses it catches up.
+  host.addEventListener('focusout', touched, true);
   const updateRecent = () => parts?.recentPanel.update(recentList());
   // The page's language, title and names: at once (the panel itself is built after the first frame).
   const namePage = () => {
