@@ -4,18 +4,24 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, test } from '@playwright/test';
 
-test('npm run figures makes every figure the reports reference', async () => {
-  test.setTimeout(180000);
+test('npm run figures makes every figure both reports reference, in each one’s language', async () => {
+  test.setTimeout(300000);
   const out = mkdtempSync(join(tmpdir(), 'cps-figures-'));
+  const reports = ['docs/report.en.md', 'docs/report.zh.md'];
+  const before = reports.map((r) => readFileSync(r, 'utf8'));
   try {
-    execFileSync(process.execPath, ['scripts/figures.mjs', out], { stdio: 'pipe', timeout: 170000 });
-    const report = readFileSync('docs/report.en.md', 'utf8');
-    const refs = [...report.matchAll(/\]\(figures\/([^)]+\.png)\)/g)].map((m) => m[1]);
-    for (const name of [...refs, 'screenshot.png']) {
-      expect(existsSync(join(out, name)), name).toBe(true);
-      // a real PNG, not an empty file
-      expect(readFileSync(join(out, name)).subarray(1, 4).toString()).toBe('PNG');
+    execFileSync(process.execPath, ['scripts/figures.mjs', out], { stdio: 'pipe', timeout: 290000 });
+    for (const report of reports) {
+      const refs = [...readFileSync(report, 'utf8').matchAll(/\]\(figures\/([^)]+\.png)\)/g)].map((m) => m[1]);
+      expect(refs.length).toBeGreaterThan(20);
+      for (const name of [...refs, 'screenshot.png']) {
+        expect(existsSync(join(out, name)), name).toBe(true);
+        // a real PNG, not an empty file
+        expect(readFileSync(join(out, name)).subarray(1, 4).toString()).toBe('PNG');
+      }
     }
+    // With a folder given, the script writes figures only: the reports are not touched.
+    expect(reports.map((r) => readFileSync(r, 'utf8'))).toEqual(before);
   } finally {
     rmSync(out, { recursive: true, force: true });
   }

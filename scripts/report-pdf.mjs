@@ -1,0 +1,111 @@
+// npm run report:pdf: docs/report.zh.pdf and docs/report.en.pdf from the Markdown reports. The
+// Markdown is rendered by markdown-it, its $…$ and $$…$$ formulas typeset by KaTeX (fonts from
+// node_modules, nothing from the network), and the page printed by headless Chromium on A4 with
+// page numbers; every section (## heading) after the first starts a page. A formula KaTeX cannot read stops the
+// script with its text, instead of printing it raw. Output folder: docs/, or the first argument.
+import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { chromium } from '@playwright/test';
+import katex from 'katex';
+import MarkdownIt from 'markdown-it';
+import texmath from 'markdown-it-texmath';
+import { CHROMIUM_ARGS, findChromium } from './findChromium.mjs';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const docs = join(root, 'docs');
+const out = process.argv[2] ? resolve(process.argv[2]) : docs;
+mkdirSync(out, { recursive: true });
+
+const STYLE = `
+@page { size: A4; margin: 18mm 16mm 20mm; }
+body { font: 10.5pt/1.55 "Noto Serif", "Noto Serif CJK SC", "Noto Sans CJK SC", serif; color: #111; }
+:lang(zh) body, body:lang(zh) { font-family: "Noto Serif CJK SC", "Noto Sans CJK SC", serif; }
+h1 { font-size: 20pt; margin: 0 0 8pt; }
+h2 { font-size: 15pt; break-before: page; border-bottom: 1px solid #999; padding-bottom: 3pt; }
+h1 + p + h2, h1 + h2 { break-before: auto; }
+h3 { font-size: 12pt; margin-top: 14pt; break-after: avoid; }
+p, li { orphans: 3; widows: 3; }
+img { max-width: 100%; max-height: 120mm; display: block; margin: 4pt auto; break-inside: avoid; }
+td img { max-height: 70mm; }
+table { border-collapse: collapse; margin: 6pt 0; font-size: 9pt; break-inside: avoid; }
+th, td { border: 1px solid #bbb; padding: 2pt 5pt; vertical-align: top; }
+td img { margin: 0; }
+code { font: 8.5pt "Noto Sans Mono", "DejaVu Sans Mono", monospace; background: #f3f4f6; padding: 0 2pt; }
+pre { background: #f3f4f6; padding: 6pt; font-size: 8.5pt; white-space: pre-wrap; break-inside: avoid; }
+a { color: #1d4ed8; text-decoration: none; }
+eqn, section > eqn { display: block; margin: 6pt 0; break-inside: avoid; }
+.katex { font-size: 1.05em; }
+`;
+
+/**
+ * The report as a printable HTML page.
+ * @param {string} markdown @param {'en' | 'zh'} lang
+ * @param {string[]} errors formulas KaTeX refused, with its message (appended to)
+ * @returns {string}
+ */
+export function reportHtml(markdown, lang, errors) {
+  const engine = {
+    /** @param {string} tex @param {object} options */
+    renderToString(tex, options) {
+      try {
+        return katex.renderToString(tex, { ...options, throwOnError: true, strict: 'ignore' });
+      } catch (e) {
+        errors.push(`${tex}: ${/** @type {Error} */ (e).message}`);
+        throw e;
+      }
+    },
+  };
+  const md = new MarkdownIt({ html: true, linkify: false, typographer: false }).use(texmath, {
+    engine,
+    delimiters: 'dollars',
+  });
+  const katexCss = pathToFileURL(join(root, 'node_modules', 'katex', 'dist', 'katex.min.css')).href;
+  return `<!doctype html>
+<html lang="${lang === 'zh' ? 'zh-CN' : 'en'}"><head><meta charset="utf-8">
+<base href="${pathToFileURL(docs).href}/">
+<link rel="stylesheet" href="${katexCss}">
+<style>${STYLE}</style></head>
+<body>${md.render(markdown)}</body></html>`;
+}
+
+const FOOTER = `<div style="width:100%; font: 8pt sans-serif; color: #555; text-align: center;">
+<span class="pageNumber"></span> / <span class="totalPages"></span></div>`;
+
+const browser = await chromium.launch({
+  executablePath: process.env.PLAYWRIGHT_CHROMIUM_PATH || findChromium()?.path,
+  args: CHROMIUM_ARGS,
+});
+const written = [];
+try {
+  for (const lang of /** @type {const} */ (['zh', 'en'])) {
+    const errors = [];
+    const html = reportHtml(readFileSync(join(docs, `report.${lang}.md`), 'utf8'), lang, errors);
+    if (errors.length > 0) throw new Error(`report.${lang}.md: KaTeX cannot read\n${errors.join('\n')}`);
+    // Loaded from a file beside the reports, so that figures/ and the KaTeX fonts load as files.
+    const page = await browser.newPage();
+    const staging = join(docs, `.report.${lang}.html`);
+    writeFileSync(staging, html);
+    try {
+      await page.goto(pathToFileURL(staging).href, { waitUntil: 'load' });
+      await page.evaluate(() => document.fonts.ready);
+      const file = join(out, `report.${lang}.pdf`);
+      await page.pdf({
+        path: file,
+        format: 'A4',
+        printBackground: true,
+        displayHeaderFooter: true,
+        headerTemplate: '<div></div>',
+        footerTemplate: FOOTER,
+        margin: { top: '18mm', bottom: '20mm', left: '16mm', right: '16mm' },
+      });
+      written.push(file);
+    } finally {
+      rmSync(staging, { force: true });
+      await page.close();
+    }
+  }
+} finally {
+  await browser.close();
+}
+console.log(`wrote ${written.join(', ')}`);
