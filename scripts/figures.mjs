@@ -12,6 +12,7 @@ import { createServer } from 'vite';
 import { CHROMIUM_ARGS, findChromium } from './findChromium.mjs';
 import { carFigures, plotFigures } from './report/figurePlots.mjs';
 import { curveFigures, familyFigures } from './report/figureCurves.mjs';
+import { carGif, exportFigure, timingFigures } from './report/figureMotion.mjs';
 import { createFigurePage } from './report/figurePage.mjs';
 import { FIGURE_CANVAS, withResults } from './report/resultsTable.mjs';
 
@@ -52,6 +53,9 @@ try {
     await familyFigures(fig);
     await plotFigures(fig);
     await carFigures(fig);
+    await timingFigures(fig);
+    await exportFigure(fig, browser);
+    await carGif(fig);
     if (lang === 'en') await importFigure(fig);
     written.push(...fig.written.map((name) => (lang === 'en' ? name : `zh/${name}`)));
     await fig.page.close();

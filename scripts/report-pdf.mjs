@@ -26,7 +26,7 @@ h2 { font-size: 15pt; break-before: page; border-bottom: 1px solid #999; padding
 h1 + p + h2, h1 + h2 { break-before: auto; }
 h3 { font-size: 12pt; margin-top: 14pt; break-after: avoid; }
 p, li { orphans: 3; widows: 3; }
-img { max-width: 100%; max-height: 120mm; display: block; margin: 4pt auto; break-inside: avoid; }
+img { max-width: 100%; max-height: 150mm; display: block; margin: 4pt auto; break-inside: avoid; }
 td img { max-height: 70mm; }
 table { border-collapse: collapse; margin: 6pt 0; font-size: 9pt; break-inside: avoid; }
 th, td { border: 1px solid #bbb; padding: 2pt 5pt; vertical-align: top; }

@@ -42,6 +42,12 @@ export const WORDS = Object.freeze({
     distanceAxis: 's (px)',
     kappaTitle: 'curvature κ(s) of the road',
     kappaAxis: 'κ (1/px)',
+    timing_constant: 'constant: 200 px/s',
+    timing_eased: 'eased: 6 s, ease-in-out',
+    timing_keys: 'keys: 120 and 320 px/s at alternate points',
+    timing_limits: 'limits: 400 px/s top, 800 px/s² sideways, ±300 px/s² along',
+    exportDialog: 'the export dialog: CSS (offset-path and @keyframes)',
+    exportPage: 'exported page, halfway; ring: the app’s car; at most {v} px apart',
     blending: 'blending functions, τ = {v}',
   },
   zh: {
@@ -78,6 +84,12 @@ export const WORDS = Object.freeze({
     distanceAxis: 's（像素）',
     kappaTitle: '道路的曲率 κ(s)',
     kappaAxis: 'κ（1/像素）',
+    timing_constant: '匀速：200 像素/秒',
+    timing_eased: '缓动：6 秒，ease-in-out',
+    timing_keys: '逐点速度：各点交替为 120 和 320 像素/秒',
+    timing_limits: '物理限制：最高 400 像素/秒，侧向 800 像素/秒²，纵向 ±300 像素/秒²',
+    exportDialog: '导出对话框：CSS（offset-path 与 @keyframes）',
+    exportPage: '导出的页面（行至一半）；红圈：程序中的小车（24 个时刻中最大相距 {v} 像素）',
     blending: '混合函数，τ = {v}',
   },
 });
@@ -94,6 +106,7 @@ export const WORDS = Object.freeze({
  * @property {(selector: string, name: string | null, scale?: 'css' | 'device') => Promise<Buffer>} elementShot
  * @property {(name: string, images: Buffer[], options: { columns: number, width: number, captions?: string[] }) => Promise<void>} compose
  * @property {() => Promise<void>} screenshot
+ * @property {(name: string, bytes: Buffer) => void} save writes a figure made some other way
  */
 
 /**
@@ -140,6 +153,7 @@ export async function createFigurePage(browser, url, lang, dir) {
       if (name) save(name, png);
       return png;
     },
+    save,
     async compose(name, images, options) {
       save(name, await compose(page, images, options));
     },

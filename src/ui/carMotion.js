@@ -16,6 +16,7 @@ export function createCarMotion({ store, derived, win, page, afterStep }) {
   const trace = createSpeedTrace(600);
   let actualSpeed = 0;
   let lastMode = store.getState().car.mode;
+  let lastDoc = store.getState().doc;
 
   const loop = createLoop({
     requestFrame: (cb) => win.requestAnimationFrame(cb),
@@ -41,6 +42,12 @@ export function createCarMotion({ store, derived, win, page, afterStep }) {
   });
 
   store.subscribe((state, change) => {
+    // Speeds measured on another path or under another timing are not this drive's: the plot
+    // would show the old profile's dots (and keep its axis) over the new one's line.
+    if (state.doc !== lastDoc) {
+      trace.clear();
+      lastDoc = state.doc;
+    }
     if (change.kind !== 'car' && change.kind !== 'carSettings') return;
     if (state.car.playing && page.visibilityState !== 'hidden') loop.start();
     else if (!state.car.playing) loop.stop();
