@@ -75,8 +75,13 @@ export function createSceneLayers(makeCanvas) {
       ctx.restore();
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     },
-    /** The layer is stale: the next draw redraws it (after the canvas was drawn some other way). */
+    /**
+     * The layer is stale (the canvas was drawn some other way): it is let go, so that a stopped
+     * car keeps no second canvas (11 MB at 1880 × 1440 device px), and the next draw makes and
+     * draws a new one.
+     */
     forget() {
+      below = null;
       key = null;
       carBox = null;
       carAt = null;

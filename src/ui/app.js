@@ -58,7 +58,7 @@ export function startApp(page, win) {
   const camera = createViewCamera({ store, size, derived });
   // The panel is built after the first frame has drawn the path: it is a third of the start-up's
   // script, and a page whose picture comes first is ready sooner (bench:ui, the single file).
-  const frames = createFrameScheduler(win, () => (drawFrame(), buildPanel()));
+  const frames = createFrameScheduler(win, () => drawThen(drawFrame, buildPanel));
   const grain = createGrainPreview(win, frames.request);
   const recentDate = (/** @type {number} */ ms) => recentDateFormat(language.lang()).format(ms);
   const onRecentChange = () => chrome.updateRecent();
@@ -99,8 +99,10 @@ export function startApp(page, win) {
   const openRecent = (/** @type {number} */ i) => guarded(() => work.openRecent(i));
   const recentList = () => recent.list();
   const chrome = createLiveChrome({ win, page, elements, language, handlers, car, openRecent, prefs, recentList, hint });
-  const buildPanel = once(() => win.setTimeout(() => (chrome.rebuild(), frames.request()), 0));
-  attachDropImport(canvas, (file) => (isSvg(file) ? void chrome.openImport(file) : files.importFile(file)));
+  const panelNow = once(() => (chrome.rebuild(), frames.request()));
+  const buildPanel = once(() => win.setTimeout(panelNow, 0));
+  // A file dropped before the panel was built opens in it all the same (the import dialog is the panel's).
+  attachDropImport(canvas, (file) => (panelNow(), isSvg(file) ? void chrome.openImport(file) : files.importFile(file)));
   const { toCanvas } = stage.measure(frames.request);
   const savedOn = saved.status === 'ok' ? saved.extra.canvas : null;
   const sketched = (/** @type {import('./sketchTool.js').SketchFit} */ fit, /** @type {number} */ tolerance) =>
@@ -119,6 +121,19 @@ export function startApp(page, win) {
   hint.watch();
   frames.request();
   return { store, derived, messages: MESSAGES };
+}
+
+/**
+ * Draws a frame, then runs `after` even when the drawing threw: a first frame that fails still
+ * leaves a panel to work with (and the error still reaches the console).
+ * @param {() => void} draw @param {() => void} after
+ */
+function drawThen(draw, after) {
+  try {
+    draw();
+  } finally {
+    after();
+  }
 }
 
 /** A function that runs `fn` the first time it is called, and does nothing after. @param {() => void} fn */

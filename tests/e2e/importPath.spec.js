@@ -139,6 +139,24 @@ test('a dropped SVG file opens the dialog with its shapes; a bad pasted path is 
   expect((await state(page)).points).toEqual(before.points);
 });
 
+test('an SVG dropped before the panel is built still opens the import dialog', async ({ page }) => {
+  // The panel is built after the first frame; here nothing has been drawn yet (the clock is still).
+  await page.clock.install({ time: new Date('2026-01-01T00:00:00Z') });
+  await page.clock.pauseAt(new Date('2026-01-01T00:00:01Z'));
+  await page.goto('/?lang=en');
+  await page.waitForFunction(() => 'cardinal' in window);
+  expect(await page.locator('#import-dialog').count()).toBe(0);
+  await page.evaluate((text) => {
+    const data = new DataTransfer();
+    data.items.add(new File([text], 'early.svg', { type: 'image/svg+xml' }));
+    document
+      .getElementById('stage')
+      .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, SHAPES);
+  await expect(page.locator('#import-dialog')).toBeVisible();
+  await expect(page.locator('#import-shape option')).toHaveCount(2);
+});
+
 test('a sketched stroke becomes knots within the tolerance on screen, at any zoom, as one undo step', async ({ page }) => {
   await openApp(page);
   const before = await state(page);

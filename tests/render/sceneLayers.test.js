@@ -125,11 +125,16 @@ describe('the scene layers of a playing car', () => {
     }
   });
 
-  it('after forget(), draws everything again', () => {
+  it('after forget(), lets the layer go and draws everything again on a new one', () => {
     const { layers, made, base, draw } = setup();
     draw(base);
+    expect(made).toHaveLength(1);
     layers.forget();
     draw({ ...base, car: { ...base.car, fraction: 0.3 } });
-    expect(named(made[0].ctx.calls, 'bezierCurveTo')).toHaveLength(3);
+    expect(made).toHaveLength(2);
+    expect(named(made[1].ctx.calls, 'bezierCurveTo')).toHaveLength(3);
+    // while it plays, the same layer serves every frame
+    draw({ ...base, car: { ...base.car, fraction: 0.4 } });
+    expect(made).toHaveLength(2);
   });
 });
