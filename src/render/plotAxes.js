@@ -70,13 +70,13 @@ export function drawAxes(ctx, frame, scale, text, look) {
   ctx.textAlign = 'center';
   for (let k = 0, v = xAxis.min; v <= xAxis.max + xAxis.step * 1e-9; k++, v = xAxis.min + k * xAxis.step) {
     line(ctx, scale.x(v), box.top, scale.x(v), box.bottom, look.gridLine);
-    ctx.fillText(formatGridLabel(v, xAxis.step), scale.x(v), box.bottom + 3);
+    ctx.fillText(tickLabel(v, xAxis.step), scale.x(v), box.bottom + 3);
   }
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
   for (let k = 0, v = yAxis.min; v <= yAxis.max + yAxis.step * 1e-9; k++, v = yAxis.min + k * yAxis.step) {
     line(ctx, box.left, scale.y(v), box.right, scale.y(v), look.gridLine);
-    ctx.fillText(formatGridLabel(v, yAxis.step), box.left - 4, scale.y(v));
+    ctx.fillText(tickLabel(v, yAxis.step), box.left - 4, scale.y(v));
   }
   line(ctx, box.left, box.top, box.left, box.bottom, look.axis);
   line(ctx, box.left, box.bottom, box.right, box.bottom, look.axis);
@@ -96,3 +96,10 @@ function line(ctx, x0, y0, x1, y1, colour) {
   ctx.lineTo(Math.round(x1) + 0.5, Math.round(y1) + 0.5);
   ctx.stroke();
 }
+
+/**
+ * A plot's tick label: the grid's rule for decimals, with a typographic minus (U+2212), which
+ * is as wide as a plus and not a hyphen.
+ * @param {number} value @param {number} step > 0 @returns {string}
+ */
+export const tickLabel = (value, step) => formatGridLabel(value, step).replace('-', '−');
