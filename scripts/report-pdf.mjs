@@ -1,7 +1,7 @@
 // npm run report:pdf: docs/report.zh.pdf and docs/report.en.pdf from the Markdown reports. The
 // Markdown is rendered by markdown-it, its $…$ and $$…$$ formulas typeset by KaTeX (fonts from
 // node_modules, nothing from the network), and the page printed by headless Chromium on A4 with
-// page numbers; every section (## heading) after the first starts a page. A formula KaTeX cannot read stops the
+// page numbers; the long sections start a page. A formula KaTeX cannot read stops the
 // script with its text, instead of printing it raw. Output folder: docs/, or the first argument.
 import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
@@ -22,12 +22,17 @@ const STYLE = `
 body { font: 10.5pt/1.55 "Noto Serif", "Noto Serif CJK SC", "Noto Sans CJK SC", serif; color: #111; }
 :lang(zh) body, body:lang(zh) { font-family: "Noto Serif CJK SC", "Noto Sans CJK SC", serif; }
 h1 { font-size: 20pt; margin: 0 0 8pt; }
-h2 { font-size: 15pt; break-before: page; border-bottom: 1px solid #999; padding-bottom: 3pt; }
-h1 + p + h2, h1 + h2 { break-before: auto; }
+h2 { font-size: 15pt; border-bottom: 1px solid #999; padding-bottom: 3pt; break-after: avoid; }
+/* The long sections start a page: 2 (principle), 4 (procedure), 5 (results), 6 (discussion). */
+h2:nth-of-type(2), h2:nth-of-type(4), h2:nth-of-type(5), h2:nth-of-type(6) { break-before: page; }
 h3 { font-size: 12pt; margin-top: 14pt; break-after: avoid; }
 p, li { orphans: 3; widows: 3; }
-img { max-width: 100%; max-height: 150mm; display: block; margin: 4pt auto; break-inside: avoid; }
-td img { max-height: 70mm; }
+img { max-width: 100%; max-height: 125mm; display: block; margin: 4pt auto; break-inside: avoid; }
+/* A table of figures side by side would print them too small to read: on paper they follow one
+   another, full width; their settings are printed in each image, so the table's words go. */
+table:has(img), table:has(img) tbody, table:has(img) tr, table:has(img) td { display: block; border: 0; padding: 0; }
+table:has(img) thead, table:has(img) td:not(:has(img)) { display: none; }
+.src { font: 7.5pt "Noto Sans Mono", monospace; color: #555; }
 table { border-collapse: collapse; margin: 6pt 0; font-size: 9pt; break-inside: avoid; }
 th, td { border: 1px solid #bbb; padding: 2pt 5pt; vertical-align: top; }
 td img { margin: 0; }
@@ -61,12 +66,16 @@ export function reportHtml(markdown, lang, errors) {
     delimiters: 'dollars',
   });
   const katexCss = pathToFileURL(join(root, 'node_modules', 'katex', 'dist', 'katex.min.css')).href;
+  // A link to a source line means nothing on paper: the file and line are printed instead.
+  const body = md
+    .render(markdown)
+    .replace(/<a href="\.\.\/(src\/[^"#]+)#L(\d+)">([\s\S]*?)<\/a>/g, '$3 <span class="src">$1:$2</span>');
   return `<!doctype html>
 <html lang="${lang === 'zh' ? 'zh-CN' : 'en'}"><head><meta charset="utf-8">
 <base href="${pathToFileURL(docs).href}/">
 <link rel="stylesheet" href="${katexCss}">
 <style>${STYLE}</style></head>
-<body>${md.render(markdown)}</body></html>`;
+<body>${body}</body></html>`;
 }
 
 const FOOTER = `<div style="width:100%; font: 8pt sans-serif; color: #555; text-align: center;">

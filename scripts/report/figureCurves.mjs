@@ -39,15 +39,16 @@ export async function curveFigures(fig) {
   await fig.show({ view: { showComb: true } });
   await fig.stamp([fig.word('comb')]);
   await fig.canvasShot('comb.png');
-  // Grain: the sharpest bend (p₂, the top of the road) seen close, as the samples' polyline.
+  // Grain: the top of the road (p₂) seen close, as the samples' polyline; p₂ near the top edge,
+  // so that the two segments below it fill the picture.
   for (const grain of [3, 6, 20]) {
     const top = await worldPoint(fig, 2);
     await fig.show({
       grain,
       view: { showSamples: true, drawMode: 'polyline', showPolygon: false },
-      camera: { ...top, zoom: 2.5 },
+      camera: { x: top.x, y: top.y + 100, zoom: 2.5 },
     });
-    await fig.stamp([fig.word('grain', { v: grain })]);
+    await fig.stamp([fig.word('grain', { v: grain })], 'top');
     await fig.canvasShot(`grain-${grain}.png`);
   }
   // The ends, seen close enough that the reflected phantom (2p₀ − p₁) is on the canvas.

@@ -16,8 +16,6 @@ const TIMINGS = Object.freeze({
 
 /** @param {import('./figurePage.mjs').FigurePage} fig */
 export async function timingFigures(fig) {
-  const images = [];
-  const captions = [];
   for (const [kind, timing] of Object.entries(TIMINGS)) {
     await fig.show({ view: { showTimeTicks: true, tickStep: 0.25, showCar: true } });
     await fig.page.evaluate(
@@ -32,12 +30,13 @@ export async function timingFigures(fig) {
     });
     await fig.page.clock.runFor(Math.ceil(duration * 1000) + 200);
     await fig.stamp([fig.word(/** @type {any} */ (`timing_${kind}`))]);
-    images.push(await fig.page.locator('#stage').screenshot({ scale: 'css' }));
-    images.push(await fig.elementShot('#distance-plot', null));
-    images.push(await fig.elementShot('#speed-plot', null));
-    captions.push(fig.word(/** @type {any} */ (`timing_${kind}`)), '', '');
+    const images = [
+      await fig.page.locator('#stage').screenshot({ scale: 'css' }),
+      await fig.elementShot('#distance-plot', null),
+      await fig.elementShot('#speed-plot', null),
+    ];
+    await fig.compose(`timing-${kind}.png`, images, { columns: 3, width: 1800 });
   }
-  await fig.compose('timing.png', images, { columns: 3, width: 1800, captions });
 }
 
 /**
@@ -87,16 +86,17 @@ export async function exportFigure(fig, browser) {
     ring.style.cssText = `position:absolute;left:${car.x - 34}px;top:${car.y - 34}px;width:64px;height:64px;border:3px dashed #dc2626;border-radius:50%`;
     stage.append(ring);
   }, car);
-  const exported = await page.screenshot();
+  const exported = await page.locator('#stage').screenshot();
   await page.close();
   await fig.page.click('[data-action="exportDialog.open"]');
   await fig.page.selectOption('#export-format', 'css');
   await fig.page.clock.runFor(300);
-  const dialog = await fig.elementShot('#export-dialog', null, 'css');
+  // The code (its start: the page's stylesheet with the path and the keyframes), not the whole dialog.
+  const code = await fig.elementShot('#export-code', null);
   await fig.page.click('[data-action="export.close"]');
-  await fig.compose('export-css.png', [dialog, exported], {
+  await fig.compose('export-css.png', [code, exported], {
     columns: 1,
-    width: 1000,
+    width: 1200,
     captions: [fig.word('exportDialog'), fig.word('exportPage', { v: worst.toFixed(2) })],
   });
 }

@@ -47,7 +47,7 @@ describe('the reports', () => {
 
   it('say tension in Chinese as 张力, naming the handout’s 张量 once as the wrong word', () => {
     const zh = reports[1].text;
-    const note = /实验讲义称之为"张量"，但张量是 tensor，是另一个概念；本文统一用标准术语"张力"。/;
+    const note = /实验讲义称之为“张量”，但张量是 tensor，是另一个概念；本文统一用标准术语“张力”。/;
     expect(zh).toMatch(note);
     expect(zh.replace(note, '')).not.toContain('张量');
     expect(zh.match(/张力/g)?.length).toBeGreaterThan(10);
