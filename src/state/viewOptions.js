@@ -11,7 +11,9 @@
  * @property {readonly (string | number)[]} [values] for 'enum'
  * @property {string} label i18n key
  * @property {string} [help] i18n key of a "?" explanation
- * @property {{ kind: 'select' | 'checkbox', section: string, order: number }} control
+ * @property {{ kind: 'select' | 'checkbox', section: string, order: number, with?: string }} control
+ *   `with`: the boolean view setting this one qualifies (the comb's scale, the ticks' Δt): its
+ *   control is disabled while that one is off, since it changes nothing then
  * @property {readonly string[]} [families] the curve families it shows anything for (all when absent)
  */
 
@@ -106,7 +108,7 @@ export const VIEW_OPTIONS = Object.freeze([
     default: 2000,
     values: [500, 1000, 2000, 5000, 10000],
     label: 'combScale.label',
-    control: { kind: 'select', section: 'show', order: 65 },
+    control: { kind: 'select', section: 'show', order: 65, with: 'showComb' },
   }),
   // Ticks at equal steps of u beside ticks at equal arc length, and the |P′(u)| plot (since version 6).
   row({
@@ -139,7 +141,7 @@ export const VIEW_OPTIONS = Object.freeze([
     default: 0.1,
     values: [0.05, 0.1, 0.25, 0.5, 1],
     label: 'tickStep.label',
-    control: { kind: 'select', section: 'show', order: 73 },
+    control: { kind: 'select', section: 'show', order: 73, with: 'showTimeTicks' },
   }),
   // The path coloured by the timing's speed, with a legend (since version 5).
   row({

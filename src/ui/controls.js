@@ -25,6 +25,7 @@ import { VIEW_OPTIONS } from '../state/viewOptions.js';
  * @property {string} [disabledHint] i18n key of that reason
  * @property {readonly string[]} [families] the curve families it enters (all when absent)
  * @property {readonly { value: number, label: string }[]} [presets] a point's one-click values
+ * @property {string} [with] the view setting that must be on for this one to act (its control is disabled otherwise)
  */
 
 /** @type {readonly ControlRow[]} */
@@ -87,6 +88,7 @@ export const CONTROLS = Object.freeze([
       help: r.help,
       values: r.values,
       families: r.families,
+      with: r.control.with,
     }),
   ),
 ]);

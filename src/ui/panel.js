@@ -171,7 +171,20 @@ function choice(t, row, on, updaters) {
     if (select.value !== value) select.value = value;
   });
   const { head, text } = labelled(t, row, h('label', { for: id, text: t(row.label) }));
+  if (row.with) withGate(row.with, select, updaters);
   return h('div', { class: 'field' }, [head, text, select, familyGate(t, row, [select], updaters)]);
+}
+
+/**
+ * A setting that qualifies another (the comb's scale, the ticks' Δt) is disabled while that
+ * one is off: it would change nothing a user could see. Written only when it changes.
+ * @param {string} key the boolean view setting @param {HTMLSelectElement} control @param {Updater[]} updaters
+ */
+function withGate(key, control, updaters) {
+  updaters.push((state) => {
+    const off = !(/** @type {Record<string, unknown>} */ (state.view)[key]);
+    if (control.disabled !== off) control.disabled = off;
+  });
 }
 
 /** @param {T} t @param {Row} row @param {PanelHandlers} on @param {Updater[]} updaters */

@@ -119,6 +119,22 @@ describe('the curve option table', () => {
 });
 
 describe('the view option table', () => {
+  it('disables a setting that qualifies another while that one is off, and only then', () => {
+    const gated = VIEW_OPTIONS.filter((r) => r.control.with);
+    expect(gated.map((r) => r.key)).toEqual(['combScale', 'tickStep']);
+    const panel = createPanel(translator('en'), handlers, String);
+    for (const row of gated) {
+      const owner = VIEW_OPTIONS.find((r) => r.key === row.control.with);
+      expect(owner?.type, row.key).toBe('boolean');
+      const select = /** @type {HTMLSelectElement} */ (panel.sections.show.querySelector(`[data-key="${row.key}"]`));
+      for (const on of [false, true, false]) {
+        const state = { doc: makeDoc(points), view: { ...DEFAULT_VIEW, [owner.key]: on }, selected: -1, selection: [] };
+        panel.update(/** @type {any} */ (state), false, false);
+        expect(select.disabled, `${row.key} with ${owner.key} ${on}`).toBe(!on);
+      }
+    }
+  });
+
   it.each(VIEW_OPTIONS.map((r) => [r.key, r]))(
     '%s: a bad value falls back, a good one is saved and has a control',
     (key, row) => {
