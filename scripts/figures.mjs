@@ -84,6 +84,8 @@ async function importFigure(fig) {
   await page.click('[data-action="importPath.open"]');
   await page.fill('#import-d', HEART);
   await page.clock.runFor(300);
+  // no pointer over a button: its hover look would differ from run to run
+  await page.mouse.move(1, 1);
   await fig.elementShot('#import-dialog', 'import-fit.png', 'css');
   await page.click('[data-action="import.cancel"]');
 }

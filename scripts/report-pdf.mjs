@@ -3,7 +3,8 @@
 // node_modules, nothing from the network), and the page printed by headless Chromium on A4 with
 // page numbers; the long sections start a page. A formula KaTeX cannot read stops the
 // script with its text, instead of printing it raw. Output folder: docs/, or the first argument.
-import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { chromium } from '@playwright/test';
@@ -49,7 +50,7 @@ eqn, section > eqn { display: block; margin: 6pt 0; break-inside: avoid; }
  * @param {string[]} errors formulas KaTeX refused, with its message (appended to)
  * @returns {string}
  */
-export function reportHtml(markdown, lang, errors) {
+function reportHtml(markdown, lang, errors) {
   const engine = {
     /** @param {string} tex @param {object} options */
     renderToString(tex, options) {
@@ -91,9 +92,11 @@ try {
     const errors = [];
     const html = reportHtml(readFileSync(join(docs, `report.${lang}.md`), 'utf8'), lang, errors);
     if (errors.length > 0) throw new Error(`report.${lang}.md: KaTeX cannot read\n${errors.join('\n')}`);
-    // Loaded from a file beside the reports, so that figures/ and the KaTeX fonts load as files.
+    // Loaded as a file (its <base> is docs/, so figures/ and the KaTeX fonts load as files),
+    // staged in a folder of its own: nothing is written into docs/ but the PDFs.
     const page = await browser.newPage();
-    const staging = join(docs, `.report.${lang}.html`);
+    const folder = mkdtempSync(join(tmpdir(), 'cps-report-'));
+    const staging = join(folder, `report.${lang}.html`);
     writeFileSync(staging, html);
     try {
       await page.goto(pathToFileURL(staging).href, { waitUntil: 'load' });
@@ -110,7 +113,7 @@ try {
       });
       written.push(file);
     } finally {
-      rmSync(staging, { force: true });
+      rmSync(folder, { recursive: true, force: true });
       await page.close();
     }
   }

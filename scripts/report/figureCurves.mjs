@@ -2,6 +2,7 @@
 // curvature, grain, end conditions, open and closed, parametrization, local control, the other
 // families, Kochanek–Bartels and an irregular shape. Each is the canvas of the real page, its
 // settings printed in the image.
+import { subscript } from '../../src/render/drawGuides.js';
 
 /** A wave of 12 points for the local-control figures: long enough that four segments are few. */
 const WAVE = Array.from({ length: 12 }, (_, i) => ({ x: 80 + i * 71, y: 360 + (i % 2 === 0 ? -110 : 110) }));
@@ -24,7 +25,11 @@ const FISH = [
   [260, 490],
 ].map(([x, y]) => ({ x, y }));
 
-/** @param {import('./figurePage.mjs').FigurePage} fig */
+/**
+ * The curve's figures: tension, the corner at τ = 1, the comb, grain, ends, open and closed,
+ * parametrization and the irregular shape.
+ * @param {import('./figurePage.mjs').FigurePage} fig
+ */
 export async function curveFigures(fig) {
   for (const tension of [0, 0.5, 1]) {
     await fig.show({ tension });
@@ -136,7 +141,11 @@ async function cornerFigure(fig) {
   await fig.canvasShot('g1-joint.png');
 }
 
-/** @param {import('./figurePage.mjs').FigurePage} fig */
+/**
+ * Local control during a drag (Cardinal, natural), the families on the same points, and
+ * Kochanek–Bartels on one knot.
+ * @param {import('./figurePage.mjs').FigurePage} fig
+ */
 export async function familyFigures(fig) {
   for (const curve of ['cardinal', 'natural']) {
     await fig.show({ points: WAVE, curve, tension: 0.5, view: { compareFamilies: true } });
@@ -186,6 +195,3 @@ async function worldPoint(fig, k) {
     return { x, y };
   }, k);
 }
-
-/** @param {number} k @returns {string} k in subscript digits */
-export const subscript = (k) => String(k).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]);

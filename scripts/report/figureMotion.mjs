@@ -14,7 +14,10 @@ const TIMINGS = Object.freeze({
   limits: { kind: 'limits', maxSpeed: 400, maxLateral: 800, maxAccel: 300, maxDecel: 300 },
 });
 
-/** @param {import('./figurePage.mjs').FigurePage} fig */
+/**
+ * The four speed profiles, one figure each: the road with equal-time ticks, s(t) and v(s).
+ * @param {import('./figurePage.mjs').FigurePage} fig
+ */
 export async function timingFigures(fig) {
   for (const [kind, timing] of Object.entries(TIMINGS)) {
     await fig.show({ view: { showTimeTicks: true, tickStep: 0.25, showCar: true } });

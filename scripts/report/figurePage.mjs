@@ -247,9 +247,10 @@ async function compose(page, images, { columns, width, captions = [] }) {
       const loaded = await Promise.all(
         urls.map(
           (u) =>
-            new Promise((ok) => {
+            new Promise((ok, fail) => {
               const img = new Image();
               img.onload = () => ok(img);
+              img.onerror = () => fail(new Error('a figure part could not be read as an image'));
               img.src = u;
             }),
         ),

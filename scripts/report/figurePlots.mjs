@@ -3,7 +3,10 @@
 // speed on shared axes (drawn with the page's own plot axes), and the car itself: a strip of
 // frames, two speeds, and its heading against the lab's.
 
-/** @param {import('./figurePage.mjs').FigurePage} fig */
+/**
+ * The blending functions at three tensions, κ(s) on shared axes, and |P′(u)| with its ticks.
+ * @param {import('./figurePage.mjs').FigurePage} fig
+ */
 export async function plotFigures(fig) {
   const basis = [];
   for (const tension of [0, 0.5, 1]) {
@@ -90,7 +93,11 @@ async function curvatureFigure(fig) {
   await fig.compose('curvature.png', [Buffer.from(data.split(',')[1], 'base64')], { columns: 1, width: 1400 });
 }
 
-/** @param {import('./figurePage.mjs').FigurePage} fig */
+/**
+ * The car: a strip of frames, two speeds at the same moments, the measured speed by arc length
+ * against the lab's stepping, and the heading against the lab's slope × 20°.
+ * @param {import('./figurePage.mjs').FigurePage} fig
+ */
 export async function carFigures(fig) {
   const strip = await carFrames(fig, 300, [0, 0.8, 1.6, 2.4]);
   await fig.compose('car-strip.png', strip, {

@@ -1,7 +1,8 @@
 // The report's results table (docs/report.*.md, "results against τ"): computed here from the
 // core, written into both reports by `npm run figures`, and checked against them by
 // tests/scripts/resultsTable.test.js. Never typed by hand.
-import { createPath, headingAt } from '../../src/spline/index.js';
+import { subscript } from '../../src/render/drawGuides.js';
+import { createPath, jointBreaks } from '../../src/spline/index.js';
 import { curvatureNear, directionFloor } from '../../src/spline/curvature.js';
 import { xAt, yAt } from '../../src/spline/evaluate.js';
 import { STRIDE } from '../../src/spline/stride.js';
@@ -22,7 +23,8 @@ const DENSE = 4000;
  * @property {number} length arc length, px (Gauss–Legendre, as the car measures it)
  * @property {number} fromPolygon the largest distance of the curve from its control polygon, px
  * @property {number} maxCurvature the largest |κ| over the curve, 1/px
- * @property {number} headingJump the largest turn of the heading at a joint, degrees
+ * @property {number} headingJump the largest turn of the heading at a joint, degrees (0 when
+ *   every joint turns less than jointBreaks' 0.5°)
  * @property {number} jumpAt the point where that turn is (its index k, for p_k), or −1 when none
  */
 
@@ -42,7 +44,7 @@ export function resultsTable() {
  */
 function measure(points, tension) {
   const path = createPath(points, { tension, grain: 20, closed: false, ends: 'duplicate', alpha: 0 });
-  const { coeffs, segments, closed } = path.spline;
+  const { coeffs, segments } = path.spline;
   const floor = directionFloor(path);
   let fromPolygon = 0;
   let maxCurvature = 0;
@@ -54,14 +56,10 @@ function measure(points, tension) {
       maxCurvature = Math.max(maxCurvature, Math.abs(curvatureNear(coeffs, o, u, floor)));
     }
   }
+  // The joints where the heading jumps (the comb's triangles; turns under 0.5° are rounding).
   let headingJump = 0;
   let jumpAt = -1;
-  for (let k = 1; k < segments; k++) {
-    const arriving = headingAt(coeffs, segments, closed, k - 1, 1);
-    const leaving = headingAt(coeffs, segments, closed, k, 0);
-    const turn = (Math.abs(Math.atan2(Math.sin(leaving - arriving), Math.cos(leaving - arriving))) * 180) / Math.PI;
-    if (turn > headingJump) [headingJump, jumpAt] = [turn, k];
-  }
+  for (const b of jointBreaks(path.spline)) if (b.angle > headingJump) [headingJump, jumpAt] = [b.angle, b.joint];
   return { tension, length: path.length, fromPolygon, maxCurvature, headingJump, jumpAt };
 }
 
@@ -113,11 +111,9 @@ export function resultsMarkdown(lang, rows = resultsTable()) {
   return lines.join('\n') + '\n';
 }
 
-/** @param {number} k @returns {string} k in subscript digits */
-const subscript = (k) => String(k).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]);
-
-/** The markers between which `npm run figures` writes the table. */
+/** The marker after which `npm run figures` writes the table. */
 export const TABLE_BEGIN = '<!-- results-table: written by npm run figures from scripts/report/resultsTable.mjs -->';
+/** The marker the table ends before. */
 export const TABLE_END = '<!-- /results-table -->';
 
 /**

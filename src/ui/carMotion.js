@@ -24,10 +24,6 @@ export function createCarMotion({ store, derived, win, page, afterStep }) {
     onFrame(dt) {
       const state = store.getState();
       const d = derived();
-      if (state.car.mode !== lastMode) {
-        trace.clear();
-        lastMode = state.car.mode;
-      }
       const next = advance(state.car, dt, d.path, { grain: state.doc.grain, timing: d.timing(), speed: state.doc.timing.speed });
       // Arc length covered since the last frame over the time it took; wraps, turns and the
       // last partial step of a 'once' drive are not a speed.
@@ -42,11 +38,12 @@ export function createCarMotion({ store, derived, win, page, afterStep }) {
   });
 
   store.subscribe((state, change) => {
-    // Speeds measured on another path or under another timing are not this drive's: the plot
-    // would show the old profile's dots (and keep its axis) over the new one's line.
-    if (state.doc !== lastDoc) {
+    // Speeds measured on another path, under another timing or another mode are not this
+    // drive's: the plot would show the old profile's dots (and keep its axis) over the new line.
+    if (state.doc !== lastDoc || state.car.mode !== lastMode) {
       trace.clear();
       lastDoc = state.doc;
+      lastMode = state.car.mode;
     }
     if (change.kind !== 'car' && change.kind !== 'carSettings') return;
     if (state.car.playing && page.visibilityState !== 'hidden') loop.start();

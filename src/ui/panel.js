@@ -177,7 +177,9 @@ function choice(t, row, on, updaters) {
 
 /**
  * A setting that qualifies another (the comb's scale, the ticks' Δt) is disabled while that
- * one is off: it would change nothing a user could see. Written only when it changes.
+ * one is off: it would change nothing a user could see. Written only when it changes. Not for a
+ * row with `families` too (the family gate writes only on a family change; a table test keeps
+ * the two apart).
  * @param {string} key the boolean view setting @param {HTMLSelectElement} control @param {Updater[]} updaters
  */
 function withGate(key, control, updaters) {

@@ -335,3 +335,30 @@ test.describe('never lose work', () => {
     expect(message).toBe('recent index must be an integer in [0, 0], got 5');
   });
 });
+
+test('a first frame that throws still leaves the panel to work with', async ({ page, errors }) => {
+  // The canvas's first curve stroke throws, once: the frame fails, the page goes on.
+  await page.addInitScript(() => {
+    const proto = CanvasRenderingContext2D.prototype;
+    const original = proto.bezierCurveTo;
+    proto.bezierCurveTo = function (...args) {
+      proto.bezierCurveTo = original;
+      throw new Error('a first frame that fails');
+    };
+  });
+  await page.clock.install({ time: new Date('2026-01-01T00:00:00Z') });
+  await page.clock.pauseAt(new Date('2026-01-01T00:00:01Z'));
+  await page.goto('/?lang=en');
+  await page.waitForFunction(() => 'cardinal' in window);
+  // The paused clock hands the frame's exception back to the test that ran it.
+  await expect(page.clock.runFor(50)).rejects.toThrow('a first frame that fails');
+  await page.clock.runFor(50);
+  await expect(page.locator('#ctl-tension')).toBeVisible();
+  // Nothing else went wrong.
+  expect(errors).toEqual([]);
+  // The next frames draw: the panel's controls act on the curve.
+  await page.locator('#ctl-tension').fill('0.8');
+  await page.locator('#ctl-tension').dispatchEvent('change');
+  await nextFrame(page);
+  expect((await state(page)).tension).toBe(0.8);
+});

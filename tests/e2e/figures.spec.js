@@ -1,5 +1,5 @@
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, test } from '@playwright/test';
@@ -9,6 +9,14 @@ test('npm run figures makes every figure both reports reference, in each one’s
   const out = mkdtempSync(join(tmpdir(), 'cps-figures-'));
   const reports = ['docs/report.en.md', 'docs/report.zh.md'];
   const before = reports.map((r) => readFileSync(r, 'utf8'));
+  /** @returns {string[]} every file under docs/figures with its size and time, to see that none changed */
+  const figureFiles = () =>
+    readdirSync('docs/figures', { recursive: true, withFileTypes: true })
+      .filter((e) => e.isFile())
+      .map((e) => join(e.parentPath, e.name))
+      .map((f) => `${f} ${statSync(f).size} ${statSync(f).mtimeMs}`)
+      .sort();
+  const figuresBefore = figureFiles();
   try {
     execFileSync(process.execPath, ['scripts/figures.mjs', out], { stdio: 'pipe', timeout: 290000 });
     for (const report of reports) {
@@ -27,6 +35,7 @@ test('npm run figures makes every figure both reports reference, in each one’s
     }
     // With a folder given, the script writes figures only: the reports are not touched.
     expect(reports.map((r) => readFileSync(r, 'utf8'))).toEqual(before);
+    expect(figureFiles()).toEqual(figuresBefore);
   } finally {
     rmSync(out, { recursive: true, force: true });
   }

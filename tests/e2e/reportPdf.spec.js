@@ -1,5 +1,5 @@
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { expect, test } from '@playwright/test';
@@ -23,7 +23,12 @@ test('npm run report:pdf prints both reports, each section on its own pages, eve
       expect(pages(pdf)).toBeGreaterThanOrEqual(sections);
       // KaTeX's own fonts are embedded: the formulas were typeset, not printed as TeX
       expect(pdf.toString('latin1')).toMatch(/KaTeX_Main/);
+      // every figure the report shows is in it (Chromium embeds an image once however often shown)
+      const figures = new Set(md.match(/\]\(figures\/[^)]+\)/g));
+      expect(pdf.toString('latin1').match(/\/Subtype\s*\/Image/g)?.length ?? 0).toBeGreaterThanOrEqual(figures.size);
     }
+    // nothing staged in docs/: only the PDFs are written, and here into the folder given
+    expect(readdirSync('docs').filter((f) => f.startsWith('.report'))).toEqual([]);
   } finally {
     rmSync(out, { recursive: true, force: true });
   }

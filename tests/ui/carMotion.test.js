@@ -65,5 +65,9 @@ describe('the car’s motion', () => {
     // A view setting is no new drive: the trace stays.
     store.actions.setView({ ...store.getState().view, showGrid: true });
     expect(speeds().length).toBe(3);
+    // Another mode chosen while stopped: the old mode's dots go at once, not at the next Play.
+    store.actions.pause();
+    store.actions.setCar({ mode: 'lab' });
+    expect(speeds()).toEqual([]);
   });
 });

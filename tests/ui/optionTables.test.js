@@ -122,6 +122,9 @@ describe('the view option table', () => {
   it('disables a setting that qualifies another while that one is off, and only then', () => {
     const gated = VIEW_OPTIONS.filter((r) => r.control.with);
     expect(gated.map((r) => r.key)).toEqual(['combScale', 'tickStep']);
+    // One reason to disable a control at a time: the family gate writes only when the family
+    // changes and would be undone by this one, so a row has one or the other.
+    for (const row of gated) expect(row.families, row.key).toBeUndefined();
     const panel = createPanel(translator('en'), handlers, String);
     for (const row of gated) {
       const owner = VIEW_OPTIONS.find((r) => r.key === row.control.with);
