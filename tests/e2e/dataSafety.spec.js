@@ -341,7 +341,7 @@ test('a first frame that throws still leaves the panel to work with', async ({ p
   await page.addInitScript(() => {
     const proto = CanvasRenderingContext2D.prototype;
     const original = proto.bezierCurveTo;
-    proto.bezierCurveTo = function (...args) {
+    proto.bezierCurveTo = function () {
       proto.bezierCurveTo = original;
       throw new Error('a first frame that fails');
     };
