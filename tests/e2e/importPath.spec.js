@@ -108,18 +108,29 @@ test('an SVG file’s chosen shape is imported from the dialog, its transform ap
   expect((await state(page)).points).toEqual(before.points);
 });
 
+/**
+ * Drops an SVG file on the canvas, as a user dragging it from the desktop would.
+ * @param {import('@playwright/test').Page} page @param {string} text the file's content @param {string} name
+ */
+function dropSvg(page, text, name) {
+  return page.evaluate(
+    ({ text, name }) => {
+      const data = new DataTransfer();
+      data.items.add(new File([text], name, { type: 'image/svg+xml' }));
+      document
+        .getElementById('stage')
+        .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+    },
+    { text, name },
+  );
+}
+
 test('a dropped SVG file opens the dialog with its shapes; a bad pasted path is refused in the page’s language', async ({
   page,
 }) => {
   await openApp(page, '?lang=zh');
   const before = await state(page);
-  await page.evaluate((text) => {
-    const data = new DataTransfer();
-    data.items.add(new File([text], 'drop.svg', { type: 'image/svg+xml' }));
-    document
-      .getElementById('stage')
-      .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
-  }, SHAPES);
+  await dropSvg(page, SHAPES, 'drop.svg');
   await expect(page.locator('#import-dialog')).toBeVisible();
   await expect(page.locator('#import-shape option')).toHaveCount(2);
   await page.fill('#import-d', 'M 10 10 L 20 30 X 30');
@@ -146,13 +157,7 @@ test('an SVG dropped before the panel is built still opens the import dialog', a
   await page.goto('/?lang=en');
   await page.waitForFunction(() => 'cardinal' in window);
   expect(await page.locator('#import-dialog').count()).toBe(0);
-  await page.evaluate((text) => {
-    const data = new DataTransfer();
-    data.items.add(new File([text], 'early.svg', { type: 'image/svg+xml' }));
-    document
-      .getElementById('stage')
-      .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
-  }, SHAPES);
+  await dropSvg(page, SHAPES, 'early.svg');
   await expect(page.locator('#import-dialog')).toBeVisible();
   await expect(page.locator('#import-shape option')).toHaveCount(2);
 });
