@@ -119,21 +119,29 @@ async function inPage({ n, scale, zoom, gesture, moves }) {
       bubbles: true,
       isPrimary: true,
     });
+  const before = JSON.stringify(gesture === 'pan' ? cardinal.getState().camera : cardinal.getState().points[k]);
   c.dispatchEvent(ev('pointerdown', p.x, p.y));
   performance.clearMeasures();
   const intervals = [];
+  // dispatchEvent runs every listener before it returns: the input's whole cost, whichever
+  // handler (the point's drag, the view's pan) takes the move.
+  const input = [];
   let last = await frame();
   for (let i = 1; i <= moves; i++) {
+    const start = performance.now();
     c.dispatchEvent(ev('pointermove', p.x + 40 * Math.sin(i / 10), p.y + 40 * Math.cos(i / 13)));
+    input.push(performance.now() - start);
     const now = /** @type {number} */ (await frame());
     intervals.push(now - last);
     last = now;
   }
+  const after = JSON.stringify(gesture === 'pan' ? cardinal.getState().camera : cardinal.getState().points[k]);
   c.dispatchEvent(ev('pointerup', p.x, p.y));
-  const input = performance.getEntriesByName('cps:drag-input').map((e) => e.duration);
+  // A gesture that moved nothing measured nothing: no row rather than a wrong one.
+  if (after === before) throw new Error(`the ${gesture} moved nothing`);
   const frames = performance.getEntriesByName('cps:frame').map((e) => e.duration);
   const work = frames.map((f, i) => f + (input[i] ?? 0));
-  return { work, intervals, count: frames.length, moved: cardinal.getState().camera };
+  return { work, intervals, count: frames.length };
 }
 
 /**

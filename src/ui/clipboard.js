@@ -66,5 +66,6 @@ function paste(store, camera, points) {
     at,
     points.map((p) => ({ ...p, x: p.x + dx, y: p.y + dy })),
   );
-  camera.fitIfHidden();
+  // Only the pasted points must show: a view zoomed into part of a long path stays where it is.
+  camera.reveal({ minX: box.minX + dx, minY: box.minY + dy, maxX: box.maxX + dx, maxY: box.maxY + dy });
 }

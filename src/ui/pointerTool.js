@@ -76,13 +76,11 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
   canvas.addEventListener('pointermove', (e) => {
     const s = toCanvas(e);
     if (drag && e.pointerId === drag.id) {
-      const start = performance.now();
       free = freeOf(e);
       last = s;
       // Pointer capture follows the pointer off the canvas (under the panel, off the window): the
       // point stays at the edge and the view scrolls along, so it is never dropped out of reach.
       scroll.follow(s);
-      performance.measure('cps:drag-input', { start, end: performance.now() });
     }
   });
   onModifier(canvas.ownerDocument, (e) => {

@@ -76,6 +76,15 @@ export function createViewCamera({ store, size, derived }) {
       const box = extent();
       if (box && !showsWhole(current(), size(), box, WHOLE_MARGIN)) set(fitCamera(box, size(), FIT_MARGIN));
     },
+    /**
+     * Shows a box whole (pasted points): the view is left alone when it does, else the box is
+     * centred and the view zooms out only as far as it must (never in).
+     * @param {import('../view/camera.js').Bounds} box world units
+     */
+    reveal(box) {
+      const c = current();
+      if (!showsWhole(c, size(), box, WHOLE_MARGIN)) set(fitCamera(box, size(), FIT_MARGIN, c.zoom));
+    },
     /** The canvas's size at 1×, centred where the view is: where an example is laid out. */
     unzoomed() {
       const { width, height } = size();

@@ -24,6 +24,38 @@ async function wideLink(browser) {
   return new URL(link).hash;
 }
 
+/**
+ * The controls matching `selector` (shown ones) that lie off the screen or under something else
+ * at their centre, each scrolled into view first when `scroll`.
+ * @param {import('@playwright/test').Page} page @param {string} selector @param {boolean} scroll
+ * @returns {Promise<string[]>} a name for each one out of reach
+ */
+const unreachable = (page, selector, scroll) =>
+  page.evaluate(
+    ([sel, scrollFirst]) => {
+      const out = [];
+      for (const el of document.querySelectorAll(String(sel))) {
+        const h = /** @type {HTMLElement} */ (el);
+        if (h.closest('[hidden]') || (h.closest('details:not([open])') && h.tagName !== 'SUMMARY')) continue;
+        if (scrollFirst) h.scrollIntoView({ block: 'center' });
+        const r = h.getBoundingClientRect();
+        if (r.width === 0 && r.height === 0) continue;
+        const name = `${h.tagName}#${h.id || h.getAttribute('data-action') || h.getAttribute('data-key') || h.textContent?.slice(0, 20)}`;
+        if (r.left < 0 || r.right > window.innerWidth + 0.5 || r.top < 0 || r.bottom > window.innerHeight + 0.5) {
+          out.push(`${name} off screen`);
+          continue;
+        }
+        const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+        // A control's own label counts as the control: a tap there reaches it.
+        const label = hit?.closest('label');
+        const own = label && (label.control === h || label.contains(h));
+        if (!hit || !(h.contains(hit) || own)) out.push(`${name} under ${hit?.tagName}.${hit?.className}`);
+      }
+      return out;
+    },
+    [selector, scroll],
+  );
+
 for (const phone of [
   { width: 390, height: 844, dpr: 3 },
   { width: 360, height: 640, dpr: 2 },
@@ -71,6 +103,7 @@ for (const phone of [
       cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map((p) => ({ ...p, x: box.x + p.x, y: box.y + p.y })) });
     const before = (await state(page)).camera;
     const mid = { x: phone.width / 2, y: phone.height / 2 };
+    const under = await page.evaluate((m) => /** @type {any} */ (window).cardinal.toWorld(m), mid);
     await touch('touchStart', [{ x: mid.x - 40, y: mid.y, id: 1 }]);
     await touch('touchStart', [
       { x: mid.x - 40, y: mid.y, id: 1 },
@@ -90,32 +123,25 @@ for (const phone of [
     await nextFrame(page);
     const after = await state(page);
     expect(after.camera.zoom).toBeCloseTo(before.zoom * 2, 6);
+    // The world point between the fingers went with their midpoint, 30 px right and down.
+    const followed = await page.evaluate((w) => /** @type {any} */ (window).cardinal.toScreen(w), under);
+    expect(Math.abs(followed.x - (mid.x + 30))).toBeLessThanOrEqual(1);
+    expect(Math.abs(followed.y - (mid.y + 30))).toBeLessThanOrEqual(1);
     expect(after.points).toEqual(WIDE);
     // Fit brings it back whole.
     // (A click: after CDP's touch events, Playwright's tap is not turned into a click here.)
     await page.locator('[data-action="view.fit"]').click();
     expect(await shown()).toEqual(WIDE.map(() => true));
 
-    // Every control in the opened drawer can be scrolled to and lies within the screen's width.
+    // The view's buttons and the drawer's handle are on screen and nothing covers them.
+    expect(await unreachable(page, '.view-tools button, #panel-toggle', false)).toEqual([]);
+
+    // Every control in the opened drawer can be scrolled to, lies within the screen and is
+    // what a tap at its centre hits.
     await page.locator('#panel-toggle').click();
     await expect(page.locator('#panel-toggle')).toHaveAttribute('aria-expanded', 'true');
     await page.waitForTimeout(400); // the sheet slides in on real time
-    const reach = await page.evaluate(() => {
-      const out = [];
-      for (const el of document.querySelectorAll('#panel button, #panel input, #panel select, #panel summary')) {
-        const h = /** @type {HTMLElement} */ (el);
-        if (h.closest('[hidden]') || (h.closest('details:not([open])') && h.tagName !== 'SUMMARY')) continue;
-        h.scrollIntoView({ block: 'center' });
-        const r = h.getBoundingClientRect();
-        if (r.width === 0 && r.height === 0) continue;
-        if (r.left < 0 || r.right > window.innerWidth + 0.5 || r.top < 0 || r.bottom > window.innerHeight + 0.5) {
-          out.push(
-            `${h.tagName}#${h.id || h.getAttribute('data-action') || h.getAttribute('data-key') || h.textContent?.slice(0, 20)}`,
-          );
-        }
-      }
-      return out;
-    });
+    const reach = await unreachable(page, '#panel button, #panel input, #panel select, #panel summary', true);
     expect(reach).toEqual([]);
     await context.close();
   });

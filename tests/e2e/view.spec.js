@@ -32,6 +32,33 @@ const allOnScreen = (page, margin = 0) =>
     });
   }, margin);
 
+/**
+ * The centre of the red control-point pixels within 16 CSS px of `at`, in canvas CSS px, read
+ * from the stage's bitmap at its device pixel ratio.
+ * @param {import('@playwright/test').Page} page @param {{x: number, y: number}} at canvas CSS px
+ */
+const redCentre = (page, at) =>
+  page.evaluate((p) => {
+    const c = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+    const k = c.width / c.clientWidth;
+    const r = Math.round(16 * k);
+    const x0 = Math.round(p.x * k) - r;
+    const y0 = Math.round(p.y * k) - r;
+    const { data } = /** @type {CanvasRenderingContext2D} */ (c.getContext('2d')).getImageData(x0, y0, 2 * r, 2 * r);
+    let n = 0,
+      sx = 0,
+      sy = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i] < 180 || data[i + 1] > 90 || data[i + 2] > 90) continue;
+      const j = i / 4;
+      sx += (j % (2 * r)) + 0.5;
+      sy += Math.floor(j / (2 * r)) + 0.5;
+      n++;
+    }
+    if (n === 0) throw new Error('no red handle near the pointer');
+    return { x: (x0 + sx / n) / k, y: (y0 + sy / n) / k };
+  }, at);
+
 const FAR = [
   { x: -2000, y: -1500 },
   { x: 4000, y: 300 },
@@ -373,6 +400,12 @@ test.describe('editing at any zoom, at deviceScaleFactor 2', () => {
       const back = await toPage(page, p);
       expect(Math.abs(back.x - (box.x + click.x))).toBeLessThanOrEqual(1);
       expect(Math.abs(back.y - (box.y + click.y))).toBeLessThanOrEqual(1);
+      // And on screen, not through the app's own toWorld: the red of the drawn handle is centred
+      // on the pointer within 1 CSS px.
+      await nextFrame(page);
+      const drawn = await redCentre(page, click);
+      expect(Math.abs(drawn.x - click.x)).toBeLessThanOrEqual(1);
+      expect(Math.abs(drawn.y - click.y)).toBeLessThanOrEqual(1);
       // A second point, then drag the first by (40, 30) screen px: (40, 30) / zoom world units.
       await page.mouse.click(box.x + 600, box.y + 400);
       await page.mouse.move(box.x + click.x + 2, box.y + click.y + 1);
@@ -387,6 +420,20 @@ test.describe('editing at any zoom, at deviceScaleFactor 2', () => {
       await page.mouse.click(s.x + 6, s.y + 5);
       expect((await state(page)).selected).toBe(0);
       expect((await state(page)).points).toHaveLength(2);
+      // A click on the curve between them inserts a point there (two points: a straight segment).
+      const ends = (await state(page)).points;
+      const on = { x: 0.6 * ends[0].x + 0.4 * ends[1].x, y: 0.6 * ends[0].y + 0.4 * ends[1].y };
+      const m = await toPage(page, on);
+      await page.mouse.move(m.x, m.y);
+      await nextFrame(page);
+      await page.mouse.click(m.x, m.y);
+      const inserted = (await state(page)).points;
+      expect(inserted).toHaveLength(3);
+      expect(inserted[0]).toEqual(ends[0]);
+      expect(inserted[2]).toEqual(ends[1]);
+      const at = await toPage(page, inserted[1]);
+      expect(Math.abs(at.x - m.x)).toBeLessThanOrEqual(1);
+      expect(Math.abs(at.y - m.y)).toBeLessThanOrEqual(1);
     });
   }
 });
@@ -532,6 +579,110 @@ test.describe('grid and snapping', () => {
   });
 });
 
+test.describe('snapping while dragging', () => {
+  const THREE = [
+    { x: 200, y: 200 },
+    { x: 420, y: 260 },
+    { x: 600, y: 420 },
+  ];
+  /**
+   * Pixels of the stage that are not the background, in the 2 px wide column on the screen x of
+   * `x` (world), between world ys y0 and y1.
+   * @param {import('@playwright/test').Page} page @param {number} x @param {number} y0 @param {number} y1
+   */
+  const inkOnColumn = (page, x, y0, y1) =>
+    page.evaluate(
+      ([wx, a, b]) => {
+        const c = /** @type {any} */ (window).cardinal;
+        const el = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+        const top = c.toScreen({ x: wx, y: a });
+        const bottom = c.toScreen({ x: wx, y: b });
+        const { data } = /** @type {CanvasRenderingContext2D} */ (el.getContext('2d')).getImageData(
+          Math.round(top.x) - 1,
+          Math.round(top.y),
+          2,
+          Math.round(bottom.y - top.y),
+        );
+        let ink = 0;
+        // The background is #fbfaf7.
+        for (let i = 0; i < data.length; i += 4) if (Math.abs(data[i + 1] - 250) + Math.abs(data[i + 2] - 247) > 40) ink++;
+        return ink;
+      },
+      [x, y0, y1],
+    );
+
+  test('into line with another point’s y, with its dashed guide drawn, gone when Ctrl is held', async ({ page }) => {
+    await openApp(page);
+    await set(page, { points: THREE, view: { snap: true, showPolygon: false } });
+    const from = await toPage(page, THREE[2]);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    // 3 px below p₀'s y and far from every x: the point lines up with p₀, a horizontal guide.
+    await page.mouse.move(from.x - 300, from.y - 217, { steps: 6 });
+    expect((await state(page)).points[2]).toEqual({ x: 300, y: 200 });
+    await nextFrame(page);
+    // The guide runs from p₀ (200, 200) to the point at (300, 200): read it over x ∈ [240, 290],
+    // clear of the curve leaving p₀.
+    const rowInk = () =>
+      page.evaluate(() => {
+        const c = /** @type {any} */ (window).cardinal;
+        const el = /** @type {HTMLCanvasElement} */ (document.getElementById('stage'));
+        const a = c.toScreen({ x: 240, y: 200 });
+        const { data } = /** @type {CanvasRenderingContext2D} */ (el.getContext('2d')).getImageData(
+          Math.round(a.x),
+          Math.round(a.y) - 1,
+          50,
+          2,
+        );
+        let ink = 0;
+        for (let i = 0; i < data.length; i += 4) if (Math.abs(data[i + 1] - 250) + Math.abs(data[i + 2] - 247) > 40) ink++;
+        return ink;
+      });
+    // Dashes of 4 on 3 over 50 px, in the two rows the 1 px line's antialiasing covers.
+    expect(await rowInk()).toBeGreaterThan(30);
+    await page.keyboard.down('Control');
+    await nextFrame(page);
+    expect((await state(page)).points[2].y).toBeCloseTo(203, 6);
+    expect(await rowInk()).toBeLessThan(5);
+    await page.keyboard.up('Control');
+    await page.mouse.up();
+    expect((await state(page)).points[2]).toEqual({ x: 300, y: 200 });
+    // Released, the guide is gone.
+    await nextFrame(page);
+    expect(await rowInk()).toBeLessThan(5);
+  });
+
+  test('to the grid when it is shown, at the zoom’s spacing, and the vertical guide on x', async ({ page }) => {
+    await openApp(page);
+    await set(page, {
+      points: THREE,
+      view: { snap: true, showGrid: true, showPolygon: false },
+      camera: { x: 400, y: 300, zoom: 2 },
+    });
+    const from = await toPage(page, THREE[2]);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    // At 200 % the grid is every 10 units: 600 − 37.3 and 420 − 16.7 round to 560 and 400.
+    await page.mouse.move(from.x - 74.6, from.y - 33.4, { steps: 4 });
+    expect((await state(page)).points[2]).toEqual({ x: 560, y: 400 });
+    // 3 px (1.5 units) right of p₁'s x: x lines up with p₁, y stays on the grid.
+    const near = await toPage(page, { x: 421.5, y: 331 });
+    await page.mouse.move(near.x, near.y, { steps: 4 });
+    expect((await state(page)).points[2]).toEqual({ x: 420, y: 330 });
+    await nextFrame(page);
+    // The guide from p₁ (420, 260) down to (420, 330), drawn over the grid's lines: more ink on
+    // that column than with the guide gone.
+    const withGuide = await inkOnColumn(page, 420, 275, 320);
+    await page.keyboard.down('Control');
+    await nextFrame(page);
+    const without = await inkOnColumn(page, 420, 275, 320);
+    expect(withGuide).toBeGreaterThan(without + 40);
+    await page.keyboard.up('Control');
+    await page.mouse.up();
+    expect((await state(page)).points[2]).toEqual({ x: 420, y: 330 });
+  });
+});
+
 test.describe('numeric entry', () => {
   test('the selected point’s x and y: Enter or leaving the field applies, as one undo step each', async ({ page }) => {
     await openApp(page);
@@ -671,6 +822,9 @@ test.describe('several points at once', () => {
     const copied = await one.evaluate(() => navigator.clipboard.readText());
     const json = JSON.parse(copied);
     expect(json).toMatchObject({ format: 'cardinal-path-studio', version: 6, points: [SIX[1], SIX[2]] });
+    // Everything but the points is the file export's, field for field.
+    const file = JSON.parse((await one.evaluate(() => /** @type {any} */ (window).cardinal.exportAs('json'))).text);
+    expect({ ...json, points: [] }).toEqual({ ...file, points: [] });
 
     const two = await context.newPage();
     await openApp(two);
@@ -687,6 +841,20 @@ test.describe('several points at once', () => {
     expect(after.selected).toBe(2);
     expect(after.selection).toEqual([1, 2]);
     expect(await allOnScreen(two)).toBe(true);
+    await two.keyboard.press('Control+z');
+    expect((await state(two)).points).toEqual(before);
+    // Looking far away, the copies would not be seen 24 px on: they are centred in the view.
+    await set(two, { camera: { x: 5000, y: -3000, zoom: 2 } });
+    await two.locator('#stage').focus();
+    await two.keyboard.press('Control+v');
+    await expect.poll(async () => (await state(two)).points.length).toBe(before.length + 2);
+    const far = await state(two);
+    const [a, b] = far.selection.map((/** @type {number} */ i) => far.points[i]);
+    expect(far.selection).toHaveLength(2);
+    expect((a.x + b.x) / 2).toBeCloseTo(5000, 9);
+    expect((a.y + b.y) / 2).toBeCloseTo(-3000, 9);
+    expect(b.x - a.x).toBeCloseTo(SIX[2].x - SIX[1].x, 9);
+    expect(far.camera).toEqual({ x: 5000, y: -3000, zoom: 2 });
     await two.keyboard.press('Control+z');
     expect((await state(two)).points).toEqual(before);
     // Pasting something else is refused, saying so, and changes nothing.

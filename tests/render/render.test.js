@@ -304,6 +304,57 @@ describe('the camera', () => {
     expect(labels).toEqual(['100', '150', '200', '250', '50', '100', '150']);
   });
 
+  it('scales the car with the road (its length in world units) and puts it where the camera puts its pose', () => {
+    const carImage = { complete: true, naturalWidth: 10, naturalHeight: 5 };
+    const car = { fraction: 0, direction: 1, heading: 0, size: 48 };
+    const state = {
+      doc: makeDoc(points),
+      view: { ...DEFAULT_VIEW, showCar: true },
+      selected: -1,
+      hoverSegment: -1,
+      guides: [],
+      selection: [],
+      box: null,
+      car,
+    };
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), {
+      ...frame,
+      camera,
+      carImage: /** @type {any} */ (carImage),
+    });
+    const [image] = named(ctx.calls, 'drawImage');
+    // 48 units long at zoom 2: 96 px on screen, half as high as the picture's aspect says.
+    expect(image.slice(2)).toEqual([-48, -24, 96, 48]);
+    // At fraction 0 the car's centre is p₀: (100 − 150)·2 + 200, (100 − 100)·2 + 150.
+    const at = named(ctx.calls, 'translate').at(-1);
+    expect(at?.slice(1)).toEqual([100, 150]);
+  });
+
+  it('draws the tangents in world units and their arrowheads at their own size on screen', () => {
+    const state = {
+      doc: makeDoc(points),
+      view: { ...DEFAULT_VIEW, showTangents: true, showPolygon: false },
+      selected: -1,
+      hoverSegment: -1,
+      guides: [],
+      selection: [],
+      box: null,
+    };
+    const derived = createDeriver()(/** @type {any} */ (state));
+    const ctx = fakeContext();
+    render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, { ...frame, camera });
+    const c = derived.spline.coeffs;
+    // m₀ = P′(0) of segment 0: coefficients c (x) and c (y), at 2 px a unit from p₀ on screen.
+    const start = ctx.calls.findIndex((k) => k[0] === 'moveTo' && k[1] === 100 && k[2] === 150);
+    expect(start).toBeGreaterThan(-1);
+    expect(ctx.calls[start + 1]).toEqual(['lineTo', 100 + 2 * c[2], 150 + 2 * c[6]]);
+    const tip = { x: 100 + 2 * c[2], y: 150 + 2 * c[6] };
+    const head = ctx.calls.slice(start + 1).find((k) => k[0] === 'lineTo' && k !== ctx.calls[start + 1]);
+    const back = Math.hypot(/** @type {number} */ (head?.[1]) - tip.x, /** @type {number} */ (head?.[2]) - tip.y);
+    expect(back).toBeCloseTo(Math.hypot(THEME.arrowhead.length, THEME.arrowhead.halfWidth), 9);
+  });
+
   it('draws a snap guide from the point aligned with to the snapped one, dashed, on screen', () => {
     const guides = [{ axis: 'x', value: 200, from: { x: 200, y: 50 }, to: { x: 200, y: 120 } }];
     const calls = drawAt({}, { guides });

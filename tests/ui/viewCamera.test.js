@@ -67,6 +67,29 @@ describe('the first view', () => {
   });
 });
 
+describe('reveal (pasted points)', () => {
+  it('leaves a view that shows the box alone, even with the rest of the path off screen', () => {
+    const { store, camera } = setup(far);
+    store.actions.setCamera({ x: 0, y: 0, zoom: 3 });
+    camera.reveal({ minX: -20, minY: -10, maxX: 20, maxY: 10 });
+    expect(store.getState().view.camera).toEqual({ x: 0, y: 0, zoom: 3 });
+  });
+
+  it('centres a box that does not show and zooms out only as far as it must, never in', () => {
+    const { store, camera, size } = setup(far);
+    store.actions.setCamera({ x: 0, y: 0, zoom: 3 });
+    const box = { minX: 100, minY: 0, maxX: 300, maxY: 50 };
+    camera.reveal(box);
+    const c = /** @type {any} */ (store.getState().view.camera);
+    expect(c).toMatchObject({ x: 200, y: 25 });
+    // 200 units across 400 − 2·40 px: 1.6×, between the 3× it was and the 1× a fit would take.
+    expect(c.zoom).toBeCloseTo((size.width - 80) / 200, 12);
+    store.actions.setCamera({ x: 0, y: 0, zoom: 0.5 });
+    camera.reveal({ minX: 900, minY: 0, maxX: 910, maxY: 5 });
+    expect(store.getState().view.camera).toEqual({ x: 905, y: 2.5, zoom: 0.5 });
+  });
+});
+
 describe('auto-scroll', () => {
   const size = { width: 100, height: 50 };
   it('measures how far past each edge a point is, and clamps it onto the canvas', () => {

@@ -37,6 +37,27 @@ describe('camera', () => {
     );
   });
 
+  it('round-trips within 1e-9 units, and zooms about a point within 1e-9 px, over a drawing’s range', () => {
+    // Coordinates a drawing has (±10 000 units, the camera anywhere over them): absolute bounds.
+    const near = fc.double({ min: -1e4, max: 1e4, noNaN: true });
+    const zoom = fc.double({ min: ZOOM.min, max: ZOOM.max, noNaN: true });
+    const camera = fc.record({ x: near, y: near, zoom });
+    fc.assert(
+      fc.property(camera, fc.record({ x: near, y: near }), (c, p) => {
+        const back = toWorld(c, size, toScreen(c, size, p));
+        expect(Math.abs(back.x - p.x)).toBeLessThan(1e-9);
+        expect(Math.abs(back.y - p.y)).toBeLessThan(1e-9);
+      }),
+    );
+    fc.assert(
+      fc.property(camera, screenArb, fc.double({ min: 0.05, max: 20, noNaN: true }), (c, at, factor) => {
+        const s = toScreen(zoomAbout(c, size, at, factor), size, toWorld(c, size, at));
+        expect(Math.abs(s.x - at.x)).toBeLessThan(1e-9);
+        expect(Math.abs(s.y - at.y)).toBeLessThan(1e-9);
+      }),
+    );
+  });
+
   it('zooms about a point: the world point under it stays under it, and the zoom stays in range', () => {
     fc.assert(
       fc.property(cameraArb, screenArb, fc.double({ min: 0.01, max: 100, noNaN: true }), (c, at, factor) => {
