@@ -9,6 +9,7 @@ import { startAutosave } from './autosave.js';
 import { attachCanvasInput } from './canvasInput.js';
 import { createCarControls } from './carControls.js';
 import { createCarMotion } from './carMotion.js';
+import { coveredBoxes } from './coveredEdges.js';
 import { createDrawFrame } from './drawFrame.js';
 import { attachDropImport } from './dropImport.js';
 import { errorText } from './errorText.js';
@@ -25,6 +26,7 @@ import { liveDerived } from './liveDerived.js';
 import { pageElements } from './pageElements.js';
 import { createPrefs } from './prefs.js';
 import { recentDateFormat } from './recentPanel.js';
+import { revealUndone } from './revealUndone.js';
 import { createStage } from './stage.js';
 import { createStatus } from './status.js';
 import { createViewCamera } from './viewCamera.js';
@@ -55,7 +57,10 @@ export function startApp(page, win) {
   const store = createStore({ doc: opening.doc, view: opening.view, car: opening.car });
   const { actions } = store;
   const derived = liveDerived(store);
-  const camera = createViewCamera({ store, size, derived });
+  // Fit and a dragged point keep clear of the view's buttons over the canvas.
+  const covers = () => coveredBoxes(canvas, page.querySelectorAll('.view-tools'));
+  const camera = createViewCamera({ store, size, derived, covers });
+  revealUndone(store, camera);
   // The panel is built after the first frame has drawn the path: it is a third of the start-up's
   // script, and a page whose picture comes first is ready sooner (bench:ui, the single file).
   const frames = createFrameScheduler(win, () => drawThen(drawFrame, buildPanel));

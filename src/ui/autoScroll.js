@@ -3,20 +3,30 @@ const RATE = 0.25;
 /** …at most this many CSS px per frame (about 1 000 px/s at 60 Hz). */
 const MAX_STEP = 16;
 
+/** A dragged point stops this far (CSS px) inside the edges and off the buttons: its whole handle shows. */
+export const EDGE_INSET = 8;
+
 /**
  * Dragging past the canvas's edge scrolls the view along, as Figma and Inkscape do, so a point
- * is never dropped where no one can reach it: the point stays at the edge under the pointer's
- * place there, and the world flows past it for as long as the pointer stays out.
+ * is never dropped where no one can reach it: the point stays just inside the edge under the
+ * pointer's place there, never under the view's buttons, and the world flows past it for as
+ * long as the pointer stays out.
  * @param {object} deps
  * @param {Pick<Window, 'requestAnimationFrame' | 'cancelAnimationFrame'>} deps.win its frames
  * @param {() => { width: number, height: number }} deps.size the canvas, CSS px
  * @param {(dx: number, dy: number) => void} deps.pan moves the world by (dx, dy) CSS px
  * @param {(at: {x: number, y: number}) => void} deps.dragTo moves the dragged point to a canvas point
+ * @param {() => ReadonlyArray<import('./coveredEdges.js').Box>} [deps.covers] the buttons over the
+ *   canvas, canvas CSS px; read when a drag begins (begin), not on every move
  */
-export function createAutoScroll({ win, size, pan, dragTo }) {
+export function createAutoScroll({ win, size, pan, dragTo, covers = () => [] }) {
   /** @type {{x: number, y: number}} */
   let pointer = { x: 0, y: 0 };
   let frame = 0;
+  /** @type {ReadonlyArray<import('./coveredEdges.js').Box>} */
+  let boxes = [];
+  const place = (/** @type {{x: number, y: number}} */ at) =>
+    dragTo(offButtons(clampToCanvas(at, size(), EDGE_INSET), boxes, size()));
 
   const step = () => {
     frame = 0;
@@ -24,15 +34,19 @@ export function createAutoScroll({ win, size, pan, dragTo }) {
     if (dx === 0 && dy === 0) return;
     // The world moves against the pointer's direction: past the right edge, it flows left.
     pan(0 - scrollStep(dx), 0 - scrollStep(dy));
-    dragTo(clampToCanvas(pointer, size()));
+    place(pointer);
     frame = win.requestAnimationFrame(step);
   };
 
   return {
+    /** A drag begins: the buttons it keeps off are measured now. */
+    begin() {
+      boxes = covers();
+    },
     /** The pointer moved during a drag (canvas CSS px, possibly outside it). @param {{x: number, y: number}} at */
     follow(at) {
       pointer = at;
-      dragTo(clampToCanvas(at, size()));
+      place(at);
       const { dx, dy } = overshoot(at, size());
       if ((dx !== 0 || dy !== 0) && !frame) frame = win.requestAnimationFrame(step);
     },
@@ -54,9 +68,31 @@ export function overshoot(p, size) {
   return { dx, dy };
 }
 
-/** @param {{x: number, y: number}} p @param {{ width: number, height: number }} size */
-export function clampToCanvas(p, size) {
-  return { x: Math.min(Math.max(p.x, 0), size.width), y: Math.min(Math.max(p.y, 0), size.height) };
+/**
+ * The canvas point nearest `p` at least `inset` px inside the edges.
+ * @param {{x: number, y: number}} p @param {{ width: number, height: number }} size @param {number} [inset] CSS px
+ */
+export function clampToCanvas(p, size, inset = 0) {
+  return {
+    x: Math.min(Math.max(p.x, inset), size.width - inset),
+    y: Math.min(Math.max(p.y, inset), size.height - inset),
+  };
+}
+
+/**
+ * A point under a button (or within EDGE_INSET of it) moved out above it, or below it for a
+ * button in the canvas's upper half: a handle left there could not be grabbed.
+ * @param {{x: number, y: number}} p canvas CSS px @param {ReadonlyArray<import('./coveredEdges.js').Box>} boxes
+ * @param {{ width: number, height: number }} size
+ */
+export function offButtons(p, boxes, size) {
+  let y = p.y;
+  const r = EDGE_INSET;
+  for (const b of boxes) {
+    if (p.x < b.left - r || p.x > b.right + r || y < b.top - r || y > b.bottom + r) continue;
+    y = b.top + b.bottom > size.height ? b.top - r : b.bottom + r;
+  }
+  return { x: p.x, y };
 }
 
 /** @param {number} d px past the edge, signed */

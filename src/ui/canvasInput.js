@@ -25,7 +25,6 @@ import { attachViewing } from './viewing.js';
  */
 export function attachCanvasInput(canvas, deps) {
   const { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay, t, win } = deps;
-  camera.start(/** @type {{ width?: unknown, height?: unknown } | null} */ (savedOn ?? null));
   /** @type {ReturnType<typeof attachSketchTool> | undefined} */
   let sketch;
   const viewing = attachViewing(canvas, { store, camera, toCanvas, sketch: () => sketch });
@@ -47,6 +46,8 @@ export function attachCanvasInput(canvas, deps) {
     onSwitch: () => viewing.tools.update(),
   });
   viewing.tools.rebuild(t);
+  // The first view once the toolbar is there: a fit keeps the path clear of its buttons.
+  camera.start(/** @type {{ width?: unknown, height?: unknown } | null} */ (savedOn ?? null));
   // While the Sketch tool is on, presses draw: no point is added, moved, highlighted or deleted
   // (a double-click is two short strokes), as while the hand is on.
   const drawing = sketch;

@@ -21,8 +21,21 @@ const SPACE_TAKEN = Object.freeze(['BUTTON', 'INPUT', 'SELECT', 'TEXTAREA', 'LAB
  * @property {{ toggle: () => void }} sketch the Sketch tool (P switches it)
  */
 
-/** Elements where a typed character is text: view keys (+ − 0 F H P) do not act there. */
-const TYPING = Object.freeze(['INPUT', 'SELECT', 'TEXTAREA']);
+/** Inputs that take no typed characters: a checkbox, a slider, a button keep the view keys. */
+const KEYLESS_INPUTS = Object.freeze(['checkbox', 'radio', 'range', 'button', 'submit', 'reset', 'color', 'file', 'image']);
+
+/**
+ * Whether a typed character is text where it lands (a text or number box, a list's type-ahead,
+ * editable text): the view keys (+ − 0 F H P) and Ctrl/Cmd+A leave it to the field there. After
+ * a click on a checkbox or a slider the focus stays on it, and H must still pan.
+ * @param {EventTarget | null} target
+ */
+export function typesText(target) {
+  const el = /** @type {HTMLElement | null} */ (target);
+  if (!el?.tagName) return false;
+  if (el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable) return true;
+  return el.tagName === 'INPUT' && !KEYLESS_INPUTS.includes(/** @type {HTMLInputElement} */ (el).type);
+}
 
 /**
  * Keyboard editing. On the canvas: `]` / `[` or Page Down / Page Up step through the points
@@ -64,7 +77,7 @@ export function attachKeyboard(canvas, store, notify, tools) {
  */
 function viewKey(e, { camera, gestures, sketch }) {
   if (e.ctrlKey || e.metaKey || e.altKey) return false;
-  if (TYPING.includes(/** @type {HTMLElement} */ (e.target)?.tagName)) return false;
+  if (typesText(e.target)) return false;
   const key = e.key.toLowerCase();
   const act = /** @type {Record<string, () => void>} */ ({
     '+': () => camera.zoomBy(ZOOM_STEP),
@@ -156,12 +169,12 @@ function addAfter(selected, { camera, store, derived }) {
 }
 
 /**
- * Ctrl/Cmd+A selects every point, anywhere but in a field (where it selects the text).
+ * Ctrl/Cmd+A selects every point, anywhere but in a text field (where it selects the text).
  * @param {KeyboardEvent} e @param {Keys} keys @returns {boolean} whether it acted
  */
 function selectAllKey(e, { store, dragging }) {
   if (!(e.ctrlKey || e.metaKey) || e.altKey || e.shiftKey || e.key.toLowerCase() !== 'a') return false;
-  if (TYPING.includes(/** @type {HTMLElement} */ (e.target)?.tagName)) return false;
+  if (typesText(e.target)) return false;
   e.preventDefault();
   if (!dragging()) store.actions.selectAll();
   return true;

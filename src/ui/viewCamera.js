@@ -1,4 +1,5 @@
 import { LIMITS } from '../state/limits.js';
+import { coveredEdges } from './coveredEdges.js';
 import {
   fitCamera,
   growBounds,
@@ -15,6 +16,8 @@ import {
 
 /** Fit leaves this much room (CSS px) between the path and the canvas's edges. */
 export const FIT_MARGIN = 40;
+/** …and this much between the path and the buttons over the canvas. */
+const CLEAR_OF_BUTTONS = 16;
 /** A path counts as on screen when it is this far (CSS px) inside the edges: a point's handle. */
 const WHOLE_MARGIN = 6;
 /** One press of + or − zooms by this factor. */
@@ -29,12 +32,31 @@ export const ZOOM_STEP = 1.25;
  * @param {import('../state/store.js').Store} deps.store
  * @param {() => { width: number, height: number }} deps.size the canvas, CSS px
  * @param {() => import('../state/derive.js').Derived} deps.derived for the curve's extent
+ * @param {() => import('./coveredEdges.js').Box[]} [deps.covers] the buttons over the canvas
+ *   (coveredBoxes), canvas CSS px
  */
-export function createViewCamera({ store, size, derived }) {
+export function createViewCamera({ store, size, derived, covers = () => [] }) {
   /** @returns {import('../view/camera.js').Camera} */
   const current = () => store.getState().view.camera ?? identityCamera(size());
   /** @param {import('../view/camera.js').Camera} c */
   const set = (c) => store.actions.setCamera(keepInLimits(c));
+  /** Fit's room on each side: FIT_MARGIN, or more where a button lies over the edge. */
+  const covered = () => coveredEdges(covers(), size());
+  const fitMargins = () => {
+    const c = covered();
+    const side = (/** @type {number} */ cover) => Math.max(FIT_MARGIN, cover > 0 ? cover + CLEAR_OF_BUTTONS : 0);
+    return { top: side(c.top), right: side(c.right), bottom: side(c.bottom), left: side(c.left) };
+  };
+  /** Where a path counts as whole on screen: a handle inside the edges and off the buttons. */
+  const wholeMargins = () => {
+    const c = covered();
+    return {
+      top: WHOLE_MARGIN + c.top,
+      right: WHOLE_MARGIN + c.right,
+      bottom: WHOLE_MARGIN + c.bottom,
+      left: WHOLE_MARGIN + c.left,
+    };
+  };
 
   /**
    * The box holding the points and the curve (its samples: the Bézier handles would make it too
@@ -47,6 +69,8 @@ export function createViewCamera({ store, size, derived }) {
 
   const camera = {
     current,
+    /** The buttons over the canvas, canvas CSS px (reads the layout: at a drag's start). */
+    covers,
     /** @param {{x: number, y: number}} s canvas CSS px @returns {{x: number, y: number}} world units */
     toWorld: (s) => toWorld(current(), size(), s),
     /** @param {{x: number, y: number}} p world units @returns {{x: number, y: number}} canvas CSS px */
@@ -69,12 +93,12 @@ export function createViewCamera({ store, size, derived }) {
       const box = extent();
       if (!box) set(identityCamera(size()));
       else if (box.minX === box.maxX && box.minY === box.maxY) set({ x: box.minX, y: box.minY, zoom: current().zoom });
-      else set(fitCamera(box, size(), FIT_MARGIN, ZOOM.max));
+      else set(fitCamera(box, size(), fitMargins(), ZOOM.max));
     },
     /** Fits, at most at 1×, when the path would not be whole on screen; otherwise leaves the view alone. */
     fitIfHidden() {
       const box = extent();
-      if (box && !showsWhole(current(), size(), box, WHOLE_MARGIN)) set(fitCamera(box, size(), FIT_MARGIN));
+      if (box && !showsWhole(current(), size(), box, wholeMargins())) set(fitCamera(box, size(), fitMargins()));
     },
     /**
      * Shows a box whole (pasted points): the view is left alone when it does, else the box is
@@ -83,7 +107,7 @@ export function createViewCamera({ store, size, derived }) {
      */
     reveal(box) {
       const c = current();
-      if (!showsWhole(c, size(), box, WHOLE_MARGIN)) set(fitCamera(box, size(), FIT_MARGIN, c.zoom));
+      if (!showsWhole(c, size(), box, wholeMargins())) set(fitCamera(box, size(), fitMargins(), c.zoom));
     },
     /** The canvas's size at 1×, centred where the view is: where an example is laid out. */
     unzoomed() {

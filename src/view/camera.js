@@ -7,6 +7,7 @@
  * @typedef {{ width: number, height: number }} Size the canvas in CSS px, both > 0
  * @typedef {{ x: number, y: number }} Point
  * @typedef {{ minX: number, minY: number, maxX: number, maxY: number }} Bounds world units
+ * @typedef {{ top: number, right: number, bottom: number, left: number }} Margins CSS px per side
  */
 
 /** The zoom range: 0.05× (20 world units a pixel) to 50×. */
@@ -78,30 +79,42 @@ export function pointBounds(points) {
 }
 
 /**
- * The camera that shows `bounds` whole and centred, `margin` screen px from the edges, at the
- * largest zoom that does, up to `maxZoom` (1 by default: a path brought in is shown at most at
- * its natural size; Fit on demand passes ZOOM.max). A box with no extent keeps maxZoom.
- * @param {Bounds} bounds @param {Size} size @param {number} [margin] CSS px, ≥ 0
+ * The camera that shows `bounds` whole, `margin` screen px from the edges, centred between the
+ * margins, at the largest zoom that does, up to `maxZoom` (1 by default: a path brought in is
+ * shown at most at its natural size; Fit on demand passes ZOOM.max). A box with no extent keeps
+ * maxZoom. Margins of their own per side keep the box clear of what lies over the canvas there
+ * (the view's buttons at the bottom).
+ * @param {Bounds} bounds @param {Size} size @param {number | Margins} [margin] CSS px, ≥ 0
  * @param {number} [maxZoom] the largest zoom to choose
  * @returns {Camera}
  */
 export function fitCamera(bounds, size, margin = 40, maxZoom = 1) {
-  const w = Math.max(1, size.width - 2 * margin);
-  const h = Math.max(1, size.height - 2 * margin);
+  const m = margins(margin);
+  const w = Math.max(1, size.width - m.left - m.right);
+  const h = Math.max(1, size.height - m.top - m.bottom);
   const spanX = bounds.maxX - bounds.minX;
   const spanY = bounds.maxY - bounds.minY;
   const zoom = clampZoom(Math.min(maxZoom, spanX > 0 ? w / spanX : Infinity, spanY > 0 ? h / spanY : Infinity));
-  return { x: (bounds.minX + bounds.maxX) / 2, y: (bounds.minY + bounds.maxY) / 2, zoom };
+  // The box's centre goes to the middle of the room between the margins, not of the canvas.
+  const x = (bounds.minX + bounds.maxX) / 2 - (m.left - m.right) / 2 / zoom;
+  const y = (bounds.minY + bounds.maxY) / 2 - (m.top - m.bottom) / 2 / zoom;
+  return { x, y, zoom };
 }
 
 /**
  * Whether `bounds` is on the canvas whole, at least `margin` screen px inside every edge.
- * @param {Camera} camera @param {Size} size @param {Bounds} bounds @param {number} [margin] CSS px
+ * @param {Camera} camera @param {Size} size @param {Bounds} bounds @param {number | Margins} [margin] CSS px
  */
 export function showsWhole(camera, size, bounds, margin = 0) {
+  const m = margins(margin);
   const a = toScreen(camera, size, { x: bounds.minX, y: bounds.minY });
   const b = toScreen(camera, size, { x: bounds.maxX, y: bounds.maxY });
-  return a.x >= margin && a.y >= margin && b.x <= size.width - margin && b.y <= size.height - margin;
+  return a.x >= m.left && a.y >= m.top && b.x <= size.width - m.right && b.y <= size.height - m.bottom;
+}
+
+/** One margin for every side, or the sides' own. @param {number | Margins} margin @returns {Margins} */
+function margins(margin) {
+  return typeof margin === 'number' ? { top: margin, right: margin, bottom: margin, left: margin } : margin;
 }
 
 /** @param {number} zoom */

@@ -8,9 +8,10 @@
  * straight down and a positive angle turns clockwise on screen.
  *
  * @typedef {import('./camera.js').Point} Point
- * @typedef {{ axis: 'x' | 'y', value: number, from: Point, to: Point }} Guide the thin line to
- *   draw for an alignment: axis 'x' is the vertical line x = value, from the other point to the
- *   snapped one; axis 'y' the horizontal line y = value. World units.
+ * @typedef {{ axis: 'x' | 'y' | 'angle', value: number, from: Point, to: Point }} Guide the thin
+ *   line to draw for a snap: axis 'x' is the vertical line x = value, from the other point to the
+ *   snapped one; axis 'y' the horizontal line y = value; 'angle' the ray at `value` degrees from
+ *   the previous point to the snapped one. World units.
  * @typedef {'none' | 'grid' | 'angle' | 'align' | 'grid+align'} SnapKind which rules set the
  *   coordinates: 'grid+align' means one axis from a point, the other from the grid
  * @typedef {{ grid: number | null, from: Point | null, others: ReadonlyArray<Point>, reach: number,
@@ -63,14 +64,17 @@ export function snapAlign(p, others, reach) {
 
 /**
  * Every snap in one call, with this precedence:
- * 1. `from` given (adding a point, angle snapping on): the angle snap alone decides, kind
- *    'angle'; grid and alignment are ignored, so the segment keeps its round direction. If p is
- *    on `from` there is no direction: p is returned, kind 'none'.
+ * 1. `from` given (adding a point, angle snapping on) and p within reach of a round direction
+ *    from it (the point moved onto that ray by at most `reach`): the angle snap alone decides,
+ *    kind 'angle', its ray as the guide; grid and alignment are ignored, so the segment keeps its
+ *    round direction. Far from every ray (or on `from`, where there is no direction) it does not
+ *    capture, as no snap does past its reach: the rules below apply.
  * 2. Otherwise, on each axis separately: alignment to another point beats the grid (lining up
  *    with a point is what a user aims for; the grid is the fallback), then the grid if it is on,
  *    else p's own coordinate. kind 'align' when points set every snapped axis, 'grid' when only
  *    the grid did, 'grid+align' when one of each, 'none' when nothing applied.
- * Guides are the alignment guides, ending at the returned point. Finite input gives finite output.
+ * Guides are the alignment guides or the angle's ray, ending at the returned point. Finite input
+ * gives finite output.
  * @param {Point} p world units
  * @param {SnapContext} context grid: step in world units, or null when grid snapping is off;
  *   from: the previous point, or null; others: points to align with; reach: world units;
@@ -80,8 +84,13 @@ export function snapAlign(p, others, reach) {
 export function snapPoint(p, context) {
   const { grid, from, others, reach, skip } = context;
   if (from) {
-    const a = angleSnap(p, from, context.angleStep ?? DEFAULT_ANGLE_STEP);
-    return a ? { x: a.x, y: a.y, guides: [], kind: 'angle' } : { x: p.x, y: p.y, guides: [], kind: 'none' };
+    const step = context.angleStep ?? DEFAULT_ANGLE_STEP;
+    const a = angleSnap(p, from, step);
+    if (a && Math.hypot(a.x - p.x, a.y - p.y) <= reach) {
+      const deg = Math.round(Math.atan2(p.y - from.y, p.x - from.x) / RAD / step) * step + 0;
+      const ray = { axis: /** @type {const} */ ('angle'), value: deg, from: { x: from.x, y: from.y }, to: { ...a } };
+      return { x: a.x, y: a.y, guides: [ray], kind: 'angle' };
+    }
   }
   const ix = nearestOnAxis(p, others, reach, 'x', skip);
   const iy = nearestOnAxis(p, others, reach, 'y', skip);

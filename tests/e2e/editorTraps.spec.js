@@ -36,15 +36,16 @@ test.describe('the editor does what it shows', () => {
     await page.mouse.up();
     expect((await state(page)).points).toEqual(before);
     expect((await state(page)).canUndo).toBe(false);
-    // Dragged onto the panel, the point stops at the canvas's edge (and the view scrolls along:
-    // view.spec.js), never under the panel where it could not be seen or grabbed.
+    // Dragged onto the panel, the point stops just inside the canvas's edge, its whole handle
+    // shown (and the view scrolls along: view.spec.js), never under the panel where it could not
+    // be seen or grabbed.
     await page.mouse.move(at.x, at.y);
     await page.mouse.down();
     await page.mouse.move(1200, at.y, { steps: 4 });
     await page.mouse.up();
     const width = await page.locator('#stage').evaluate((c) => c.clientWidth);
     const shown = await page.evaluate((p) => /** @type {any} */ (window).cardinal.toScreen(p), (await state(page)).points[3]);
-    expect(Math.abs(shown.x - width)).toBeLessThanOrEqual(1);
+    expect(Math.abs(shown.x - (width - 8))).toBeLessThanOrEqual(1);
   });
 
   test('Ctrl+Z while dragging a just-added point shows no internal message and leaves one step', async ({ page }) => {

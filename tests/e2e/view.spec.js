@@ -59,6 +59,9 @@ const redCentre = (page, at) =>
     return { x: (x0 + sx / n) / k, y: (y0 + sy / n) / k };
   }, at);
 
+/** The handle's radius on screen (THEME.pointRadius). */
+const THEME_RADIUS = 6;
+
 const FAR = [
   { x: -2000, y: -1500 },
   { x: 4000, y: 300 },
@@ -462,9 +465,84 @@ test('a point dragged past the canvas edge scrolls the view along and stays on s
   // Released, the view stops scrolling and the point stays where it was dropped.
   expect(after.camera).toEqual(released.camera);
   expect(after.points[3]).toEqual(released.points[3]);
-  // The whole drag, scroll and all, is one undo step.
+  // The whole drag, scroll and all, is one undo step. With the view moved on far from where the
+  // point was, Undo brings it into view where it went back to.
+  await set(page, { camera: { ...after.camera, x: after.camera.x + 3000 } });
+  expect((await toScreen(page, before.points[3])).x).toBeLessThan(0);
   await page.keyboard.press('Control+z');
   expect((await state(page)).points).toEqual(before.points);
+  const back = await toScreen(page, before.points[3]);
+  expect(back.x).toBeGreaterThanOrEqual(0);
+  expect(back.x).toBeLessThanOrEqual(box.width);
+  expect(back.y).toBeGreaterThanOrEqual(0);
+  expect(back.y).toBeLessThanOrEqual(box.height);
+});
+
+test('Escape during a drag that scrolled the view puts back the point and the view', async ({ page }) => {
+  await openApp(page);
+  const box = await canvasBox(page);
+  const before = await state(page);
+  const p = await toPage(page, before.points[3]);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width + 200, p.y, { steps: 6 });
+  await page.clock.runFor(1000);
+  expect((await state(page)).camera.x).toBeGreaterThan(before.camera.x + 200);
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
+  const after = await state(page);
+  expect(after.points).toEqual(before.points);
+  expect(after.camera).toEqual(before.camera);
+  expect(after.canUndo).toBe(false);
+});
+
+/**
+ * Where a point of the path is drawn against the view's buttons: the distance (CSS px) from its
+ * centre to their box, 0 inside it.
+ * @param {import('@playwright/test').Page} page @param {{x: number, y: number}} p world units
+ */
+const offTools = (page, p) =>
+  page.evaluate((q) => {
+    const s = /** @type {any} */ (window).cardinal.toScreen(q);
+    const c = /** @type {HTMLElement} */ (document.getElementById('stage')).getBoundingClientRect();
+    const t = /** @type {HTMLElement} */ (document.querySelector('.view-tools')).getBoundingClientRect();
+    const x = c.left + s.x;
+    const y = c.top + s.y;
+    return Math.hypot(Math.max(t.left - x, 0, x - t.right), Math.max(t.top - y, 0, y - t.bottom));
+  }, p);
+
+test('Fit and a drag past the bottom-right corner leave no point under the view’s buttons', async ({ page }) => {
+  await openApp(page);
+  // A diagonal: fitted to the canvas alone, its end would sit under the buttons.
+  await set(page, {
+    points: [
+      { x: 0, y: 0 },
+      { x: 1000, y: 1000 },
+    ],
+  });
+  await page.keyboard.press('f');
+  expect(await offTools(page, { x: 1000, y: 1000 })).toBeGreaterThanOrEqual(THEME_RADIUS + 8);
+  const box = await canvasBox(page);
+  const end = await toPage(page, { x: 1000, y: 1000 });
+  await page.mouse.move(end.x, end.y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width + 80, box.y + box.height + 80, { steps: 6 });
+  await page.clock.runFor(300);
+  await page.mouse.up();
+  const dropped = (await state(page)).points[1];
+  const at = await toScreen(page, dropped);
+  // Its whole handle on the canvas, and off the buttons, where a press grabs it again.
+  expect(at.x).toBeLessThanOrEqual(box.width - THEME_RADIUS);
+  expect(at.y).toBeLessThanOrEqual(box.height - THEME_RADIUS);
+  expect(await offTools(page, dropped)).toBeGreaterThan(0);
+  const grab = await toPage(page, dropped);
+  await page.mouse.move(grab.x, grab.y);
+  await page.mouse.down();
+  await page.mouse.move(grab.x - 30, grab.y - 20, { steps: 3 });
+  await page.mouse.up();
+  const moved = (await state(page)).points[1];
+  expect(moved.x).toBeLessThan(dropped.x);
+  expect(moved.y).toBeLessThan(dropped.y);
 });
 
 test('two fingers pinch about their midpoint and pan with it (CDP touch), adding no point', async ({ browser }) => {
@@ -535,16 +613,31 @@ test.describe('grid and snapping', () => {
     await set(page, { points: [{ x: 200, y: 300 }], view: { snap: true } });
     const s = await toScreen(page, { x: 200, y: 300 });
     const box = await canvasBox(page);
-    // 200 px right and 24 px down: 6.8°, snapped to 0°, the same distance away.
-    await page.mouse.click(box.x + s.x + 200, box.y + s.y + 24);
+    // 200 px right and 5 down: 1.4°, snapped to 0°, the same distance away.
+    await page.mouse.click(box.x + s.x + 200, box.y + s.y + 5);
     const [, q] = (await state(page)).points;
     expect(q.y).toBe(300);
-    expect(q.x).toBeCloseTo(200 + Math.hypot(200, 24), 6);
+    expect(q.x).toBeCloseTo(200 + Math.hypot(200, 5), 6);
     // From that new point: 101 left and 95 down, 136.8°, snapped to 135°.
     await page.mouse.click(box.x + s.x + 100, box.y + s.y + 95);
     const r = (await state(page)).points[2];
     expect(r.x).toBeLessThan(q.x);
     expect(Math.abs(Math.abs(r.x - q.x) - Math.abs(r.y - q.y))).toBeLessThan(1e-9);
+    // Far from every 15° ray (7.5° off at 200 px: 26 px from it), the point lands under the
+    // pointer, or on the grid when the grid is shown.
+    const from = await toScreen(page, r);
+    await page.mouse.click(box.x + from.x + 198.3, box.y + from.y + 26.1);
+    const free = (await state(page)).points[3];
+    const under = await toWorld(page, { x: from.x + 198.3, y: from.y + 26.1 });
+    // (The mouse event's coordinates are not exact to the last bits.)
+    expect(free.x).toBeCloseTo(under.x, 2);
+    expect(free.y).toBeCloseTo(under.y, 2);
+    await page.check('#ctl-showGrid');
+    const last = await toScreen(page, free);
+    // 157.5°, 170 px on: 22 px from the nearest ray.
+    await page.mouse.click(box.x + last.x - 157.1, box.y + last.y + 65.1);
+    const gridded = (await state(page)).points[4];
+    expect([gridded.x % 20, gridded.y % 20].map(Math.abs)).toEqual([0, 0]);
   });
 
   test('a dragged point snaps into line with another point’s x, and Ctrl lets it go', async ({ page }) => {

@@ -52,11 +52,14 @@ describe('createSnapping', () => {
     expect(shown).toEqual({ x: Math.round(p.x / step) * step, y: Math.round(p.y / step) * step });
   });
 
-  it('rounds a point being added to 15° from the last point, not a dragged one', () => {
-    const { snapping } = setup();
-    const added = snapping.place({ x: 800, y: 445 }, -1, true, false);
+  it('rounds a point being added to 15° from the last point when within reach, its ray the guide', () => {
+    const { store, snapping } = setup();
+    const added = snapping.place({ x: 800, y: 425 }, -1, true, false);
     expect(Math.atan2(added.y - 420, added.x - 600)).toBeCloseTo(0, 12);
-    expect(added.x).toBeCloseTo(600 + Math.hypot(200, 25), 9);
+    expect(added.x).toBeCloseTo(600 + Math.hypot(200, 5), 9);
+    expect(store.getState().guides).toEqual([{ axis: 'angle', value: 0, from: POINTS[2], to: added }]);
+    // 25 px off the ray at zoom 1: beyond the reach, the point goes where the pointer is.
+    expect(snapping.place({ x: 800, y: 445 }, -1, true, false)).toEqual({ x: 800, y: 445 });
   });
 
   it('does nothing, and clears the guides, while Ctrl is held or snapping is off', () => {

@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { createDeriver } from '../../src/state/derive.js';
 import { makeDoc } from '../../src/state/document.js';
 import { createStore } from '../../src/state/store.js';
-import { clampToCanvas, createAutoScroll, overshoot } from '../../src/ui/autoScroll.js';
+import { clampToCanvas, createAutoScroll, EDGE_INSET, offButtons, overshoot } from '../../src/ui/autoScroll.js';
+import { coveredEdges } from '../../src/ui/coveredEdges.js';
 import { createViewCamera } from '../../src/ui/viewCamera.js';
 import { formatZoom } from '../../src/ui/viewTools.js';
 
@@ -112,7 +113,8 @@ describe('auto-scroll', () => {
       dragTo: (p) => drags.push(p),
     });
     scroll.follow({ x: 140, y: 25 });
-    expect(drags.at(-1)).toEqual({ x: 100, y: 25 });
+    // The point stops EDGE_INSET inside the edge: its handle whole on screen.
+    expect(drags.at(-1)).toEqual({ x: 100 - EDGE_INSET, y: 25 });
     expect(frames).toHaveLength(1);
     frames.shift()?.(0);
     frames.shift()?.(16);
@@ -130,6 +132,64 @@ describe('auto-scroll', () => {
     expect(pans.at(-1)).toEqual([16, 0]);
     scroll.stop();
     expect(frames).toHaveLength(0);
+  });
+});
+
+describe('the buttons over the canvas', () => {
+  const size = { width: 400, height: 300 };
+  // The view's buttons, bottom right; a bar at the top.
+  const tools = { left: 250, top: 262, right: 390, bottom: 290 };
+  const bar = { left: 0, top: 0, right: 400, bottom: 30 };
+
+  it('cover the edge they lie along, for Fit', () => {
+    expect(coveredEdges([tools], size)).toEqual({ top: 0, right: 0, bottom: 38, left: 0 });
+    expect(coveredEdges([tools, bar], size)).toEqual({ top: 30, right: 0, bottom: 38, left: 0 });
+    expect(coveredEdges([], size)).toEqual({ top: 0, right: 0, bottom: 0, left: 0 });
+  });
+
+  it('push a point under them (or within EDGE_INSET) above them, or below a bar at the top', () => {
+    expect(offButtons({ x: 300, y: 280 }, [tools], size)).toEqual({ x: 300, y: 262 - EDGE_INSET });
+    expect(offButtons({ x: 245, y: 258 }, [tools], size)).toEqual({ x: 245, y: 262 - EDGE_INSET });
+    expect(offButtons({ x: 200, y: 280 }, [tools], size)).toEqual({ x: 200, y: 280 });
+    expect(offButtons({ x: 100, y: 10 }, [bar], size)).toEqual({ x: 100, y: 30 + EDGE_INSET });
+  });
+
+  it('keep a point dragged past the bottom-right corner off the buttons while the view scrolls', () => {
+    const drags = [];
+    const scroll = createAutoScroll({
+      win: /** @type {any} */ ({ requestAnimationFrame: () => 1, cancelAnimationFrame: () => {} }),
+      size: () => size,
+      pan: () => {},
+      dragTo: (p) => drags.push(p),
+      covers: () => [tools],
+    });
+    scroll.begin();
+    scroll.follow({ x: 500, y: 400 });
+    expect(drags.at(-1)).toEqual({ x: 400 - EDGE_INSET, y: 262 - EDGE_INSET });
+    scroll.follow({ x: 100, y: 400 });
+    expect(drags.at(-1)).toEqual({ x: 100, y: 300 - EDGE_INSET });
+  });
+
+  it('keep Fit clear of them: the path sits above the buttons, centred in the room left', () => {
+    // Taller than wide: the fit is set by the height, and reaches the bottom margin.
+    const tall = [
+      { x: 0, y: 0 },
+      { x: 10, y: 1000 },
+    ];
+    const { store, camera } = setup(tall);
+    const covering = createViewCamera({
+      store,
+      size: () => ({ width: 400, height: 300 }),
+      derived: () => createDeriver()(store.getState()),
+      covers: () => [tools],
+    });
+    covering.fit();
+    const lowest = Math.max(...tall.map((p) => covering.toScreen(p).y));
+    // Above the buttons by at least 16 px, where without them it went 40 px from the bottom.
+    expect(lowest).toBeCloseTo(262 - 16, 9);
+    expect(covering.toScreen(tall[0]).y).toBeCloseTo(40, 9);
+    camera.fit();
+    expect(Math.max(...tall.map((p) => camera.toScreen(p).y))).toBeCloseTo(300 - 40, 9);
   });
 });
 

@@ -112,6 +112,35 @@ describe('bounds and the visible world', () => {
     expect(growBounds(box, [])).toBe(box);
   });
 
+  it('fits between margins of their own per side, centred in the room they leave', () => {
+    const margin = { top: 10, right: 20, bottom: 90, left: 40 };
+    fc.assert(
+      fc.property(
+        coord,
+        coord,
+        fc.double({ min: 1, max: 5000, noNaN: true }),
+        fc.double({ min: 1, max: 5000, noNaN: true }),
+        (x, y, w, h) => {
+          const bounds = { minX: x, minY: y, maxX: x + w, maxY: y + h };
+          const c = fitCamera(bounds, size, margin, ZOOM.max);
+          const a = toScreen(c, size, { x: bounds.minX, y: bounds.minY });
+          const b = toScreen(c, size, { x: bounds.maxX, y: bounds.maxY });
+          const tol = 1e-9 * (1 + Math.abs(x) + Math.abs(y)) * c.zoom + 1e-9;
+          expect(showsWhole(c, size, bounds, { top: 9.99, right: 19.99, bottom: 89.99, left: 39.99 })).toBe(true);
+          // The box touches the room's sides on the axis that sets the zoom, and is centred in it.
+          expect(Math.abs(a.x - margin.left - (size.width - margin.right - b.x))).toBeLessThan(tol);
+          expect(Math.abs(a.y - margin.top - (size.height - margin.bottom - b.y))).toBeLessThan(tol);
+          const full = Math.min(a.x - margin.left, a.y - margin.top);
+          if (c.zoom < ZOOM.max && c.zoom > ZOOM.min) expect(Math.abs(full)).toBeLessThan(tol);
+        },
+      ),
+    );
+    expect(showsWhole(identityCamera(size), size, { minX: 50, minY: 10, maxX: 90, maxY: 800 }, { ...margin, bottom: 30 })).toBe(
+      true,
+    );
+    expect(showsWhole(identityCamera(size), size, { minX: 50, minY: 10, maxX: 90, maxY: 800 }, margin)).toBe(false);
+  });
+
   it('the visible world maps back onto the canvas corners', () => {
     fc.assert(
       fc.property(cameraArb, (c) => {

@@ -230,13 +230,26 @@ describe('snapPoint', () => {
     expect(snapPoint({ x: 11.5, y: 47 }, { ...base, grid: 0, others, reach: -1 })).toMatchObject({ x: 11.5, kind: 'none' });
   });
 
-  it('uses the angle alone when a previous point is given: grid and alignment are ignored', () => {
+  it('uses the angle alone when a previous point is given and a round direction is within reach', () => {
     const from = { x: 0, y: 0 };
     const others = [{ x: 49, y: 3 }];
-    const s = snapPoint({ x: 50, y: 2 }, { ...base, from, others });
-    expect(s).toEqual({ x: Math.hypot(50, 2), y: 0, guides: [], kind: 'angle' });
-    expect(snapPoint({ x: 10, y: 4 }, { ...base, from, angleStep: 90 })).toMatchObject({ x: Math.hypot(10, 4), y: 0 });
-    expect(snapPoint({ x: 0, y: 0 }, { ...base, from })).toEqual({ x: 0, y: 0, guides: [], kind: 'none' });
+    const s = snapPoint({ x: 50, y: 2 }, { ...base, from, others, reach: 5 });
+    const ray = { axis: 'angle', value: 0, from, to: { x: Math.hypot(50, 2), y: 0 } };
+    expect(s).toEqual({ x: Math.hypot(50, 2), y: 0, guides: [ray], kind: 'angle' });
+    expect(snapPoint({ x: 10, y: 4 }, { ...base, from, angleStep: 90, reach: 5 })).toMatchObject({ x: Math.hypot(10, 4), y: 0 });
+    expect(snapPoint({ x: -3, y: 100 }, { ...base, from, reach: 5 }).guides[0].value).toBe(90);
+  });
+
+  it('does not capture far from every round direction: alignment and the grid apply there', () => {
+    const from = { x: 0, y: 0 };
+    // 7.5° off 0° at 200 units: 26 units from the ray, beyond a reach of 5.
+    const p = { x: 198.3, y: 26.1 };
+    expect(snapPoint(p, { ...base, from, grid: null, reach: 5 })).toEqual({ x: 198.3, y: 26.1, guides: [], kind: 'none' });
+    expect(snapPoint(p, { ...base, from, grid: 10, reach: 5 })).toMatchObject({ x: 200, y: 30, kind: 'grid' });
+    const others = [{ x: 197, y: 400 }];
+    expect(snapPoint(p, { ...base, from, grid: null, others, reach: 5 })).toMatchObject({ x: 197, y: 26.1, kind: 'align' });
+    // On the previous point there is no direction: nothing captures either.
+    expect(snapPoint({ x: 0, y: 0 }, { ...base, from, grid: null })).toEqual({ x: 0, y: 0, guides: [], kind: 'none' });
   });
 
   it('never gives NaN, and the kind tells the truth about where each coordinate came from', () => {
@@ -251,10 +264,19 @@ describe('snapPoint', () => {
         const s = snapPoint(p, context);
         expect(finite(s)).toBe(true);
         for (const g of s.guides) expect(finite(g.from) && finite(g.to) && Number.isFinite(g.value)).toBe(true);
-        if (context.from) {
-          expect(s.guides).toEqual([]);
-          expect(s.kind).toBe(p.x === context.from.x && p.y === context.from.y ? 'none' : 'angle');
+        if (s.kind === 'angle') {
+          // Only from a previous point, onto a ray within reach, with that ray as the guide.
+          const from = /** @type {{x: number, y: number}} */ (context.from);
+          expect(from).not.toBeNull();
+          expect(Math.hypot(s.x - p.x, s.y - p.y)).toBeLessThanOrEqual(context.reach * (1 + 1e-12));
+          expect(s.guides).toEqual([{ axis: 'angle', value: expect.any(Number), from, to: { x: s.x, y: s.y } }]);
           return;
+        }
+        if (context.from) {
+          const a = snapAngle(p, context.from);
+          const off = Math.hypot(a.x - p.x, a.y - p.y);
+          if (!(p.x === context.from.x && p.y === context.from.y))
+            expect(off > context.reach || !(context.reach >= 0)).toBe(true);
         }
         const aligned = snapAlign(p, context.others, context.reach);
         const grid = context.grid == null ? p : snapToGrid(p, context.grid);
