@@ -56,16 +56,23 @@ function drawRulers(ctx, { xs, ys, kx, ky, every, major }, sx, sy, width, height
   ctx.fillStyle = G.label;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'left';
+  // A label that would run past the canvas's edge (or into the other ruler) is left out: cut
+  // off, "2000" would read as "20".
   xs.forEach((x, i) => {
     if ((kx + i) % every !== 0 || sx(x) < G.rulerSize) return;
-    ctx.fillText(formatGridLabel(x, major), sx(x) + 3, G.rulerSize / 2);
+    const text = formatGridLabel(x, major);
+    if (sx(x) + 3 + ctx.measureText(text).width > width) return;
+    ctx.fillText(text, sx(x) + 3, G.rulerSize / 2);
   });
   ctx.save();
   ctx.rotate(-Math.PI / 2);
   ys.forEach((y, i) => {
-    if ((ky + i) % every !== 0 || sy(y) < G.rulerSize) return;
-    // Rotated a quarter turn: (x, y) on screen is (−y, x) here; the text reads bottom to top.
-    ctx.fillText(formatGridLabel(y, major), -sy(y) + 3, G.rulerSize / 2);
+    if ((ky + i) % every !== 0) return;
+    const text = formatGridLabel(y, major);
+    // Rotated a quarter turn: (x, y) on screen is (−y, x) here; the text reads bottom to top,
+    // from 3 px above the line up.
+    if (sy(y) - 3 - ctx.measureText(text).width < G.rulerSize || sy(y) > height) return;
+    ctx.fillText(text, -sy(y) + 3, G.rulerSize / 2);
   });
   ctx.restore();
   ctx.textAlign = 'start';

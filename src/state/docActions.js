@@ -63,6 +63,9 @@ export function createPointActions({ getState, edit }) {
      */
     placePoint(index, axis, value) {
       checkIndex(index, getState().doc.points.length);
+      if (value === undefined) {
+        throw new UserError('position.noNumber', { point: index, axis }, `p${index}.${axis}: the field holds no number`);
+      }
       if (typeof value !== 'number' || !Number.isFinite(value)) {
         throw new UserError(
           'position.notNumber',

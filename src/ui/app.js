@@ -57,10 +57,7 @@ export function startApp(page, win) {
   const store = createStore({ doc: opening.doc, view: opening.view, car: opening.car });
   const { actions } = store;
   const derived = liveDerived(store);
-  // Fit and a dragged point keep clear of the view's buttons over the canvas.
-  const covers = () => coveredBoxes(canvas, page.querySelectorAll('.view-tools'));
-  const camera = createViewCamera({ store, size, derived, covers });
-  revealUndone(store, camera);
+  const camera = startCamera(canvas, { store, size, derived });
   // The panel is built after the first frame has drawn the path: it is a third of the start-up's
   // script, and a page whose picture comes first is ready sooner (bench:ui, the single file).
   const frames = createFrameScheduler(win, () => drawThen(drawFrame, buildPanel));
@@ -112,10 +109,8 @@ export function startApp(page, win) {
   const savedOn = saved.status === 'ok' ? saved.extra.canvas : null;
   const sketched = (/** @type {import('./sketchTool.js').SketchFit} */ fit, /** @type {number} */ tolerance) =>
     files.applyFit(fit, 'sketch', { tolerance });
-  const { sketchTolerance } = sketch;
-  const togglePlay = car.togglePlay;
-  const input = { store, derived, camera, toCanvas, size, savedOn, refused, togglePlay, t, win, sketchTolerance, sketched };
-  const viewing = attachCanvasInput(canvas, input);
+  const input = { store, derived, camera, toCanvas, size, savedOn, refused, notify, t, win, sketched };
+  const viewing = attachCanvasInput(canvas, { ...input, togglePlay: car.togglePlay, sketchTolerance: sketch.sketchTolerance });
   const requestFrame = frames.request;
   const { lang } = language;
   const drawFrame = createDrawFrame({ store, derived, canvas, stage, camera, t, lang, grain, chrome, motion, requestFrame });
@@ -126,6 +121,19 @@ export function startApp(page, win) {
   hint.watch();
   frames.request();
   return { store, derived, messages: MESSAGES };
+}
+
+/**
+ * The view's camera: Fit and a dragged point keep clear of the view's buttons over the canvas,
+ * and Undo and Redo show the points they change.
+ * @param {HTMLCanvasElement} canvas
+ * @param {Omit<Parameters<typeof createViewCamera>[0], 'covers'>} deps
+ */
+function startCamera(canvas, deps) {
+  const tools = () => canvas.ownerDocument.querySelectorAll('.view-tools');
+  const camera = createViewCamera({ ...deps, covers: () => coveredBoxes(canvas, tools()) });
+  revealUndone(deps.store, camera);
+  return camera;
 }
 
 /**

@@ -17,6 +17,7 @@ import { attachViewing } from './viewing.js';
  * @param {() => { width: number, height: number }} deps.size the canvas, CSS px
  * @param {unknown} deps.savedOn the canvas size the autosave was made on (extra.canvas), if any
  * @param {(error: unknown) => void} deps.refused says why an edit was refused
+ * @param {(text: string) => void} [deps.notify] says what an action did (copied, pasted)
  * @param {() => void} deps.togglePlay
  * @param {(key: string, vars?: Record<string, string | number>) => string} deps.t
  * @param {Window} deps.win
@@ -67,6 +68,6 @@ export function attachCanvasInput(canvas, deps) {
     win,
   });
   attachKeyboard(canvas, store, refused, { ...pointer, derived, togglePlay, camera, gestures, sketch });
-  attachClipboard(canvas.ownerDocument, { store, camera, refused });
+  attachClipboard(canvas.ownerDocument, { store, camera, refused, notify: deps.notify, t });
   return viewing;
 }

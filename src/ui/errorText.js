@@ -34,7 +34,7 @@ export function errorText(t, err) {
     }
     const key = `error.${e.code}`;
     const text = t(key, vars);
-    if (text !== key) return text;
+    if (text !== key) return closeHanGaps(text);
   }
   return t('error.unexpected', { detail: String(e.message ?? err) });
 }
@@ -63,3 +63,11 @@ function valueNames(t, name, values) {
   if (names.length <= 1) return names.join('');
   return t('list.or', { rest: names.slice(0, -1).join(t('list.separator')), last: names[names.length - 1] });
 }
+
+/**
+ * No space between two Chinese characters: the templates space a value off ("得到的是 3",
+ * "参数化 必须是"), which is right beside digits and Latin letters and wrong when the value is
+ * itself a Chinese word ("得到的是 空值").
+ * @param {string} text
+ */
+const closeHanGaps = (text) => text.replace(/(\p{Script=Han}) (?=\p{Script=Han})/gu, '$1');

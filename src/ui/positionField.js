@@ -26,14 +26,22 @@ export function positionField(t, _row, on, updaters) {
       const value = input.value === '' || input.validity.badInput ? undefined : Number(input.value);
       on.setPosition(index, axis, value);
     };
+    /** The point's coordinate as the field writes it (what Escape goes back to). */
+    let shown = '';
     input.addEventListener('change', apply);
     input.addEventListener('keydown', (e) => {
       if (e.key === 'Enter') apply();
+      // Escape takes the typing back: the field shows the point again, and leaving it changes nothing.
+      if (e.key === 'Escape' && input.value !== shown) {
+        input.value = shown;
+        e.preventDefault();
+      }
     });
     const update = (/** @type {import('../state/store.js').State} */ state) => {
       const value = state.doc.points[index][axis];
-      const shown = String(Math.round(value * 10 ** DIGITS) / 10 ** DIGITS);
-      if ((rewrite || input.ownerDocument.activeElement !== input) && input.value !== shown) input.value = shown;
+      const text = String(Math.round(value * 10 ** DIGITS) / 10 ** DIGITS);
+      if ((rewrite || input.ownerDocument.activeElement !== input) && input.value !== text) input.value = text;
+      shown = text;
       rewrite = false;
     };
     const label = h('label', { for: input.id, text: axis });

@@ -43,7 +43,7 @@ test.describe('every refusal the UI shows is in Chinese with ?lang=zh', () => {
     );
     await nextFrame(page);
     await page.locator('#ctl-grain').fill('100');
-    await saysInChinese(page, '未执行：15000 个控制点在 grain 100 下产生');
+    await saysInChinese(page, '未执行：15000 个控制点在插值密度 100 下产生');
   });
 
   test('a point’s own τ out of range, and a newer link', async ({ page }) => {

@@ -815,7 +815,7 @@ test.describe('numeric entry', () => {
     await nextFrame(page);
     await page.locator('#ctl-point-x').fill('');
     await page.locator('#ctl-point-x').press('Enter');
-    await expect(page.locator('#status')).toContainText('p₀ 的 x 必须是数字');
+    await expect(page.locator('#status')).toContainText('p₀ 的 x 必须是数字，而输入框里没有可读的数');
     await page.locator('#ctl-point-y').fill('5000000');
     await page.locator('#ctl-point-y').press('Enter');
     await expect(page.locator('#status')).toContainText('5000000');
@@ -823,8 +823,22 @@ test.describe('numeric entry', () => {
     expect((await state(page)).points).toEqual(before);
     expect((await state(page)).canUndo).toBe(false);
     // The fields spring back to where the point is.
-    await expect(page.locator('#ctl-point-x')).toHaveValue(String(Math.round(before[0].x * 100) / 100));
+    const x0 = String(Math.round(before[0].x * 100) / 100);
+    await expect(page.locator('#ctl-point-x')).toHaveValue(x0);
     await expect(page.locator('#ctl-point-y')).toHaveValue(String(Math.round(before[0].y * 100) / 100));
+    // Escape takes typing back: the field shows the point again and leaving it changes nothing.
+    await page.locator('#ctl-point-x').fill('777');
+    await page.locator('#ctl-point-x').press('Escape');
+    await expect(page.locator('#ctl-point-x')).toHaveValue(x0);
+    await page.locator('#ctl-point-y').focus();
+    await nextFrame(page);
+    expect((await state(page)).points).toEqual(before);
+    // A value that goes through takes the refusal down: it no longer describes the work.
+    await expect(page.locator('#status')).toContainText('5000000');
+    await page.locator('#ctl-point-y').fill('123');
+    await page.locator('#ctl-point-y').press('Enter');
+    expect((await state(page)).points[0].y).toBe(123);
+    await expect(page.locator('#status')).toHaveText('');
   });
 });
 
@@ -912,6 +926,7 @@ test.describe('several points at once', () => {
     await one.mouse.click(third.x, third.y);
     await one.keyboard.up('Shift');
     await one.keyboard.press('Control+c');
+    await expect(one.locator('#status')).toContainText('Copied 2 points');
     const copied = await one.evaluate(() => navigator.clipboard.readText());
     const json = JSON.parse(copied);
     expect(json).toMatchObject({ format: 'cardinal-path-studio', version: 6, points: [SIX[1], SIX[2]] });
@@ -934,6 +949,14 @@ test.describe('several points at once', () => {
     expect(after.selected).toBe(2);
     expect(after.selection).toEqual([1, 2]);
     expect(await allOnScreen(two)).toBe(true);
+    await expect(two.locator('#status')).toContainText('Pasted 2 points');
+    // Pasted again, the copies go one offset further: none hides another.
+    await two.keyboard.press('Control+v');
+    await expect.poll(async () => (await state(two)).points.length).toBe(before.length + 4);
+    const again = await state(two);
+    expect(again.points[3]).toEqual({ x: SIX[1].x + 48, y: SIX[1].y + 48 });
+    expect(again.selection).toEqual([3, 4]);
+    await two.keyboard.press('Control+z');
     await two.keyboard.press('Control+z');
     expect((await state(two)).points).toEqual(before);
     // Looking far away, the copies would not be seen 24 px on: they are centred in the view.
@@ -954,7 +977,7 @@ test.describe('several points at once', () => {
     await two.evaluate(() => navigator.clipboard.writeText('not points'));
     await two.locator('#stage').focus();
     await two.keyboard.press('Control+v');
-    await expect(two.locator('#status')).toContainText('not valid JSON');
+    await expect(two.locator('#status')).toContainText('the clipboard holds no points');
     expect((await state(two)).points).toEqual(before);
     await context.close();
   });

@@ -300,8 +300,9 @@ describe('the camera', () => {
       .slice(0, firstCurve)
       .filter((c) => c[0] === 'fillText')
       .map((c) => c[1]);
-    // Every major line (50 units) is labelled, except one under the other ruler: x = 50 is at 0 px.
-    expect(labels).toEqual(['100', '150', '200', '250', '50', '100', '150']);
+    // Every major line (50 units) is labelled, except one under the other ruler (x = 50 is at
+    // 0 px) and one that would be cut off by the edge (x = 250 is at 400 px, the canvas's width).
+    expect(labels).toEqual(['100', '150', '200', '50', '100', '150']);
   });
 
   it('scales the car with the road (its length in world units) and puts it where the camera puts its pose', () => {

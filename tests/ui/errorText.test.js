@@ -25,7 +25,7 @@ describe('errorText', () => {
   it('puts values in the language’s words', () => {
     const e = caught(() => validateDoc({ points: {} }));
     expect(errorText(translator('en'), e)).toBe('points must be a list, got an object');
-    expect(errorText(translator('zh'), e)).toBe('points 必须是列表，得到的是 一个对象');
+    expect(errorText(translator('zh'), e)).toBe('points 必须是列表，得到的是一个对象');
     const list = new UserError('doc.notObject', { got: valueOf([1, 2, 3]) }, 'x');
     expect(errorText(translator('zh'), list)).toContain('一个含 3 项的列表');
   });
@@ -35,7 +35,7 @@ describe('errorText', () => {
     expect(errorText(translator('en'), alpha)).toBe(
       'Parametrization must be uniform (α = 0), centripetal (α = 0.5) or chordal (α = 1), got 0.3',
     );
-    expect(errorText(translator('zh'), alpha)).toMatch(/^参数化 必须是 .+、.+或.+，得到的是 0\.3$/);
+    expect(errorText(translator('zh'), alpha)).toMatch(/^参数化必须是.+、.+或.+，得到的是 0\.3$/);
     const own = caught(() =>
       validateDoc({
         points: [
