@@ -138,9 +138,19 @@ for (const phone of [
 
     // Every control in the opened drawer can be scrolled to, lies within the screen and is
     // what a tap at its centre hits.
+    await page.locator('#stage').focus();
+    await page.keyboard.press(']');
+    await nextFrame(page);
     await page.locator('#panel-toggle').click();
     await expect(page.locator('#panel-toggle')).toHaveAttribute('aria-expanded', 'true');
     await page.waitForTimeout(400); // the sheet slides in on real time
+    // A message said while the sheet is open (a refused x) sits above it, not over its controls.
+    await page.locator('#ctl-point-x').fill('');
+    await page.locator('#ctl-point-x').press('Enter');
+    await expect(page.locator('#status')).toContainText('must be a number');
+    const status = await page.locator('#status').boundingBox();
+    const sheet = await page.locator('#panel').boundingBox();
+    expect(status && sheet && status.y + status.height <= sheet.y).toBe(true);
     const reach = await unreachable(page, '#panel button, #panel input, #panel select, #panel summary', true);
     expect(reach).toEqual([]);
     await context.close();

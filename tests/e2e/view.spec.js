@@ -386,7 +386,7 @@ test.describe('fit', () => {
 test.describe('editing at any zoom, at deviceScaleFactor 2', () => {
   test.use({ deviceScaleFactor: 2 });
 
-  for (const zoom of [0.2, 5]) {
+  for (const zoom of [0.2, 3, 5]) {
     test(`at zoom ${zoom}: a click adds a point under the pointer (±1 px) and a drag moves it by the world distance`, async ({
       page,
     }) => {
