@@ -124,10 +124,15 @@ async function inPage({ n, scale, zoom, gesture, moves }) {
   performance.clearMeasures();
   const intervals = [];
   // dispatchEvent runs every listener before it returns: the input's whole cost, whichever
-  // handler (the point's drag, the view's pan) takes the move.
+  // handler (the point's drag, the view's pan) takes the move. A browser delivers input after
+  // the last frame's rendering, on a laid-out page: so does this (a task after the frame).
+  // Dispatched straight from the frame's promise, the first listener to read the canvas's box
+  // paid for laying out what the frame had just written (2.8 of 3.3 ms at 1 000 points).
   const input = [];
+  const afterRendering = () => new Promise((r) => setTimeout(r, 0));
   let last = await frame();
   for (let i = 1; i <= moves; i++) {
+    await afterRendering();
     const start = performance.now();
     c.dispatchEvent(ev('pointermove', p.x + 40 * Math.sin(i / 10), p.y + 40 * Math.cos(i / 13)));
     input.push(performance.now() - start);
