@@ -156,7 +156,11 @@ export function renderAboveCar(ctx, state, derived, frame) {
   if (view.showPhantoms && doc.curve !== 'natural') drawPhantomLabels(ctx, derived, frame.t('canvas.phantom'), lens);
   if (view.showNumbers) drawPointNumbers(ctx, doc.points, lens);
   const own = ownRows(doc.curve, derived.spline.knots);
-  if (own.length > 0) drawOwnValues(ctx, doc.points, own, lens);
+  if (own.length > 0) {
+    const keys = doc.timing.kind === 'keys' && state.car?.mode !== 'lab';
+    const taken = [...(view.showNumbers ? ['above-right'] : []), ...(keys ? ['below-left'] : [])];
+    drawOwnValues(ctx, doc.points, own, lens, { closed: doc.closed, taken });
+  }
   if (doc.timing.kind === 'keys' && state.car?.mode !== 'lab') {
     const label = (/** @type {number} */ speed) => frame.t('canvas.speed', { value: speed });
     drawKnotSpeeds(ctx, knotPlaces(doc.points, derived.spline), doc.timing.speed, lens, label);
