@@ -121,7 +121,6 @@ async function inPage({ n, scale, zoom, gesture, moves }) {
     });
   const before = JSON.stringify(gesture === 'pan' ? cardinal.getState().camera : cardinal.getState().points[k]);
   c.dispatchEvent(ev('pointerdown', p.x, p.y));
-  performance.clearMeasures();
   const intervals = [];
   // dispatchEvent runs every listener before it returns: the input's whole cost, whichever
   // handler (the point's drag, the view's pan) takes the move. A browser delivers input after
@@ -131,6 +130,8 @@ async function inPage({ n, scale, zoom, gesture, moves }) {
   const input = [];
   const afterRendering = () => new Promise((r) => setTimeout(r, 0));
   let last = await frame();
+  // The frame the press drew is not a move's: frame i and move i pair up from here.
+  performance.clearMeasures();
   for (let i = 1; i <= moves; i++) {
     await afterRendering();
     const start = performance.now();

@@ -1,8 +1,9 @@
 import { THEME } from './theme.js';
 
 /**
- * The alignment guides of a snap under way: a thin dashed line from the point lined up with to
- * the snapped point, so the user sees why the point stopped there.
+ * The guides of a snap under way: a thin dashed line from the point lined up with (or, for a
+ * round direction, the previous point) to the snapped point, so the user sees why the point
+ * stopped there.
  * @param {CanvasRenderingContext2D} ctx
  * @param {ReadonlyArray<import('../view/snap.js').Guide>} guides world units
  * @param {import('./lens.js').Lens} lens

@@ -124,13 +124,14 @@ export function startApp(page, win) {
 }
 
 /**
- * The view's camera: Fit and a dragged point keep clear of the view's buttons over the canvas,
- * and Undo and Redo show the points they change.
+ * The view's camera: Fit and a dragged point keep clear of the controls over the canvas, and
+ * Undo and Redo show the points they change.
  * @param {HTMLCanvasElement} canvas
  * @param {Omit<Parameters<typeof createViewCamera>[0], 'covers'>} deps
  */
 function startCamera(canvas, deps) {
-  const tools = () => canvas.ownerDocument.querySelectorAll('.view-tools');
+  // The view's buttons; on a phone the Controls button and the open sheet over the canvas too.
+  const tools = () => canvas.ownerDocument.querySelectorAll('.view-tools, #panel-toggle, #panel');
   const camera = createViewCamera({ ...deps, covers: () => coveredBoxes(canvas, tools()) });
   revealUndone(deps.store, camera);
   return camera;

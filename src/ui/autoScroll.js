@@ -1,3 +1,5 @@
+import { inLowerHalf } from './coveredEdges.js';
+
 /** How fast the view scrolls: this fraction of the pointer's distance past the edge, per frame. */
 const RATE = 0.25;
 /** …at most this many CSS px per frame (about 1 000 px/s at 60 Hz). */
@@ -8,29 +10,42 @@ export const EDGE_INSET = 8;
 
 /**
  * Dragging past the canvas's edge scrolls the view along, as Figma and Inkscape do, so a point
- * is never dropped where no one can reach it: the point stays just inside the edge under the
- * pointer's place there, never under the view's buttons, and the world flows past it for as
- * long as the pointer stays out.
+ * is never dropped where no one can reach it: a dragged point stays EDGE_INSET inside the edge
+ * under the pointer's place there, never under the view's buttons, and the world flows past it
+ * for as long as the pointer stays in that band or beyond. A selection box's corner goes up to
+ * the edge itself (it holds no handle to grab).
  * @param {object} deps
  * @param {Pick<Window, 'requestAnimationFrame' | 'cancelAnimationFrame'>} deps.win its frames
  * @param {() => { width: number, height: number }} deps.size the canvas, CSS px
- * @param {(dx: number, dy: number) => void} deps.pan moves the world by (dx, dy) CSS px
+ * @param {{ current: () => { zoom: number }, panBy: (dx: number, dy: number) => void }} deps.camera
+ *   moves the world by (dx, dy) CSS px
  * @param {(at: {x: number, y: number}) => void} deps.dragTo moves the dragged point to a canvas point
- * @param {() => ReadonlyArray<import('./coveredEdges.js').Box>} [deps.covers] the buttons over the
+ * @param {() => ReadonlyArray<import('./coveredEdges.js').Box>} [deps.covers] the controls over the
  *   canvas, canvas CSS px; read when a drag begins (begin), not on every move
  */
-export function createAutoScroll({ win, size, pan, dragTo, covers = () => [] }) {
+export function createAutoScroll({ win, size, camera, dragTo, covers = () => [] }) {
   /** @type {{x: number, y: number}} */
   let pointer = { x: 0, y: 0 };
   let frame = 0;
+  /** How far this drag has moved the view's centre, world units (a zoom meanwhile is not counted). */
+  let moved = { x: 0, y: 0 };
+  /** @param {number} dx @param {number} dy CSS px */
+  const pan = (dx, dy) => {
+    const z = camera.current().zoom;
+    moved = { x: moved.x - dx / z, y: moved.y - dy / z };
+    camera.panBy(dx, dy);
+  };
   /** @type {ReadonlyArray<import('./coveredEdges.js').Box>} */
   let boxes = [];
-  const place = (/** @type {{x: number, y: number}} */ at) =>
-    dragTo(offButtons(clampToCanvas(at, size(), EDGE_INSET), boxes, size()));
+  let inset = 0;
+  const place = (/** @type {{x: number, y: number}} */ at) => {
+    const s = size();
+    dragTo(offButtons(clampToCanvas(at, s, inset), boxes, s));
+  };
 
   const step = () => {
     frame = 0;
-    const { dx, dy } = overshoot(pointer, size());
+    const { dx, dy } = overshoot(pointer, size(), inset);
     if (dx === 0 && dy === 0) return;
     // The world moves against the pointer's direction: past the right edge, it flows left.
     pan(0 - scrollStep(dx), 0 - scrollStep(dy));
@@ -39,15 +54,26 @@ export function createAutoScroll({ win, size, pan, dragTo, covers = () => [] }) 
   };
 
   return {
-    /** A drag begins: the buttons it keeps off are measured now. */
-    begin() {
-      boxes = covers();
+    /**
+     * A drag begins: the controls it keeps a point off are measured now.
+     * @param {boolean} [point] a point is dragged (kept inside and off the controls); false: a box's corner
+     */
+    begin(point = true) {
+      boxes = point ? covers() : [];
+      inset = point ? EDGE_INSET : 0;
+      moved = { x: 0, y: 0 };
+    },
+    /** A cancelled drag: the view goes back by what it scrolled (a zoom made meanwhile stays). */
+    undo() {
+      const z = camera.current().zoom;
+      if (moved.x !== 0 || moved.y !== 0) camera.panBy(moved.x * z, moved.y * z);
+      moved = { x: 0, y: 0 };
     },
     /** The pointer moved during a drag (canvas CSS px, possibly outside it). @param {{x: number, y: number}} at */
     follow(at) {
       pointer = at;
       place(at);
-      const { dx, dy } = overshoot(at, size());
+      const { dx, dy } = overshoot(at, size(), inset);
       if ((dx !== 0 || dy !== 0) && !frame) frame = win.requestAnimationFrame(step);
     },
     /** The drag ended. */
@@ -59,18 +85,23 @@ export function createAutoScroll({ win, size, pan, dragTo, covers = () => [] }) 
 }
 
 /**
- * How far a canvas point is past each edge: negative past the left or top, 0 inside.
- * @param {{x: number, y: number}} p @param {{ width: number, height: number }} size
+ * How far a canvas point is past each edge, the edges `inset` px in: negative past the left or
+ * top, 0 inside.
+ * @param {{x: number, y: number}} p CSS px @param {{ width: number, height: number }} size CSS px
+ * @param {number} [inset] CSS px
  */
-export function overshoot(p, size) {
-  const dx = p.x < 0 ? p.x : p.x > size.width ? p.x - size.width : 0;
-  const dy = p.y < 0 ? p.y : p.y > size.height ? p.y - size.height : 0;
+export function overshoot(p, size, inset = 0) {
+  const right = size.width - inset;
+  const bottom = size.height - inset;
+  const dx = p.x < inset ? p.x - inset : p.x > right ? p.x - right : 0;
+  const dy = p.y < inset ? p.y - inset : p.y > bottom ? p.y - bottom : 0;
   return { dx, dy };
 }
 
 /**
  * The canvas point nearest `p` at least `inset` px inside the edges.
- * @param {{x: number, y: number}} p @param {{ width: number, height: number }} size @param {number} [inset] CSS px
+ * @param {{x: number, y: number}} p CSS px @param {{ width: number, height: number }} size CSS px
+ * @param {number} [inset] CSS px
  */
 export function clampToCanvas(p, size, inset = 0) {
   return {
@@ -80,17 +111,18 @@ export function clampToCanvas(p, size, inset = 0) {
 }
 
 /**
- * A point under a button (or within EDGE_INSET of it) moved out above it, or below it for a
- * button in the canvas's upper half: a handle left there could not be grabbed.
- * @param {{x: number, y: number}} p canvas CSS px @param {ReadonlyArray<import('./coveredEdges.js').Box>} boxes
- * @param {{ width: number, height: number }} size
+ * A point under a control (or within EDGE_INSET of it) moved out above it, or below it for a
+ * control along the top: a handle left there could not be grabbed.
+ * @param {{x: number, y: number}} p canvas CSS px
+ * @param {ReadonlyArray<import('./coveredEdges.js').Box>} boxes canvas CSS px
+ * @param {{ width: number, height: number }} size the canvas, CSS px
  */
 export function offButtons(p, boxes, size) {
   let y = p.y;
   const r = EDGE_INSET;
   for (const b of boxes) {
     if (p.x < b.left - r || p.x > b.right + r || y < b.top - r || y > b.bottom + r) continue;
-    y = b.top + b.bottom > size.height ? b.top - r : b.bottom + r;
+    y = inLowerHalf(b, size) ? b.top - r : b.bottom + r;
   }
   return { x: p.x, y };
 }

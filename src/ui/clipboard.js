@@ -2,11 +2,10 @@ import { exportJson } from '../export/exportJson.js';
 import { importJson } from '../export/importJson.js';
 import { UserError } from '../state/userError.js';
 import { pointBounds, showsWhole } from '../view/camera.js';
+import { typesText } from './typesText.js';
 
 /** Pasted points land this far (CSS px on screen) down and right of the copies, so both show. */
 const PASTE_OFFSET = 24;
-/** Elements where copy and paste are the text's: the points are left alone there. */
-const TEXT = Object.freeze(['INPUT', 'TEXTAREA', 'SELECT']);
 
 /**
  * Copy and paste of the selected points (Ctrl/Cmd+C, V) through the system clipboard, so they go
@@ -25,9 +24,15 @@ const TEXT = Object.freeze(['INPUT', 'TEXTAREA', 'SELECT']);
  * @param {(key: string, vars?: Record<string, string | number>) => string} [deps.t]
  */
 export function attachClipboard(page, { store, camera, refused, notify = () => {}, t = (k) => k }) {
-  const inText = () => TEXT.includes(/** @type {HTMLElement | null} */ (page.activeElement)?.tagName ?? '');
-  /** The last text copied or pasted here, and how many times it was pasted since. */
-  let last = { text: '', pasted: 0 };
+  // In a text field copy and paste are the text's; after a click on a checkbox they are the points'.
+  const inText = () => typesText(page.activeElement);
+  /**
+   * The last text copied or pasted here, and how far (world units) its last paste was moved
+   * from where the copies were: the next paste of it goes one offset further from there.
+   */
+  let last = { text: '', shift: { x: 0, y: 0 } };
+  /** Pastes are read one after another: each goes on from where the one before it went. */
+  let queue = Promise.resolve();
 
   page.addEventListener('copy', (e) => {
     const { doc, view, selection } = store.getState();
@@ -36,7 +41,7 @@ export function attachClipboard(page, { store, camera, refused, notify = () => {
     const text = exportJson({ doc: { ...doc, points }, view }).text;
     e.clipboardData.setData('text/plain', text);
     e.preventDefault();
-    last = { text, pasted: 0 };
+    last = { text, shift: { x: 0, y: 0 } };
     notify(t(`status.copied.${points.length === 1 ? 'one' : 'many'}`, { n: points.length }));
   });
 
@@ -49,12 +54,14 @@ export function attachClipboard(page, { store, camera, refused, notify = () => {
       refused(new UserError('clipboard.noPoints', {}, 'the clipboard holds no points'));
       return;
     }
-    const times = text === last.text ? last.pasted + 1 : 1;
-    importJson(new Blob([text]))
+    queue = queue
+      .then(() => importJson(new Blob([text])))
       .then(({ doc }) => {
+        const shift = paste(store, camera, doc.points, text === last.text ? last.shift : { x: 0, y: 0 });
+        if (!shift) return;
+        last = { text, shift };
         const n = doc.points.length;
-        if (paste(store, camera, doc.points, times)) notify(t(`status.pasted.${n === 1 ? 'one' : 'many'}`, { n }));
-        last = { text, pasted: times };
+        notify(t(`status.pasted.${n === 1 ? 'one' : 'many'}`, { n }));
       })
       .catch(refused);
   });
@@ -64,33 +71,37 @@ export function attachClipboard(page, { store, camera, refused, notify = () => {
 const looksLikeJson = (text) => text.trimStart().startsWith('{');
 
 /**
- * Inserts copies of points after the selection (at the end when none), offset, in view.
+ * Inserts copies of points after the selection (at the end when none), one offset on from the
+ * last paste of them, in view: where that would not be seen, centred in the view (and one
+ * offset on from there if the last paste went there already).
  * @param {import('../state/store.js').Store} store @param {import('./viewCamera.js').ViewCamera} camera
- * @param {ReadonlyArray<import('../state/document.js').DocPoint>} points world units
- * @param {number} times the how-manyth paste of this copy: the offset is that many steps
- * @returns {boolean} whether any point went in
+ * @param {ReadonlyArray<import('../state/document.js').DocPoint>} points world units, as copied
+ * @param {{x: number, y: number}} after how far the last paste of them was moved, world units
+ * @returns {{x: number, y: number} | null} how far these were moved; null when none went in
  */
-function paste(store, camera, points, times) {
-  if (points.length === 0) return false;
+function paste(store, camera, points, after) {
+  if (points.length === 0) return null;
   const { selection, doc } = store.getState();
-  const zoom = camera.current().zoom;
-  let dx = (times * PASTE_OFFSET) / zoom;
-  let dy = (times * PASTE_OFFSET) / zoom;
+  const c = camera.current();
+  const step = PASTE_OFFSET / c.zoom;
   const box = /** @type {import('../view/camera.js').Bounds} */ (pointBounds(points));
-  const moved = { minX: box.minX + dx, minY: box.minY + dy, maxX: box.maxX + dx, maxY: box.maxY + dy };
-  const size = { width: camera.visible().width * zoom, height: camera.visible().height * zoom };
-  if (!showsWhole(camera.current(), size, moved)) {
-    // From far away (another tab's view): centred on this view instead.
-    const c = camera.current();
-    dx = c.x - (box.minX + box.maxX) / 2;
-    dy = c.y - (box.minY + box.maxY) / 2;
+  const shifted = (/** @type {{x: number, y: number}} */ d) => ({
+    minX: box.minX + d.x,
+    minY: box.minY + d.y,
+    maxX: box.maxX + d.x,
+    maxY: box.maxY + d.y,
+  });
+  const size = { width: camera.visible().width * c.zoom, height: camera.visible().height * c.zoom };
+  let shift = { x: after.x + step, y: after.y + step };
+  if (!showsWhole(c, size, shifted(shift))) {
+    // From far away (another tab's view), or walked off the view: centred on this view instead.
+    shift = { x: c.x - (box.minX + box.maxX) / 2, y: c.y - (box.minY + box.maxY) / 2 };
+    if (shift.x === after.x && shift.y === after.y) shift = { x: shift.x + step, y: shift.y + step };
   }
   const at = selection.length > 0 ? /** @type {number} */ (selection.at(-1)) + 1 : doc.points.length;
-  store.actions.insertPoints(
-    at,
-    points.map((p) => ({ ...p, x: p.x + dx, y: p.y + dy })),
-  );
+  const pasted = points.map((p) => ({ ...p, x: p.x + shift.x, y: p.y + shift.y }));
+  store.actions.insertPoints(at, pasted);
   // Only the pasted points must show: a view zoomed into part of a long path stays where it is.
-  camera.reveal({ minX: box.minX + dx, minY: box.minY + dy, maxX: box.maxX + dx, maxY: box.maxY + dy });
-  return true;
+  camera.reveal(pasted);
+  return shift;
 }

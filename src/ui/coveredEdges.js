@@ -6,8 +6,9 @@ export const UNCOVERED = Object.freeze({ top: 0, right: 0, bottom: 0, left: 0 })
  */
 
 /**
- * The boxes of the controls laid over the canvas (the view's buttons), in canvas CSS px: where
- * no point may be left, since a press there reaches the button. Reads the layout: call it when
+ * The boxes of the controls laid over the canvas (the view's buttons, the phone's Controls button
+ * and its open sheet), in canvas CSS px: where no point may be left, since a press there reaches
+ * the control. Reads the layout: call it when
  * a fit or a drag begins, not on every move.
  * @param {Element} canvas
  * @param {Iterable<Element>} overlays
@@ -37,8 +38,15 @@ export function coveredEdges(boxes, size) {
   /** @type {import('../view/camera.js').Margins} */
   const m = { ...UNCOVERED };
   for (const b of boxes) {
-    if (b.top + b.bottom > size.height) m.bottom = Math.max(m.bottom, size.height - b.top);
+    if (inLowerHalf(b, size)) m.bottom = Math.max(m.bottom, size.height - b.top);
     else m.top = Math.max(m.top, b.bottom);
   }
   return m;
 }
+
+/**
+ * Whether a box lies along the bottom edge rather than the top (its middle below the canvas's):
+ * it covers the bottom, and a point is moved above it, not below.
+ * @param {Box} b canvas CSS px @param {{ height: number }} size CSS px
+ */
+export const inLowerHalf = (b, size) => b.top + b.bottom > size.height;

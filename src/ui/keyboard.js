@@ -1,4 +1,5 @@
 import { pointOnSegment } from '../spline/index.js';
+import { typesText } from './typesText.js';
 import { ZOOM_STEP } from './viewCamera.js';
 
 /** How far a point added after the last one lands, in world units, when there is no chord to follow. */
@@ -20,22 +21,6 @@ const SPACE_TAKEN = Object.freeze(['BUTTON', 'INPUT', 'SELECT', 'TEXTAREA', 'LAB
  * @property {{ holdHand: (down: boolean) => void }} gestures the hand (H held: a drag pans)
  * @property {{ toggle: () => void }} sketch the Sketch tool (P switches it)
  */
-
-/** Inputs that take no typed characters: a checkbox, a slider, a button keep the view keys. */
-const KEYLESS_INPUTS = Object.freeze(['checkbox', 'radio', 'range', 'button', 'submit', 'reset', 'color', 'file', 'image']);
-
-/**
- * Whether a typed character is text where it lands (a text or number box, a list's type-ahead,
- * editable text): the view keys (+ − 0 F H P) and Ctrl/Cmd+A leave it to the field there. After
- * a click on a checkbox or a slider the focus stays on it, and H must still pan.
- * @param {EventTarget | null} target
- */
-export function typesText(target) {
-  const el = /** @type {HTMLElement | null} */ (target);
-  if (!el?.tagName) return false;
-  if (el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable) return true;
-  return el.tagName === 'INPUT' && !KEYLESS_INPUTS.includes(/** @type {HTMLInputElement} */ (el).type);
-}
 
 /**
  * Keyboard editing. On the canvas: `]` / `[` or Page Down / Page Up step through the points

@@ -30,18 +30,14 @@ const DOUBLE_CLICK_MS = 600;
  */
 export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, camera, gestures, notify, win }) {
   const { actions } = store;
-  /**
-   * The drag under way, and the view when it began (a cancelled drag puts back what its
-   * auto-scroll moved, with the points).
-   * @type {{ id: number, view: import('../view/camera.js').Camera, move?: ReturnType<typeof createPointDrag>, box?: ReturnType<typeof createSelectionBox> } | null}
-   */
+  /** @type {{ id: number, move?: ReturnType<typeof createPointDrag>, box?: ReturnType<typeof createSelectionBox> } | null} */
   let drag = null;
   const snapping = createSnapping(store, camera);
   /** Ctrl or Cmd held at the last pointer event: snapping is suspended. */
   let free = false;
   /** Where the dragging pointer last was (canvas CSS px): a modifier pressed mid-drag re-places the point there. */
   let last = { x: 0, y: 0 };
-  const scroll = createAutoScroll({ win, size: bounds, pan: camera.panBy, dragTo, covers: camera.covers });
+  const scroll = createAutoScroll({ win, size: bounds, camera, dragTo, covers: camera.covers });
   /** Touch pointers on the canvas: a second one makes the gesture a pinch, not an edit. */
   const touches = new Set();
   /** The point the last press added, so that the double-click it begins does not delete it. */
@@ -65,18 +61,19 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     const p = camera.toWorld(s);
     const aim = target(store, derived, p, worldRadius(e.pointerType, camera));
     capture(canvas, e.pointerId);
-    scroll.begin();
     if (e.shiftKey && aim.kind !== 'point') {
       // Shift+drag on empty canvas (or the curve): a selection box, never an edit.
-      drag = { id: e.pointerId, view: camera.current(), box: createSelectionBox(store, camera, s) };
+      scroll.begin(false);
+      drag = { id: e.pointerId, box: createSelectionBox(store, camera, s) };
       return;
     }
+    scroll.begin(true);
     const place = (/** @type {{x: number, y: number}} */ q) => snapping.place(q, -1, true, free);
     const pressed = begin(store, aim, p, { toggle: e.shiftKey, notify, place });
     if (!pressed) return;
     if (aim.kind !== 'point') added = { index: pressed.index, time: e.timeStamp };
     const move = createPointDrag({ store, camera, snapping, notify }, pressed, aim.kind === 'append');
-    drag = { id: e.pointerId, view: camera.current(), move };
+    drag = { id: e.pointerId, move };
   });
 
   canvas.addEventListener('pointermove', (e) => {
@@ -113,8 +110,9 @@ export function attachPointerTool(canvas, { store, derived, toCanvas, bounds, ca
     if (ended.box) cancelled ? ended.box.cancel() : ended.box.finish(at);
     else if (cancelled) actions.cancelGesture();
     else actions.endGesture();
-    // Cancelled, the points go back where they were: the view too, so they are seen there.
-    if (cancelled && camera.current() !== ended.view) actions.setCamera(ended.view);
+    // Cancelled, the points go back where they were, and the view by what the drag scrolled it,
+    // so they are seen there.
+    if (cancelled && ended.move) scroll.undo();
   }
   const cancelDrag = () => {
     if (drag) added = { index: -1, time: -Infinity };

@@ -5,6 +5,7 @@ import {
   growBounds,
   identityCamera,
   panBy,
+  panToShow,
   pointBounds,
   showsWhole,
   toScreen,
@@ -40,24 +41,8 @@ export function createViewCamera({ store, size, derived, covers = () => [] }) {
   const current = () => store.getState().view.camera ?? identityCamera(size());
   /** @param {import('../view/camera.js').Camera} c */
   const set = (c) => store.actions.setCamera(keepInLimits(c));
-  /** Fit's room on each side: FIT_MARGIN, or more where a button lies over the edge. */
-  const covered = () => coveredEdges(covers(), size());
-  const fitMargins = () => {
-    const c = covered();
-    const side = (/** @type {number} */ cover) => Math.max(FIT_MARGIN, cover > 0 ? cover + CLEAR_OF_BUTTONS : 0);
-    return { top: side(c.top), right: side(c.right), bottom: side(c.bottom), left: side(c.left) };
-  };
-  /** Where a path counts as whole on screen: a handle inside the edges and off the buttons. */
-  const wholeMargins = () => {
-    const c = covered();
-    return {
-      top: WHOLE_MARGIN + c.top,
-      right: WHOLE_MARGIN + c.right,
-      bottom: WHOLE_MARGIN + c.bottom,
-      left: WHOLE_MARGIN + c.left,
-    };
-  };
-
+  const fitMargins = () => fitRoom(coveredEdges(covers(), size()));
+  const wholeMargins = () => wholeRoom(coveredEdges(covers(), size()));
   /**
    * The box holding the points and the curve (its samples: the Bézier handles would make it too
    * big), world units; null without points.
@@ -101,13 +86,18 @@ export function createViewCamera({ store, size, derived, covers = () => [] }) {
       if (box && !showsWhole(current(), size(), box, wholeMargins())) set(fitCamera(box, size(), fitMargins()));
     },
     /**
-     * Shows a box whole (pasted points): the view is left alone when it does, else the box is
-     * centred and the view zooms out only as far as it must (never in).
-     * @param {import('../view/camera.js').Bounds} box world units
+     * Shows points (pasted, or changed by an undo) when any of them is off the canvas or under a
+     * button: the view moves the least that brings them into Fit's room, at the zoom there is,
+     * zooming out only when they do not fit in it (never in). Points in view leave it alone.
+     * @param {ReadonlyArray<{x: number, y: number}>} points world units
      */
-    reveal(box) {
+    reveal(points) {
       const c = current();
-      if (!showsWhole(c, size(), box, wholeMargins())) set(fitCamera(box, size(), fitMargins(), c.zoom));
+      const box = pointBounds(points);
+      if (!box || points.every((p) => inView(camera.toScreen(p), size(), covers()))) return;
+      const room = fitMargins();
+      if (fits(c, size(), box, room)) set(panToShow(c, size(), box, room));
+      else set(fitCamera(box, size(), room, c.zoom));
     },
     /** The canvas's size at 1×, centred where the view is: where an example is laid out. */
     unzoomed() {
@@ -129,6 +119,52 @@ export function createViewCamera({ store, size, derived, covers = () => [] }) {
     },
   };
   return camera;
+}
+
+/**
+ * Fit's room on each side: FIT_MARGIN, or more where a button lies over the edge.
+ * @param {import('../view/camera.js').Margins} c what the buttons cover, CSS px
+ * @returns {import('../view/camera.js').Margins} CSS px
+ */
+function fitRoom(c) {
+  const side = (/** @type {number} */ cover) => Math.max(FIT_MARGIN, cover > 0 ? cover + CLEAR_OF_BUTTONS : 0);
+  return { top: side(c.top), right: side(c.right), bottom: side(c.bottom), left: side(c.left) };
+}
+
+/**
+ * Where a path counts as whole on screen: a handle inside the edges and clear of the buttons' edge.
+ * @param {import('../view/camera.js').Margins} c what the buttons cover, CSS px
+ * @returns {import('../view/camera.js').Margins} CSS px
+ */
+function wholeRoom(c) {
+  return {
+    top: WHOLE_MARGIN + c.top,
+    right: WHOLE_MARGIN + c.right,
+    bottom: WHOLE_MARGIN + c.bottom,
+    left: WHOLE_MARGIN + c.left,
+  };
+}
+
+/**
+ * Whether a point's handle is on the canvas and off every button.
+ * @param {{x: number, y: number}} s canvas CSS px @param {{ width: number, height: number }} size
+ * @param {ReadonlyArray<import('./coveredEdges.js').Box>} boxes the buttons, canvas CSS px
+ */
+function inView(s, size, boxes) {
+  const m = WHOLE_MARGIN;
+  if (!(s.x >= m && s.y >= m && s.x <= size.width - m && s.y <= size.height - m)) return false;
+  return boxes.every((b) => s.x < b.left - m || s.x > b.right + m || s.y < b.top - m || s.y > b.bottom + m);
+}
+
+/**
+ * Whether a box fits in the room at a camera's zoom (so a pan alone can show it).
+ * @param {import('../view/camera.js').Camera} c @param {{ width: number, height: number }} size
+ * @param {import('../view/camera.js').Bounds} box @param {import('../view/camera.js').Margins} room CSS px
+ */
+function fits(c, size, box, room) {
+  const w = (box.maxX - box.minX) * c.zoom;
+  const h = (box.maxY - box.minY) * c.zoom;
+  return w <= size.width - room.left - room.right && h <= size.height - room.top - room.bottom;
 }
 
 /**

@@ -112,6 +112,28 @@ export function showsWhole(camera, size, bounds, margin = 0) {
   return a.x >= m.left && a.y >= m.top && b.x <= size.width - m.right && b.y <= size.height - m.bottom;
 }
 
+/**
+ * The camera moved the least that brings `bounds` inside the room `margin` leaves on the canvas,
+ * at the same zoom: a box already inside keeps the camera as it is; on an axis where the box is
+ * larger than the room, it is centred in the room.
+ * @param {Camera} camera @param {Size} size @param {Bounds} bounds world units
+ * @param {number | Margins} [margin] CSS px
+ * @returns {Camera}
+ */
+export function panToShow(camera, size, bounds, margin = 0) {
+  const m = margins(margin);
+  const a = toScreen(camera, size, { x: bounds.minX, y: bounds.minY });
+  const b = toScreen(camera, size, { x: bounds.maxX, y: bounds.maxY });
+  /** Screen px to move the box by on one axis. @param {number} lo @param {number} hi @param {number} from @param {number} to */
+  const need = (lo, hi, from, to) => {
+    if (hi - lo > to - from) return (from + to) / 2 - (lo + hi) / 2;
+    return lo < from ? from - lo : hi > to ? to - hi : 0;
+  };
+  const dx = need(a.x, b.x, m.left, size.width - m.right);
+  const dy = need(a.y, b.y, m.top, size.height - m.bottom);
+  return dx === 0 && dy === 0 ? camera : panBy(camera, dx, dy);
+}
+
 /** One margin for every side, or the sides' own. @param {number | Margins} margin @returns {Margins} */
 function margins(margin) {
   return typeof margin === 'number' ? { top: margin, right: margin, bottom: margin, left: margin } : margin;

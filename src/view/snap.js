@@ -43,7 +43,8 @@ export function snapToGrid(p, step) {
  * @returns {Point} a copy of p when p equals from, or stepDeg or a coordinate is unusable
  */
 export function snapAngle(p, from, stepDeg = DEFAULT_ANGLE_STEP) {
-  return angleSnap(p, from, stepDeg) ?? { x: p.x, y: p.y };
+  const a = angleSnap(p, from, stepDeg);
+  return a ? { x: a.x, y: a.y } : { x: p.x, y: p.y };
 }
 
 /**
@@ -84,11 +85,10 @@ export function snapAlign(p, others, reach) {
 export function snapPoint(p, context) {
   const { grid, from, others, reach, skip } = context;
   if (from) {
-    const step = context.angleStep ?? DEFAULT_ANGLE_STEP;
-    const a = angleSnap(p, from, step);
+    const a = angleSnap(p, from, context.angleStep ?? DEFAULT_ANGLE_STEP);
     if (a && Math.hypot(a.x - p.x, a.y - p.y) <= reach) {
-      const deg = Math.round(Math.atan2(p.y - from.y, p.x - from.x) / RAD / step) * step + 0;
-      const ray = { axis: /** @type {const} */ ('angle'), value: deg, from: { x: from.x, y: from.y }, to: { ...a } };
+      const to = { x: a.x, y: a.y };
+      const ray = { axis: /** @type {const} */ ('angle'), value: a.deg, from: { x: from.x, y: from.y }, to };
       return { x: a.x, y: a.y, guides: [ray], kind: 'angle' };
     }
   }
@@ -108,17 +108,17 @@ export function snapPoint(p, context) {
 /**
  * The angle snap, or null when there is no direction to round.
  * @param {Point} p @param {Point} from @param {number} stepDeg
- * @returns {Point | null}
+ * @returns {{ x: number, y: number, deg: number } | null} deg: the rounded direction, degrees
  */
 function angleSnap(p, from, stepDeg) {
   const dx = p.x - from.x;
   const dy = p.y - from.y;
   const r = Math.hypot(dx, dy);
   if (!positive(r) || !positive(stepDeg)) return null;
-  const deg = Math.round(Math.atan2(dy, dx) / RAD / stepDeg) * stepDeg;
+  // + 0: never -0 (from.x = -0 plus r·0, or a direction rounded to −0°).
+  const deg = Math.round(Math.atan2(dy, dx) / RAD / stepDeg) * stepDeg + 0;
   const [c, s] = unitAt(deg);
-  // + 0: never -0 (from.x = -0 plus r·0).
-  return { x: from.x + r * c + 0, y: from.y + r * s + 0 };
+  return { x: from.x + r * c + 0, y: from.y + r * s + 0, deg };
 }
 
 /**

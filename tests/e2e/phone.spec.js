@@ -144,6 +144,16 @@ for (const phone of [
     await page.locator('#panel-toggle').click();
     await expect(page.locator('#panel-toggle')).toHaveAttribute('aria-expanded', 'true');
     await page.waitForTimeout(400); // the sheet slides in on real time
+    // With the sheet open, F fits the path into what the sheet leaves of the canvas.
+    await page.keyboard.press('f');
+    await nextFrame(page);
+    const sheetTop = (await page.locator('#panel').boundingBox())?.y ?? 0;
+    const lowest = await page.evaluate(() => {
+      const c = /** @type {any} */ (window).cardinal;
+      const top = /** @type {HTMLElement} */ (document.getElementById('stage')).getBoundingClientRect().top;
+      return Math.max(...c.getState().points.map((/** @type {{x: number, y: number}} */ p) => top + c.toScreen(p).y));
+    });
+    expect(lowest).toBeLessThan(sheetTop - 6);
     // A message said while the sheet is open (a refused x) sits above it, not over its controls.
     await page.locator('#ctl-point-x').fill('');
     await page.locator('#ctl-point-x').press('Enter');

@@ -476,6 +476,18 @@ test('a point dragged past the canvas edge scrolls the view along and stays on s
   expect(back.x).toBeLessThanOrEqual(box.width);
   expect(back.y).toBeGreaterThanOrEqual(0);
   expect(back.y).toBeLessThanOrEqual(box.height);
+  expect(await offTools(page, before.points[3])).toBeGreaterThanOrEqual(6);
+  // An edit in view, undone, leaves the view where it is.
+  const inView = (await state(page)).camera;
+  const grab = await toPage(page, before.points[3]);
+  await page.mouse.move(grab.x, grab.y);
+  await page.mouse.down();
+  await page.mouse.move(grab.x + 30, grab.y - 20, { steps: 3 });
+  await page.mouse.up();
+  await page.keyboard.press('Control+z');
+  await nextFrame(page);
+  expect((await state(page)).points).toEqual(before.points);
+  expect((await state(page)).camera).toEqual(inView);
 });
 
 test('Escape during a drag that scrolled the view puts back the point and the view', async ({ page }) => {
@@ -534,7 +546,8 @@ test('Fit and a drag past the bottom-right corner leave no point under the viewâ
   // Its whole handle on the canvas, and off the buttons, where a press grabs it again.
   expect(at.x).toBeLessThanOrEqual(box.width - THEME_RADIUS);
   expect(at.y).toBeLessThanOrEqual(box.height - THEME_RADIUS);
-  expect(await offTools(page, dropped)).toBeGreaterThan(0);
+  // 8 px clear of the buttons: the handle's 6 px radius and a little more.
+  expect(await offTools(page, dropped)).toBeGreaterThanOrEqual(7.9);
   const grab = await toPage(page, dropped);
   await page.mouse.move(grab.x, grab.y);
   await page.mouse.down();
@@ -925,6 +938,8 @@ test.describe('several points at once', () => {
     const third = await toPage(one, SIX[2]);
     await one.mouse.click(third.x, third.y);
     await one.keyboard.up('Shift');
+    // After a click on a checkbox the keys are still the points': only a text field takes them.
+    await one.locator('#ctl-showGrid').click();
     await one.keyboard.press('Control+c');
     await expect(one.locator('#status')).toContainText('Copied 2 points');
     const copied = await one.evaluate(() => navigator.clipboard.readText());

@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { makeDoc } from '../../src/state/document.js';
 import { createStore } from '../../src/state/store.js';
-import { changedBounds, revealUndone } from '../../src/ui/revealUndone.js';
+import { changedPoints, revealUndone } from '../../src/ui/revealUndone.js';
 
 const POINTS = [
   { x: 0, y: 0 },
@@ -9,14 +9,13 @@ const POINTS = [
   { x: 200, y: 0 },
 ];
 
-describe('changedBounds', () => {
-  it('boxes the points one list has and the other has not, both ways', () => {
+describe('changedPoints', () => {
+  it('are the points the new list has and the old has not; for a removal, the places left', () => {
     const a = POINTS;
     const moved = { x: 900, y: -40 };
-    const b = [a[0], moved, a[2]];
-    expect(changedBounds(a, b)).toEqual({ minX: 100, minY: -40, maxX: 900, maxY: 50 });
-    expect(changedBounds(a, [a[0], a[2]])).toEqual({ minX: 100, minY: 50, maxX: 100, maxY: 50 });
-    expect(changedBounds(a, a)).toBeNull();
+    expect(changedPoints(a, [a[0], moved, a[2]])).toEqual([moved]);
+    expect(changedPoints(a, [a[0], a[2]])).toEqual([a[1]]);
+    expect(changedPoints(a, a)).toEqual([]);
   });
 });
 
@@ -33,7 +32,7 @@ describe('revealUndone', () => {
     // Deferred: not inside the store's notification.
     expect(reveal).not.toHaveBeenCalled();
     await Promise.resolve();
-    expect(reveal).toHaveBeenLastCalledWith({ minX: 100, minY: 50, maxX: 5000, maxY: 3000 });
+    expect(reveal).toHaveBeenLastCalledWith([POINTS[1]]);
     store.actions.redo();
     await Promise.resolve();
     expect(reveal).toHaveBeenCalledTimes(2);

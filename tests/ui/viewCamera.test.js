@@ -68,26 +68,73 @@ describe('the first view', () => {
   });
 });
 
-describe('reveal (pasted points)', () => {
-  it('leaves a view that shows the box alone, even with the rest of the path off screen', () => {
-    const { store, camera } = setup(far);
+describe('reveal (pasted points, what an undo changed)', () => {
+  const tools = { left: 250, top: 262, right: 390, bottom: 290 };
+  /** A camera over a 400 × 300 canvas, with or without the view's buttons over it. */
+  const over = (covers = () => [], points = far) => {
+    const { store } = setup(points);
+    const camera = createViewCamera({
+      store,
+      size: () => ({ width: 400, height: 300 }),
+      derived: () => createDeriver()(store.getState()),
+      covers,
+    });
+    return { store, camera };
+  };
+
+  it('leaves a view that shows the points alone, even with the rest of the path off screen', () => {
+    const { store, camera } = over();
     store.actions.setCamera({ x: 0, y: 0, zoom: 3 });
-    camera.reveal({ minX: -20, minY: -10, maxX: 20, maxY: 10 });
+    camera.reveal([
+      { x: -20, y: -10 },
+      { x: 20, y: 10 },
+    ]);
     expect(store.getState().view.camera).toEqual({ x: 0, y: 0, zoom: 3 });
   });
 
-  it('centres a box that does not show and zooms out only as far as it must, never in', () => {
-    const { store, camera, size } = setup(far);
+  it('moves the view the least that brings them 40 px inside, at the zoom there is', () => {
+    const { store, camera } = over();
+    store.actions.setCamera({ x: 200, y: 150, zoom: 1 });
+    // 30 px past the right edge: the view moves 70 px right (to 40 px inside), not to centre it.
+    camera.reveal([{ x: 430, y: 150 }]);
+    expect(store.getState().view.camera).toEqual({ x: 270, y: 150, zoom: 1 });
+  });
+
+  it('zooms out only as far as it must for points that do not fit, never in', () => {
+    const { store, camera } = over();
     store.actions.setCamera({ x: 0, y: 0, zoom: 3 });
-    const box = { minX: 100, minY: 0, maxX: 300, maxY: 50 };
-    camera.reveal(box);
+    camera.reveal([
+      { x: 100, y: 0 },
+      { x: 300, y: 50 },
+    ]);
     const c = /** @type {any} */ (store.getState().view.camera);
     expect(c).toMatchObject({ x: 200, y: 25 });
     // 200 units across 400 − 2·40 px: 1.6×, between the 3× it was and the 1× a fit would take.
-    expect(c.zoom).toBeCloseTo((size.width - 80) / 200, 12);
-    store.actions.setCamera({ x: 0, y: 0, zoom: 0.5 });
-    camera.reveal({ minX: 900, minY: 0, maxX: 910, maxY: 5 });
-    expect(store.getState().view.camera).toEqual({ x: 905, y: 2.5, zoom: 0.5 });
+    expect(c.zoom).toBeCloseTo(320 / 200, 12);
+  });
+
+  it('counts a point under the view’s buttons as hidden, and one beside them as shown', () => {
+    const { store, camera } = over(() => [tools]);
+    store.actions.setCamera({ x: 200, y: 150, zoom: 1 });
+    camera.reveal([{ x: 100, y: 280 }]);
+    expect(store.getState().view.camera).toEqual({ x: 200, y: 150, zoom: 1 });
+    camera.reveal([{ x: 300, y: 280 }]);
+    // Brought above the buttons with Fit's room: 300 − (38 + 16) = 246 px down at most.
+    const c = /** @type {any} */ (store.getState().view.camera);
+    expect(camera.toScreen({ x: 300, y: 280 }).y).toBeCloseTo(246, 9);
+    expect(c.x).toBe(200);
+  });
+
+  it('fitIfHidden counts the buttons too: a path reaching under them is fitted', () => {
+    const reaching = [
+      { x: 100, y: 100 },
+      { x: 300, y: 280 },
+    ];
+    const { store, camera } = over(() => [tools], reaching);
+    store.actions.setCamera({ x: 200, y: 150, zoom: 1 });
+    camera.fitIfHidden();
+    expect(store.getState().view.camera).not.toEqual({ x: 200, y: 150, zoom: 1 });
+    expect(camera.toScreen({ x: 300, y: 280 }).y).toBeLessThanOrEqual(300 - 38 - 16 + 1e-9);
   });
 });
 
@@ -109,19 +156,20 @@ describe('auto-scroll', () => {
     const scroll = createAutoScroll({
       win: /** @type {any} */ ({ requestAnimationFrame: (f) => frames.push(f), cancelAnimationFrame: () => frames.splice(0) }),
       size: () => size,
-      pan: (dx, dy) => pans.push([dx, dy]),
+      camera: { current: () => ({ zoom: 1 }), panBy: (dx, dy) => pans.push([dx, dy]) },
       dragTo: (p) => drags.push(p),
     });
+    scroll.begin(true);
     scroll.follow({ x: 140, y: 25 });
     // The point stops EDGE_INSET inside the edge: its handle whole on screen.
     expect(drags.at(-1)).toEqual({ x: 100 - EDGE_INSET, y: 25 });
     expect(frames).toHaveLength(1);
     frames.shift()?.(0);
     frames.shift()?.(16);
-    // 40 px past the right edge: 10 px a frame, the world flowing left.
+    // 48 px past the band EDGE_INSET inside the right edge: 12 px a frame, the world flowing left.
     expect(pans).toEqual([
-      [-10, 0],
-      [-10, 0],
+      [-12, 0],
+      [-12, 0],
     ]);
     scroll.follow({ x: 50, y: 25 });
     frames.shift()?.(32);
@@ -132,6 +180,29 @@ describe('auto-scroll', () => {
     expect(pans.at(-1)).toEqual([16, 0]);
     scroll.stop();
     expect(frames).toHaveLength(0);
+  });
+});
+
+describe('a cancelled drag', () => {
+  it('moves the view back by what it scrolled alone: a zoom made meanwhile stays', () => {
+    const { store, camera } = setup(inside);
+    store.actions.setCamera({ x: 200, y: 150, zoom: 1 });
+    /** @type {FrameRequestCallback[]} */
+    const frames = [];
+    const win = /** @type {any} */ ({
+      requestAnimationFrame: (f) => frames.push(f),
+      cancelAnimationFrame: () => frames.splice(0),
+    });
+    const scroll = createAutoScroll({ win, size: () => ({ width: 400, height: 300 }), camera, dragTo: () => {} });
+    scroll.begin(true);
+    scroll.follow({ x: 500, y: 150 });
+    for (let i = 0; i < 5; i++) frames.shift()?.(i * 16);
+    // 5 frames at 16 px, the view's centre 80 units right; then a zoom to 2× about the centre.
+    expect(store.getState().view.camera).toEqual({ x: 280, y: 150, zoom: 1 });
+    camera.zoomBy(2);
+    scroll.stop();
+    scroll.undo();
+    expect(store.getState().view.camera).toEqual({ x: 200, y: 150, zoom: 2 });
   });
 });
 
@@ -159,15 +230,19 @@ describe('the buttons over the canvas', () => {
     const scroll = createAutoScroll({
       win: /** @type {any} */ ({ requestAnimationFrame: () => 1, cancelAnimationFrame: () => {} }),
       size: () => size,
-      pan: () => {},
+      camera: { current: () => ({ zoom: 1 }), panBy: () => {} },
       dragTo: (p) => drags.push(p),
       covers: () => [tools],
     });
-    scroll.begin();
+    scroll.begin(true);
     scroll.follow({ x: 500, y: 400 });
     expect(drags.at(-1)).toEqual({ x: 400 - EDGE_INSET, y: 262 - EDGE_INSET });
     scroll.follow({ x: 100, y: 400 });
     expect(drags.at(-1)).toEqual({ x: 100, y: 300 - EDGE_INSET });
+    // A selection box's corner goes to the edge itself, under the buttons or not.
+    scroll.begin(false);
+    scroll.follow({ x: 500, y: 400 });
+    expect(drags.at(-1)).toEqual({ x: 400, y: 300 });
   });
 
   it('keep Fit clear of them: the path sits above the buttons, centred in the room left', () => {

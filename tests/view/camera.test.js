@@ -5,6 +5,7 @@ import {
   growBounds,
   identityCamera,
   panBy,
+  panToShow,
   pointBounds,
   showsWhole,
   toScreen,
@@ -139,6 +140,19 @@ describe('bounds and the visible world', () => {
       true,
     );
     expect(showsWhole(identityCamera(size), size, { minX: 50, minY: 10, maxX: 90, maxY: 800 }, margin)).toBe(false);
+  });
+
+  it('pans the least that brings a box inside the room, and centres one larger than the room', () => {
+    const c = identityCamera(size);
+    const inside = { minX: 50, minY: 50, maxX: 100, maxY: 100 };
+    expect(panToShow(c, size, inside, 40)).toBe(c);
+    // 20 past the right edge and 10 above the top: moved to 40 px inside on both.
+    const out = panToShow(c, size, { minX: 380, minY: -10, maxX: 410, maxY: 20 }, 40);
+    expect(toScreen(out, size, { x: 410, y: -10 })).toEqual({ x: 390 - 40, y: 40 });
+    expect(out.zoom).toBe(1);
+    const wide = panToShow(c, size, { minX: 0, minY: 100, maxX: 1000, maxY: 120 }, 40);
+    expect(toScreen(wide, size, { x: 500, y: 100 }).x).toBeCloseTo(195, 9);
+    expect(wide.y).toBe(c.y);
   });
 
   it('the visible world maps back onto the canvas corners', () => {

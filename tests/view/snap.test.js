@@ -270,6 +270,12 @@ describe('snapPoint', () => {
           expect(from).not.toBeNull();
           expect(Math.hypot(s.x - p.x, s.y - p.y)).toBeLessThanOrEqual(context.reach * (1 + 1e-12));
           expect(s.guides).toEqual([{ axis: 'angle', value: expect.any(Number), from, to: { x: s.x, y: s.y } }]);
+          // The ray's angle is a multiple of the step and is the direction the point went.
+          const deg = s.guides[0].value;
+          expect(Math.abs(deg / 15 - Math.round(deg / 15))).toBeLessThan(1e-12);
+          const r = Math.hypot(s.x - from.x, s.y - from.y);
+          expect(Math.abs(s.x - from.x - r * Math.cos((deg * Math.PI) / 180))).toBeLessThanOrEqual(1e-9 * (1 + r));
+          expect(Math.abs(s.y - from.y - r * Math.sin((deg * Math.PI) / 180))).toBeLessThanOrEqual(1e-9 * (1 + r));
           return;
         }
         if (context.from) {
