@@ -160,7 +160,7 @@ describe('typed positions and the camera', () => {
   });
 
   it.each([
-    [undefined, 'p1.x must be a number, got nothing'],
+    [undefined, 'p1.x: the field holds no number'],
     [NaN, 'p1.x must be a number, got NaN'],
     ['12', 'p1.x must be a number, got "12"'],
     [2e6, 'x is 2000000, outside ±1000000'],
