@@ -441,13 +441,23 @@ test.describe('editing at any zoom, at deviceScaleFactor 2', () => {
   }
 });
 
-test('a point dragged past the canvas edge scrolls the view along and stays on screen', async ({ page }) => {
+/**
+ * Opens the app and presses the mouse on p₃, to drag it.
+ * @param {import('@playwright/test').Page} page
+ * @returns {Promise<{ box: { x: number, y: number, width: number, height: number }, before: any, p: { x: number, y: number } }>}
+ */
+async function grabP3(page) {
   await openApp(page);
   const box = await canvasBox(page);
   const before = await state(page);
   const p = await toPage(page, before.points[3]);
   await page.mouse.move(p.x, p.y);
   await page.mouse.down();
+  return { box, before, p };
+}
+
+test('a point dragged past the canvas edge scrolls the view along and stays on screen', async ({ page }) => {
+  const { box, before } = await grabP3(page);
   // Past the right edge (under the panel) and below the window's bottom.
   await page.mouse.move(box.x + box.width + 150, box.y + box.height + 60, { steps: 8 });
   await page.clock.runFor(500);
@@ -491,12 +501,7 @@ test('a point dragged past the canvas edge scrolls the view along and stays on s
 });
 
 test('Escape during a drag that scrolled the view puts back the point and the view', async ({ page }) => {
-  await openApp(page);
-  const box = await canvasBox(page);
-  const before = await state(page);
-  const p = await toPage(page, before.points[3]);
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
+  const { box, before, p } = await grabP3(page);
   await page.mouse.move(box.x + box.width + 200, p.y, { steps: 6 });
   await page.clock.runFor(1000);
   expect((await state(page)).camera.x).toBeGreaterThan(before.camera.x + 200);

@@ -14,7 +14,7 @@ const points = [
 ];
 const frame = { width: 400, height: 300, t: (key, vars) => `${key}${vars ? JSON.stringify(vars) : ''}` };
 
-function draw(view = {}, docSettings = {}, extra = {}) {
+function draw(view = {}, docSettings = {}, extra = {}, frameExtra = {}) {
   const state = {
     doc: makeDoc(points, docSettings),
     view: { ...DEFAULT_VIEW, ...view },
@@ -27,7 +27,7 @@ function draw(view = {}, docSettings = {}, extra = {}) {
   };
   const derived = createDeriver()(state);
   const ctx = fakeContext();
-  render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, frame);
+  render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, { ...frame, ...frameExtra });
   return { calls: ctx.calls, derived };
 }
 
@@ -308,50 +308,23 @@ describe('the camera', () => {
   it('scales the car with the road (its length in world units) and puts it where the camera puts its pose', () => {
     const carImage = { complete: true, naturalWidth: 10, naturalHeight: 5 };
     const car = { fraction: 0, direction: 1, heading: 0, size: 48 };
-    const state = {
-      doc: makeDoc(points),
-      view: { ...DEFAULT_VIEW, showCar: true },
-      selected: -1,
-      hoverSegment: -1,
-      guides: [],
-      selection: [],
-      box: null,
-      car,
-    };
-    const ctx = fakeContext();
-    render(/** @type {any} */ (ctx), /** @type {any} */ (state), createDeriver()(/** @type {any} */ (state)), {
-      ...frame,
-      camera,
-      carImage: /** @type {any} */ (carImage),
-    });
-    const [image] = named(ctx.calls, 'drawImage');
+    const { calls } = draw({ showCar: true }, {}, { car }, { camera, carImage });
+    const [image] = named(calls, 'drawImage');
     // 48 units long at zoom 2: 96 px on screen, half as high as the picture's aspect says.
     expect(image.slice(2)).toEqual([-48, -24, 96, 48]);
-    // At fraction 0 the car's centre is p₀: (100 − 150)·2 + 200, (100 − 100)·2 + 150.
-    const at = named(ctx.calls, 'translate').at(-1);
-    expect(at?.slice(1)).toEqual([100, 150]);
+    // At fraction 0 the car's centre is p₀ = (10, 10): (10 − 150)·2 + 200, (10 − 100)·2 + 150.
+    expect(named(calls, 'translate').at(-1)?.slice(1)).toEqual([-80, -30]);
   });
 
   it('draws the tangents in world units and their arrowheads at their own size on screen', () => {
-    const state = {
-      doc: makeDoc(points),
-      view: { ...DEFAULT_VIEW, showTangents: true, showPolygon: false },
-      selected: -1,
-      hoverSegment: -1,
-      guides: [],
-      selection: [],
-      box: null,
-    };
-    const derived = createDeriver()(/** @type {any} */ (state));
-    const ctx = fakeContext();
-    render(/** @type {any} */ (ctx), /** @type {any} */ (state), derived, { ...frame, camera });
+    const { calls, derived } = draw({ showTangents: true, showPolygon: false }, {}, {}, { camera });
     const c = derived.spline.coeffs;
-    // m₀ = P′(0) of segment 0: coefficients c (x) and c (y), at 2 px a unit from p₀ on screen.
-    const start = ctx.calls.findIndex((k) => k[0] === 'moveTo' && k[1] === 100 && k[2] === 150);
+    // m₀ = P′(0) of segment 0 (its coefficients c), at 2 px a unit from p₀ on screen (−80, −30).
+    const start = calls.findIndex((k) => k[0] === 'moveTo' && k[1] === -80 && k[2] === -30);
     expect(start).toBeGreaterThan(-1);
-    expect(ctx.calls[start + 1]).toEqual(['lineTo', 100 + 2 * c[2], 150 + 2 * c[6]]);
-    const tip = { x: 100 + 2 * c[2], y: 150 + 2 * c[6] };
-    const head = ctx.calls.slice(start + 1).find((k) => k[0] === 'lineTo' && k !== ctx.calls[start + 1]);
+    const tip = { x: -80 + 2 * c[2], y: -30 + 2 * c[6] };
+    expect(calls[start + 1]).toEqual(['lineTo', tip.x, tip.y]);
+    const head = calls.slice(start + 2).find((k) => k[0] === 'lineTo');
     const back = Math.hypot(/** @type {number} */ (head?.[1]) - tip.x, /** @type {number} */ (head?.[2]) - tip.y);
     expect(back).toBeCloseTo(Math.hypot(THEME.arrowhead.length, THEME.arrowhead.halfWidth), 9);
   });
