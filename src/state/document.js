@@ -273,6 +273,9 @@ export function deserialize(value) {
     );
   }
   const v = /** @type {Record<string, unknown>} */ (value);
+  if (v.format === undefined) {
+    throw new UserError('file.noFormat', { expected: FORMAT }, `not a Cardinal Path Studio file: it has no "format"`);
+  }
   if (v.format !== FORMAT) {
     throw new UserError(
       'file.wrongFormat',

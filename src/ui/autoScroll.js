@@ -12,8 +12,9 @@ export const EDGE_INSET = 8;
  * Dragging past the canvas's edge scrolls the view along, as Figma and Inkscape do, so a point
  * is never dropped where no one can reach it: a dragged point stays EDGE_INSET inside the edge
  * under the pointer's place there, never under the view's buttons, and the world flows past it
- * for as long as the pointer stays in that band or beyond. A selection box's corner goes up to
- * the edge itself (it holds no handle to grab).
+ * for as long as the pointer stays in that band or beyond, or over a control the point is held
+ * off (the phone's open sheet is the edge there). A selection box's corner goes up to the edge
+ * itself (it holds no handle to grab).
  * @param {object} deps
  * @param {Pick<Window, 'requestAnimationFrame' | 'cancelAnimationFrame'>} deps.win its frames
  * @param {() => { width: number, height: number }} deps.size the canvas, CSS px
@@ -38,18 +39,27 @@ export function createAutoScroll({ win, size, camera, dragTo, covers = () => [] 
   /** @type {ReadonlyArray<import('./coveredEdges.js').Box>} */
   let boxes = [];
   let inset = 0;
-  const place = (/** @type {{x: number, y: number}} */ at) => {
+  /**
+   * Where the dragged point goes for a pointer (kept inside and off the controls), and how far
+   * the pointer is past where the point could go: past an edge, or into a control it is held
+   * off (a control along the bottom is an edge where it lies: the phone's open sheet), CSS px.
+   * @param {{x: number, y: number}} at canvas CSS px
+   */
+  const where = (at) => {
     const s = size();
-    dragTo(offButtons(clampToCanvas(at, s, inset), boxes, s));
+    const inside = clampToCanvas(at, s, inset);
+    const placed = offButtons(inside, boxes, s);
+    const past = overshoot(at, s, inset);
+    return { placed, dx: past.dx, dy: past.dy !== 0 ? past.dy : inside.y - placed.y };
   };
 
   const step = () => {
     frame = 0;
-    const { dx, dy } = overshoot(pointer, size(), inset);
+    const { dx, dy } = where(pointer);
     if (dx === 0 && dy === 0) return;
     // The world moves against the pointer's direction: past the right edge, it flows left.
     pan(0 - scrollStep(dx), 0 - scrollStep(dy));
-    place(pointer);
+    dragTo(where(pointer).placed);
     frame = win.requestAnimationFrame(step);
   };
 
@@ -72,8 +82,8 @@ export function createAutoScroll({ win, size, camera, dragTo, covers = () => [] 
     /** The pointer moved during a drag (canvas CSS px, possibly outside it). @param {{x: number, y: number}} at */
     follow(at) {
       pointer = at;
-      place(at);
-      const { dx, dy } = overshoot(at, size(), inset);
+      const { placed, dx, dy } = where(at);
+      dragTo(placed);
       if ((dx !== 0 || dy !== 0) && !frame) frame = win.requestAnimationFrame(step);
     },
     /** The drag ended. */

@@ -36,7 +36,12 @@ export function attachClipboard(page, { store, camera, refused, notify = () => {
 
   page.addEventListener('copy', (e) => {
     const { doc, view, selection } = store.getState();
-    if (inText() || selection.length === 0 || !e.clipboardData) return;
+    if (inText() || !e.clipboardData) return;
+    if (selection.length === 0) {
+      // Text selected in the page is the browser's to copy; with none, say why nothing was.
+      if (!page.getSelection()?.toString()) notify(t('status.copied.none'));
+      return;
+    }
     const points = selection.map((i) => doc.points[i]);
     const text = exportJson({ doc: { ...doc, points }, view }).text;
     e.clipboardData.setData('text/plain', text);

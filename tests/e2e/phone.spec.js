@@ -154,13 +154,30 @@ for (const phone of [
       return Math.max(...c.getState().points.map((/** @type {{x: number, y: number}} */ p) => top + c.toScreen(p).y));
     });
     expect(lowest).toBeLessThan(sheetTop - 6);
-    // A message said while the sheet is open (a refused x) sits above it, not over its controls.
+    // A message said while the sheet is open (a refused x) sits at the top, over neither the
+    // sheet's controls nor the Controls button.
     await page.locator('#ctl-point-x').fill('');
     await page.locator('#ctl-point-x').press('Enter');
     await expect(page.locator('#status')).toContainText('must be a number');
     const status = await page.locator('#status').boundingBox();
     const sheet = await page.locator('#panel').boundingBox();
     expect(status && sheet && status.y + status.height <= sheet.y).toBe(true);
+    const toggle = await page.locator('#panel-toggle').boundingBox();
+    expect(status && toggle && status.x + status.width <= toggle.x).toBe(true);
+    // A finger dragging a point down into the open sheet: the point stops above the sheet and
+    // the view scrolls, as past an edge, so the point can go on down the world.
+    const before2 = await state(page);
+    const top = await page.evaluate((p) => /** @type {any} */ (window).cardinal.toScreen(p), before2.points[0]);
+    const edge = /** @type {{ y: number }} */ (sheet).y - box.y;
+    await touch('touchStart', [{ x: top.x, y: top.y, id: 3 }]);
+    await touch('touchMove', [{ x: top.x, y: edge + 120, id: 3 }]);
+    await page.clock.runFor(300);
+    const during = await state(page);
+    expect(during.camera.y).toBeGreaterThan(before2.camera.y);
+    const held = await page.evaluate((p) => /** @type {any} */ (window).cardinal.toScreen(p), during.points[0]);
+    expect(held.y).toBeLessThanOrEqual(edge - 6);
+    await touch('touchEnd', []);
+    await page.keyboard.press('Control+z');
     const reach = await unreachable(page, '#panel button, #panel input, #panel select, #panel summary', true);
     expect(reach).toEqual([]);
     await context.close();

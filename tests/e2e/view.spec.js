@@ -833,7 +833,7 @@ test.describe('numeric entry', () => {
     await nextFrame(page);
     await page.locator('#ctl-point-x').fill('');
     await page.locator('#ctl-point-x').press('Enter');
-    await expect(page.locator('#status')).toContainText('p₀ 的 x 必须是数字，而输入框里没有可读的数');
+    await expect(page.locator('#status')).toContainText('p₀ 的 x 必须是数字：请输入一个数');
     await page.locator('#ctl-point-y').fill('5000000');
     await page.locator('#ctl-point-y').press('Enter');
     await expect(page.locator('#status')).toContainText('5000000');
@@ -993,6 +993,11 @@ test.describe('several points at once', () => {
     expect(far.camera).toEqual({ x: 5000, y: -3000, zoom: 2 });
     await two.keyboard.press('Control+z');
     expect((await state(two)).points).toEqual(before);
+    // With nothing selected, Ctrl+C says there is nothing to copy.
+    await two.locator('#stage').focus();
+    await two.keyboard.press('Escape');
+    await two.keyboard.press('Control+c');
+    await expect(two.locator('#status')).toContainText('Nothing to copy');
     // Pasting something else is refused, saying so, and changes nothing.
     await two.evaluate(() => navigator.clipboard.writeText('not points'));
     await two.locator('#stage').focus();

@@ -141,6 +141,12 @@ describe('deserialize refuses, with a code and its parameters', () => {
       code: 'file.wrongFormat',
       params: { got: valueOf('svg'), expected: FORMAT },
     });
+    // No "format" at all is said as missing, not as "format is nothing".
+    expect(refusal(() => deserialize({ version: VERSION, points: [] }))).toEqual({
+      name: 'UserError',
+      code: 'file.noFormat',
+      params: { expected: FORMAT },
+    });
   });
 
   it('a newer version as newer, anything else unreadable as a bad version', () => {

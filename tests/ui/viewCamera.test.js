@@ -239,6 +239,24 @@ describe('the buttons over the canvas', () => {
     expect(drags.at(-1)).toEqual({ x: 400 - EDGE_INSET, y: 262 - EDGE_INSET });
     scroll.follow({ x: 100, y: 400 });
     expect(drags.at(-1)).toEqual({ x: 100, y: 300 - EDGE_INSET });
+    // Held off a control along the bottom, inside the canvas, the view scrolls as past an edge.
+    const sheet = { left: 0, top: 150, right: 400, bottom: 300 };
+    /** @type {FrameRequestCallback[]} */
+    const frames = [];
+    const pans = [];
+    const under = createAutoScroll({
+      win: /** @type {any} */ ({ requestAnimationFrame: (f) => frames.push(f), cancelAnimationFrame: () => {} }),
+      size: () => size,
+      camera: { current: () => ({ zoom: 1 }), panBy: (dx, dy) => pans.push([dx, dy]) },
+      dragTo: (p) => drags.push(p),
+      covers: () => [sheet],
+    });
+    under.begin(true);
+    under.follow({ x: 200, y: 250 });
+    expect(drags.at(-1)).toEqual({ x: 200, y: 150 - EDGE_INSET });
+    frames.shift()?.(0);
+    // 108 px into the sheet past where the point stops: the largest step, the world flowing up.
+    expect(pans).toEqual([[0, -16]]);
     // A selection box's corner goes to the edge itself, under the buttons or not.
     scroll.begin(false);
     scroll.follow({ x: 500, y: 400 });
