@@ -55,11 +55,12 @@ export function createAutoScroll({ win, size, camera, dragTo, covers = () => [] 
 
   const step = () => {
     frame = 0;
-    const { dx, dy } = where(pointer);
+    // The pointer's place on the canvas is the same after the pan: so is the point's.
+    const { placed, dx, dy } = where(pointer);
     if (dx === 0 && dy === 0) return;
     // The world moves against the pointer's direction: past the right edge, it flows left.
     pan(0 - scrollStep(dx), 0 - scrollStep(dy));
-    dragTo(where(pointer).placed);
+    dragTo(placed);
     frame = win.requestAnimationFrame(step);
   };
 

@@ -41,8 +41,8 @@ export function createViewCamera({ store, size, derived, covers = () => [] }) {
   const current = () => store.getState().view.camera ?? identityCamera(size());
   /** @param {import('../view/camera.js').Camera} c */
   const set = (c) => store.actions.setCamera(keepInLimits(c));
-  const fitMargins = () => fitRoom(coveredEdges(covers(), size()));
-  const wholeMargins = () => wholeRoom(coveredEdges(covers(), size()));
+  /** What the controls cover of each edge: read once a fit or a reveal (it reads the layout). */
+  const covered = (/** @type {ReadonlyArray<import('./coveredEdges.js').Box>} */ boxes = covers()) => coveredEdges(boxes, size());
   /**
    * The box holding the points and the curve (its samples: the Bézier handles would make it too
    * big), world units; null without points.
@@ -78,12 +78,14 @@ export function createViewCamera({ store, size, derived, covers = () => [] }) {
       const box = extent();
       if (!box) set(identityCamera(size()));
       else if (box.minX === box.maxX && box.minY === box.maxY) set({ x: box.minX, y: box.minY, zoom: current().zoom });
-      else set(fitCamera(box, size(), fitMargins(), ZOOM.max));
+      else set(fitCamera(box, size(), fitRoom(covered()), ZOOM.max));
     },
     /** Fits, at most at 1×, when the path would not be whole on screen; otherwise leaves the view alone. */
     fitIfHidden() {
       const box = extent();
-      if (box && !showsWhole(current(), size(), box, wholeMargins())) set(fitCamera(box, size(), fitMargins()));
+      if (!box) return;
+      const c = covered();
+      if (!showsWhole(current(), size(), box, wholeRoom(c))) set(fitCamera(box, size(), fitRoom(c)));
     },
     /**
      * Shows points (pasted, or changed by an undo) when any of them is off the canvas or under a
@@ -94,8 +96,9 @@ export function createViewCamera({ store, size, derived, covers = () => [] }) {
     reveal(points) {
       const c = current();
       const box = pointBounds(points);
-      if (!box || points.every((p) => inView(camera.toScreen(p), size(), covers()))) return;
-      const room = fitMargins();
+      const boxes = covers();
+      if (!box || points.every((p) => inView(camera.toScreen(p), size(), boxes))) return;
+      const room = fitRoom(covered(boxes));
       if (fits(c, size(), box, room)) set(panToShow(c, size(), box, room));
       else set(fitCamera(box, size(), room, c.zoom));
     },
